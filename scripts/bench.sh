@@ -3,8 +3,8 @@
 # and the ratios between paired runs (scripts/bench_ratios.py).
 #
 # usage: scripts/bench.sh [-B BUILD_DIR] [-r REPETITIONS] [-o OUT_DIR] [NAME...] [-- ARGS...]
-#   NAME        a bench/<NAME> folder, i.e. the binary deltalab_bench_<NAME>; "all" for every
-#               folder; default: kinematics
+#   NAME        a bench/<NAME> folder, i.e. the binary deltalab_bench_<NAME>: kinematics, sim,
+#               link, replay, robot_view; "all" for every one; default: kinematics
 #   -B DIR      build directory (configured as Release with Ninja if it has no CMakeCache.txt);
 #               default: build/ via `cmake --preset default`, reused if already configured
 #   -r N        repetitions per benchmark, default 10 (medians need a few on a shared machine)
@@ -41,7 +41,11 @@ if [ "${#NAMES[@]}" -eq 0 ]; then
 elif [ "${NAMES[0]}" = all ]; then
   NAMES=()
   for dir in "$ROOT"/bench/*/; do
-    [ -f "$dir/CMakeLists.txt" ] && NAMES+=("$(basename "$dir")")
+    name="$(basename "$dir")"
+    # Only Google Benchmark binaries (bench/startup is measured by scripts/bench_startup.sh).
+    if grep -q "add_executable(deltalab_bench_$name\b" "$dir/CMakeLists.txt" 2>/dev/null; then
+      NAMES+=("$name")
+    fi
   done
 fi
 

@@ -5,8 +5,10 @@ usage: bench_ratios.py [--markdown] [--check] [--ratio NUM:DEN ...] RESULT.json 
 
 Times are per call, or per point when a run has a "points" counter (batch and loop runs).
 Ratios pair runs whose names differ in one "/"-separated part: with the default pairs
-core:baseline and batch:loop, "fk/single/core" is divided by "fk/single/baseline" and
-"fk/batch/core/1024" by "fk/loop/core/1024". Below 1 means the numerator is faster.
+(core:baseline, batch:loop, deltasim:libmodbus_server, link:libmodbus, link_caller:libmodbus,
+deltactl:libmodbus), "fk/single/core" is divided by "fk/single/baseline", "fk/batch/core/1024"
+by "fk/loop/core/1024" and "replay/poll5/link" by "replay/poll5/libmodbus". Below 1 means the
+numerator is faster.
 --check exits with status 1 if any ratio is 1 or more.
 
 Only the standard library, so it runs wherever python3 does.
@@ -16,7 +18,15 @@ import argparse
 import json
 import sys
 
-DEFAULT_PAIRS = [("core", "baseline"), ("batch", "loop")]
+# Ours : the baseline measured in the same run (docs/benchmarks.md).
+DEFAULT_PAIRS = [
+    ("core", "baseline"),             # kinematics
+    ("batch", "loop"),                # kinematics
+    ("deltasim", "libmodbus_server"), # sim
+    ("link", "libmodbus"),            # link, replay
+    ("link_caller", "libmodbus"),     # link
+    ("deltactl", "libmodbus"),        # replay
+]
 TO_NS = {"ns": 1.0, "us": 1e3, "ms": 1e6, "s": 1e9}
 
 
@@ -118,7 +128,7 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("results", nargs="+", help="Google Benchmark --benchmark_out JSON files")
     parser.add_argument("--ratio", action="append", metavar="NUM:DEN",
-                        help="name parts to pair (default: core:baseline and batch:loop)")
+                        help="name parts to pair (default: the pairs listed above)")
     parser.add_argument("--markdown", action="store_true", help="print Markdown tables")
     parser.add_argument("--check", action="store_true", help="exit 1 if any ratio is >= 1")
     args = parser.parse_args()

@@ -1,11 +1,12 @@
-// deltasim benchmarks (docs/benchmarks.md, "Virtual robot server").
+// deltalab_bench_sim: deltasim benchmarks (docs/benchmarks.md, "Virtual robot server").
 //
 // A write+poll cycle — FC16 of a target (holding 0–5), then FC01 of the reached coil — from
 // one libmodbus client over 127.0.0.1, served by
 //   * VirtualRobotServer (instant mode, in its own QThread, as the GUI embeds it), and
 //   * a minimal libmodbus server (modbus_mapping + modbus_receive/modbus_reply in a thread),
-// in the same run. Reported: cycles/s (items_per_second counts Modbus requests), and the
-// median and p99 latency of a cycle. Plus the model's 1 ms steps per second.
+// in the same run (cycle/deltasim, cycle/libmodbus_server). Reported: cycles/s (items_per_second
+// counts Modbus requests), and the median and p99 latency of a cycle. Plus the model's 1 ms steps
+// per second (model/steps).
 
 #include <algorithm>
 #include <arpa/inet.h>
@@ -99,7 +100,7 @@ void BM_WritePollCycle_Deltasim(benchmark::State& state) {
     thread.quit();
     thread.wait();
 }
-BENCHMARK(BM_WritePollCycle_Deltasim)->UseRealTime()->MinTime(2.0);
+BENCHMARK(BM_WritePollCycle_Deltasim)->Name("cycle/deltasim")->UseRealTime()->MinTime(2.0);
 
 void BM_WritePollCycle_MinimalLibmodbusServer(benchmark::State& state) {
     modbus_t* server = modbus_new_tcp("127.0.0.1", 0);
@@ -135,7 +136,10 @@ void BM_WritePollCycle_MinimalLibmodbusServer(benchmark::State& state) {
     modbus_close(server);
     modbus_free(server);
 }
-BENCHMARK(BM_WritePollCycle_MinimalLibmodbusServer)->UseRealTime()->MinTime(2.0);
+BENCHMARK(BM_WritePollCycle_MinimalLibmodbusServer)
+    ->Name("cycle/libmodbus_server")
+    ->UseRealTime()
+    ->MinTime(2.0);
 
 void BM_ModelSteps(benchmark::State& state) {
     deltalab::sim::RobotModel model;
@@ -154,7 +158,7 @@ void BM_ModelSteps(benchmark::State& state) {
     state.counters["real_time_factor"] = benchmark::Counter(
         static_cast<double>(n) * deltalab::sim::RobotModel::kStepS, benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_ModelSteps);
+BENCHMARK(BM_ModelSteps)->Name("model/steps");
 
 } // namespace
 
