@@ -6,10 +6,11 @@ usage: bench_ratios.py [--markdown] [--check] [--ratio NUM:DEN ...] RESULT.json 
 Times are per call, or per point when a run has a "points" counter (batch and loop runs).
 Ratios pair runs whose names differ in one "/"-separated part: with the default pairs
 (core:baseline, batch:loop, deltasim:libmodbus_server, link:libmodbus, link_caller:libmodbus,
-deltactl:libmodbus), "fk/single/core" is divided by "fk/single/baseline", "fk/batch/core/1024"
-by "fk/loop/core/1024" and "replay/poll5/link" by "replay/poll5/libmodbus". Below 1 means the
-numerator is faster.
---check exits with status 1 if any ratio is 1 or more.
+deltactl:libmodbus, typical:floor, envelope:floor), "fk/single/core" is divided by
+"fk/single/baseline", "fk/batch/core/1024" by "fk/loop/core/1024" and "replay/poll5/link" by
+"replay/poll5/libmodbus". Below 1 means the numerator is faster.
+--check exits with status 1 if any ratio is 1 or more, among the --ratio pairs or by default the
+kinematics' core:baseline and batch:loop (the others are expected above 1: a floor is a floor).
 
 Only the standard library, so it runs wherever python3 does.
 """
@@ -26,6 +27,8 @@ DEFAULT_PAIRS = [
     ("link", "libmodbus"),            # link, replay
     ("link_caller", "libmodbus"),     # link
     ("deltactl", "libmodbus"),        # replay
+    ("typical", "floor"),             # robot_view
+    ("envelope", "floor"),            # robot_view
 ]
 TO_NS = {"ns": 1.0, "us": 1e3, "ms": 1e6, "s": 1e9}
 
@@ -130,9 +133,11 @@ def main():
     parser.add_argument("--ratio", action="append", metavar="NUM:DEN",
                         help="name parts to pair (default: the pairs listed above)")
     parser.add_argument("--markdown", action="store_true", help="print Markdown tables")
-    parser.add_argument("--check", action="store_true", help="exit 1 if any ratio is >= 1")
+    parser.add_argument("--check", action="store_true",
+                        help="exit 1 if any checked ratio is >= 1 (see above)")
     args = parser.parse_args()
     pairs = [tuple(r.split(":", 1)) for r in args.ratio] if args.ratio else DEFAULT_PAIRS
+    checked = pairs if args.ratio else DEFAULT_PAIRS[:2]
 
     slower = []
     for path in args.results:
@@ -142,7 +147,8 @@ def main():
             print_markdown(runs, found)
         else:
             print_plain(context, runs, found)
-        slower += [f"{n} / {o} = {r:.3f}" for n, o, _, _, r, _ in found if r >= 1.0]
+        slower += [f"{n} / {o} = {r:.3f}" for n, o, a, b, r, _ in found
+                   if r >= 1.0 and (a, b) in checked]
         print()
     if args.check and slower:
         print("slower than the reference: " + "; ".join(slower), file=sys.stderr)

@@ -9,6 +9,9 @@
 ///                     target ghost, a full trail (RobotView::kMaxTrailPoints points)
 ///   frame/envelope    the same with the workspace envelope shown (5 slice outlines)
 ///   frame/grab        frame/typical through QWidget::grab() (what the tests use)
+///   frame/floor       the baseline, in the same run: a plain QWidget of the same size that
+///                     only fills its background, rendered the same way — what render() and
+///                     the raster cost before anything is drawn
 ///
 /// One benchmark iteration renders kFrames frames; its reported time is the median frame
 /// time, with p99, max and frames per second (1 / median) as counters. Single threaded.
@@ -22,6 +25,7 @@
 #include <QApplication>
 #include <QImage>
 #include <QPainter>
+#include <QWidget>
 #include <benchmark/benchmark.h>
 
 #include <deltalab/app/robot_view.h>
@@ -37,7 +41,7 @@ constexpr int kFrames = 300;
 constexpr int kWidth = 720;
 constexpr int kHeight = 560;
 
-enum class Mode { Render, RenderEnvelope, Grab };
+enum class Mode { Render, RenderEnvelope, Grab, Floor };
 
 /// Nearest-rank percentile of `v` (sorted in place), p in (0, 1].
 double percentile(std::vector<double>& v, double p) {
@@ -63,6 +67,9 @@ void BM_Frame(benchmark::State& state, Mode mode) {
     view.setTargetAngles(JointAngles(45, 20, 30));
     view.setEffectorOn(true);
     view.setShowEnvelope(mode == Mode::RenderEnvelope);
+    QWidget floor;
+    floor.resize(kWidth, kHeight);
+    floor.setAutoFillBackground(true);
     QImage image(kWidth, kHeight, QImage::Format_ARGB32_Premultiplied);
     int pose = 0;
     std::vector<double> ms;
@@ -74,6 +81,8 @@ void BM_Frame(benchmark::State& state, Mode mode) {
             if (mode == Mode::Grab) {
                 const QPixmap pixmap = view.grab();
                 benchmark::DoNotOptimize(pixmap.cacheKey());
+            } else if (mode == Mode::Floor) {
+                floor.render(&image);
             } else {
                 view.render(&image);
             }
@@ -102,7 +111,8 @@ int main(int argc, char** argv) {
     }
     for (const auto& [name, mode] :
          {std::pair{"frame/typical", Mode::Render},
-          std::pair{"frame/envelope", Mode::RenderEnvelope}, std::pair{"frame/grab", Mode::Grab}}) {
+          std::pair{"frame/envelope", Mode::RenderEnvelope}, std::pair{"frame/grab", Mode::Grab},
+          std::pair{"frame/floor", Mode::Floor}}) {
         benchmark::RegisterBenchmark(name, BM_Frame, mode)
             ->Iterations(1)
             ->UseManualTime()
