@@ -1,4 +1,4 @@
-/// MonitorWindow on the embedded virtual robot (20× real time), driven through its buttons on
+/// MonitorWindow on the embedded virtual robot (5× real time), driven through its buttons on
 /// the offscreen platform: the plots receive samples, the actual angle follows a commanded
 /// step like a motor with a PID loop (not a jump), Pause freezes the display while recording
 /// goes on, and the CSV and PNG exports write what was recorded / shown. File choosers are
@@ -29,7 +29,8 @@
 namespace deltalab::app {
 namespace {
 
-constexpr double kTimeFactor = 20.0;
+// Slow enough that a 20 ms poll sees the motors on their way even under ASan on a loaded machine.
+constexpr double kTimeFactor = 5.0;
 constexpr int kTimeoutMs = 10000;
 
 class MonitorWindowTest : public ::testing::Test {
