@@ -34,3 +34,19 @@ target_compile_definitions(deltalab_sim_server_tests PRIVATE
 add_dependencies(deltalab_sim_server_tests deltasim)
 gtest_discover_tests(deltalab_sim_server_tests DISCOVERY_TIMEOUT 60
     PROPERTIES TIMEOUT 60 LABELS sim)
+
+# Soak (issue 8): 30 libmodbus clients at 100 Hz on one deltasim process while deltactl
+# replays points; ~20 s. Its own label, so `ctest -L soak` runs it alone and `-LE soak` skips
+# it. DELTALAB_SOAK_SECONDS / _CLIENTS / _RATE_HZ in the environment change its size.
+if(TARGET deltactl)
+    add_executable(deltalab_sim_soak_tests sim_test_main.cpp test_soak.cpp)
+    target_link_libraries(deltalab_sim_soak_tests
+        PRIVATE deltalab::core deltalab::warnings Qt6::Core PkgConfig::LIBMODBUS GTest::gtest)
+    target_compile_definitions(deltalab_sim_soak_tests PRIVATE
+        DELTALAB_DELTASIM_PATH="$<TARGET_FILE:deltasim>"
+        DELTALAB_DELTACTL_PATH="$<TARGET_FILE:deltactl>")
+    add_dependencies(deltalab_sim_soak_tests deltasim deltactl)
+    add_test(NAME SimSoak.ThirtyClientsAt100HzWhileReplaying COMMAND deltalab_sim_soak_tests)
+    set_tests_properties(SimSoak.ThirtyClientsAt100HzWhileReplaying PROPERTIES
+        LABELS soak TIMEOUT 300)
+endif()
