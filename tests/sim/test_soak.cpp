@@ -356,6 +356,15 @@ TEST(SimSoak, ThirtyClientsAt100HzWhileReplayingNoMissedReplyAndFlatMemory) {
     int replays = 0;
     std::vector<std::string> replayFailures;
     Clock::time_point nextSample = warmedUp;
+    const auto sampleIfDue = [&] {
+        if (Clock::now() >= nextSample) {
+            if (const std::optional<long> kib = rssKiB(pid)) {
+                rss.emplace_back(std::chrono::duration<double>(Clock::now() - start).count(), *kib);
+                baseline = baseline ? baseline : kib;
+            }
+            nextSample += 1s;
+        }
+    };
     const QStringList replayArgs = {QStringLiteral("replay"),    csvPath,
                                     QStringLiteral("--host"),    QStringLiteral("127.0.0.1"),
                                     QStringLiteral("--port"),    QString::number(port),
@@ -375,15 +384,7 @@ TEST(SimSoak, ThirtyClientsAt100HzWhileReplayingNoMissedReplyAndFlatMemory) {
             const auto wait = std::max<Clock::duration>(nextSample - Clock::now(), 1ms);
             finished = replay.waitForFinished(static_cast<int>(
                 std::chrono::duration_cast<std::chrono::milliseconds>(wait).count()));
-            if (Clock::now() >= nextSample) {
-                const std::optional<long> kib = rssKiB(pid);
-                if (kib) {
-                    rss.emplace_back(std::chrono::duration<double>(Clock::now() - start).count(),
-                                     *kib);
-                    baseline = baseline ? baseline : kib;
-                }
-                nextSample += 1s;
-            }
+            sampleIfDue();
         }
         if (!finished) {
             replay.kill();
@@ -400,6 +401,11 @@ TEST(SimSoak, ThirtyClientsAt100HzWhileReplayingNoMissedReplyAndFlatMemory) {
                                      err.toStdString());
             break;
         }
+    }
+    // After a failed replay the pollers go on, and so do the samples (the report shows them).
+    while (gate.anyRunning()) {
+        std::this_thread::sleep_until(nextSample);
+        sampleIfDue();
     }
     // The last sample with every poller done but still connected, as at the first one.
     gate.waitAllFinished();
@@ -455,13 +461,14 @@ TEST(SimSoak, ThirtyClientsAt100HzWhileReplayingNoMissedReplyAndFlatMemory) {
     EXPECT_TRUE(replayFailures.empty()) << replayFailures.front();
     EXPECT_GT(moving, 0) << "the pollers never saw the robot move: the replay did not overlap";
 
-    // Memory flat: with every connection open before the first sample, a request allocates and
-    // frees the same blocks, so the heap stops growing after the warm-up (a few hundred KiB of
-    // noise at most: allocator caches, a replay's short-lived connection). 2 MiB is well above
-    // that and below what a leak of one small heap block (≥ 48 B) per request leaves after the
-    // default 45 000 requests.
+    // Memory flat: every connection is open at the first sample and still open at the last, so
+    // a request allocates and frees the same blocks and the heap stops growing after the warm-up.
+    // Measured growth: 4 KiB of 12.6 MiB (RelWithDebInfo), 112 KiB of 29 MiB (ASan with the small
+    // quarantine). 1 MiB (8 % of the plain build's RSS) is far above that noise and below what
+    // leaking one heap block per request leaves after the default 45 000 requests (glibc's
+    // smallest chunk is 32 B: 1.4 MiB).
     ASSERT_TRUE(baseline && endRss) << "no RSS samples of deltasim (pid " << pid << ")";
-    constexpr long kMaxGrowthKiB = 2048;
+    constexpr long kMaxGrowthKiB = 1024;
     EXPECT_LE(*endRss - *baseline, kMaxGrowthKiB)
         << "deltasim grew from " << *baseline << " KiB to " << *endRss << " KiB";
 
