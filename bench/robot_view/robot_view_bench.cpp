@@ -23,6 +23,7 @@
 #include <vector>
 
 #include <QApplication>
+#include <QEventLoop>
 #include <QImage>
 #include <QPainter>
 #include <QWidget>
@@ -67,6 +68,12 @@ void BM_Frame(benchmark::State& state, Mode mode) {
     view.setTargetAngles(JointAngles(45, 20, 30));
     view.setEffectorOn(true);
     view.setShowEnvelope(mode == Mode::RenderEnvelope);
+    if (mode == Mode::RenderEnvelope && view.envelope().empty()) {
+        // The outlines are computed off the GUI thread; time frames that draw them.
+        QEventLoop loop;
+        QObject::connect(&view, &RobotView::envelopeChanged, &loop, &QEventLoop::quit);
+        loop.exec();
+    }
     QWidget floor;
     floor.resize(kWidth, kHeight);
     floor.setAutoFillBackground(true);

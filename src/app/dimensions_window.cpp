@@ -3,16 +3,15 @@
 
 #include <QElapsedTimer>
 #include <QLocale>
-#include <QPromise>
 #include <QSettings>
 #include <QSvgRenderer>
-#include <QThreadPool>
 
 #include <deltalab/app/app_settings.h>
 #include <deltalab/app/dimensions_window.h>
 #include <deltalab/app/robot_session.h>
 #include <deltalab/core/register_map.h>
 
+#include "background_task.h"
 #include "ui_dimensions_window.h"
 
 // The resources live in the static deltalab_app library: register them before first use
@@ -269,17 +268,12 @@ void DimensionsWindow::startWorkspace() {
     const double reachMm = std::abs(g.f - g.e) / (2.0 * std::sqrt(3.0)) + g.rf + g.re;
     const core::WorkspaceOptions options{
         std::max(kMinWorkspaceCellMm, reachMm / kWorkspaceCellsAcrossReach), kWorkspaceJointSteps};
-    // QThreadPool::start takes a copyable function in Qt 6.4: share the move-only promise.
-    auto promise = std::make_shared<QPromise<WorkspaceResult>>();
-    m_workspaceWatcher.setFuture(promise->future());
-    promise->start();
-    QThreadPool::globalInstance()->start([promise, kinematics, options, g] {
+    startInBackground(m_workspaceWatcher, [kinematics, options, g] {
         QElapsedTimer clock;
         clock.start();
         WorkspaceResult result{g, core::sampleWorkspace(kinematics, options), 0.0};
         result.elapsedMs = static_cast<double>(clock.nsecsElapsed()) * 1e-6;
-        promise->addResult(result);
-        promise->finish();
+        return result;
     });
 }
 

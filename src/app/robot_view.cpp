@@ -9,6 +9,8 @@
 
 #include <deltalab/app/robot_view.h>
 
+#include "background_task.h"
+
 namespace deltalab::app {
 
 namespace {
@@ -345,6 +347,8 @@ RobotView::RobotView(QWidget* parent)
                   "reset the view"));
     m_repaintTimer.setSingleShot(true);
     connect(&m_repaintTimer, &QTimer::timeout, this, [this] { update(); });
+    connect(&m_envelopeWatcher, &QFutureWatcher<EnvelopeResult>::finished, this,
+            &RobotView::onEnvelopeFinished);
     m_sincePaint.start();
     rebuildScene();
     applyPreset(m_preset);
@@ -357,7 +361,7 @@ void RobotView::setKinematics(const core::DeltaKinematics& kinematics) {
     m_trail.clear();
     rebuildScene();
     if (m_showEnvelope) {
-        envelope();
+        requestEnvelope();
     }
     applyPreset(m_preset);
 }
@@ -414,18 +418,37 @@ void RobotView::setTableObjects(const std::vector<sim::TableObject>& objects) {
 void RobotView::setShowEnvelope(bool show) {
     m_showEnvelope = show;
     if (show) {
-        envelope();
+        requestEnvelope();
     }
     update();
 }
 
-const std::vector<core::WorkspaceOutline>& RobotView::envelope() {
-    if (!m_envelopeValid) {
-        // Once per geometry, on the GUI thread: a few IK grids, tens of milliseconds.
-        m_envelope = core::workspaceOutlines(m_builder.kinematics());
-        m_envelopeValid = true;
+void RobotView::requestEnvelope() {
+    if (m_envelopeValid) {
+        return;
     }
-    return m_envelope;
+    if (m_envelopeWatcher.isRunning()) {
+        m_envelopeAgain = true; // outlines of the latest geometry when this run is done
+        return;
+    }
+    // A few IK grids, tens of milliseconds: not on the GUI thread.
+    startInBackground(m_envelopeWatcher, [kinematics = m_builder.kinematics()] {
+        return EnvelopeResult{kinematics.geometry(), core::workspaceOutlines(kinematics)};
+    });
+}
+
+void RobotView::onEnvelopeFinished() {
+    const QFuture<EnvelopeResult> future = m_envelopeWatcher.future();
+    if (future.resultCount() > 0 && future.result().geometry == kinematics().geometry()) {
+        m_envelope = future.result().outlines;
+        m_envelopeValid = true;
+        update();
+        emit envelopeChanged();
+    }
+    if (m_envelopeAgain) {
+        m_envelopeAgain = false;
+        requestEnvelope();
+    }
 }
 
 void RobotView::setShowTrail(bool show) {

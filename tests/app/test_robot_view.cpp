@@ -9,6 +9,7 @@
 #include <QImage>
 #include <QLabel>
 #include <QMouseEvent>
+#include <QSignalSpy>
 #include <QTest>
 #include <QToolButton>
 #include <QWheelEvent>
@@ -158,17 +159,35 @@ TEST_F(RobotViewTest, TrailGrowsWithMotionIsBoundedAndClears) {
     EXPECT_EQ(view.trailSize(), RobotView::kMaxTrailPoints);
 }
 
-TEST_F(RobotViewTest, EnvelopeOnDemand) {
+TEST_F(RobotViewTest, EnvelopeOnDemandComputedOffTheGuiThread) {
     const QImage without = shot(view);
+    QSignalSpy ready(&view, &RobotView::envelopeChanged);
     view.setShowEnvelope(true);
-    EXPECT_EQ(view.envelope().size(), 5u);
+    // The outlines arrive through the event loop, not inside the call.
+    EXPECT_TRUE(view.envelope().empty());
+    ASSERT_EVENTUALLY(view.envelope().size() == 5u, 10000);
+    EXPECT_EQ(ready.count(), 1);
     EXPECT_GT(differingPixels(without, shot(view)), 300);
-    // A new geometry computes a new envelope.
+    // A new geometry drops the old outlines at once and computes new ones.
     core::DeltaGeometry g = core::DeltaGeometry::labRobot();
     g.re = 300;
     const double zBefore = view.envelope().back().zMm;
     view.setKinematics(core::DeltaKinematics(g));
+    EXPECT_TRUE(view.envelope().empty());
+    ASSERT_EVENTUALLY(!view.envelope().empty(), 10000);
     EXPECT_LT(view.envelope().back().zMm, zBefore - 20);
+}
+
+TEST_F(RobotViewTest, EnvelopeOfAGeometryReplacedMidComputationIsNotShown) {
+    view.setShowEnvelope(true);
+    core::DeltaGeometry g = core::DeltaGeometry::labRobot();
+    g.re = 300;
+    view.setKinematics(core::DeltaKinematics(g)); // while the lab robot's outlines are computed
+    ASSERT_EVENTUALLY(!view.envelope().empty(), 10000);
+    const std::vector<core::WorkspaceOutline> expected =
+        core::workspaceOutlines(core::DeltaKinematics(g));
+    ASSERT_EQ(view.envelope().size(), expected.size());
+    EXPECT_EQ(view.envelope().back().zMm, expected.back().zMm);
 }
 
 TEST_F(RobotViewTest, MouseOrbitsPansAndZooms) {

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include <QElapsedTimer>
+#include <QFutureWatcher>
 #include <QPoint>
 #include <QTimer>
 #include <QWidget>
@@ -59,10 +60,12 @@ public:
     const core::RobotScene& scene() const { return m_scene; }
     bool effectorOn() const { return m_effectorOn; }
 
+    /// Shows the outlines of a few workspace slices; they are computed off the GUI thread the
+    /// first time they are shown for a geometry, and drawn when envelopeChanged() says so.
     void setShowEnvelope(bool show);
     bool showEnvelope() const { return m_showEnvelope; }
-    /// Outlines of the current geometry's workspace slices; computed on the first request.
-    const std::vector<core::WorkspaceOutline>& envelope();
+    /// The current geometry's slice outlines; empty until computed.
+    const std::vector<core::WorkspaceOutline>& envelope() const { return m_envelope; }
 
     void setShowTrail(bool show);
     bool showTrail() const { return m_showTrail; }
@@ -87,6 +90,8 @@ public:
 
 signals:
     void cameraChanged();
+    /// envelope() now holds the outlines of the current geometry.
+    void envelopeChanged();
 
 protected:
     void paintEvent(QPaintEvent* event) override;
@@ -111,9 +116,18 @@ private:
     bool m_sensor = false;
     std::vector<sim::TableObject> m_objects;
 
+    struct EnvelopeResult {
+        core::DeltaGeometry geometry;
+        std::vector<core::WorkspaceOutline> outlines;
+    };
+    void requestEnvelope();
+    void onEnvelopeFinished();
+
     bool m_showEnvelope = false;
     bool m_envelopeValid = false;
     std::vector<core::WorkspaceOutline> m_envelope;
+    QFutureWatcher<EnvelopeResult> m_envelopeWatcher;
+    bool m_envelopeAgain = false; ///< the geometry changed while outlines were being computed
     bool m_showTrail = true;
     std::deque<Eigen::Vector3d> m_trail;
 
