@@ -267,9 +267,31 @@ bool servesUnit(std::uint8_t requested, std::uint8_t own) {
     return requested == own || requested == 0 || requested == 0xFF;
 }
 
-std::vector<std::uint8_t> answerPdu(DataModel& model, const std::uint8_t* pdu, std::size_t size) {
+bool writesData(std::uint8_t functionCode) {
+    switch (static_cast<FunctionCode>(functionCode)) {
+    case FunctionCode::WriteSingleCoil:
+    case FunctionCode::WriteSingleRegister:
+    case FunctionCode::WriteMultipleCoils:
+    case FunctionCode::WriteMultipleRegisters:
+    case FunctionCode::ReadWriteMultipleRegisters:
+        return true;
+    case FunctionCode::ReadCoils:
+    case FunctionCode::ReadDiscreteInputs:
+    case FunctionCode::ReadHoldingRegisters:
+    case FunctionCode::ReadInputRegisters:
+        return false;
+    }
+    return false;
+}
+
+std::vector<std::uint8_t> answerPdu(DataModel& model, const std::uint8_t* pdu, std::size_t size,
+                                    Access access) {
     if (size == 0) {
         return exceptionPdu(0, ExceptionCode::IllegalFunction);
+    }
+    if (access == Access::ReadOnly && writesData(pdu[0])) {
+        // Refused before anything is parsed or read: the same answer whatever the payload.
+        return exceptionPdu(pdu[0], ExceptionCode::IllegalFunction);
     }
     switch (static_cast<FunctionCode>(pdu[0])) {
     case FunctionCode::ReadCoils:
@@ -294,14 +316,15 @@ std::vector<std::uint8_t> answerPdu(DataModel& model, const std::uint8_t* pdu, s
 }
 
 std::vector<std::uint8_t> answerFrame(DataModel& model, std::uint8_t unitId,
-                                      const std::uint8_t* frame, std::size_t size) {
+                                      const std::uint8_t* frame, std::size_t size, Access access) {
     if (size < kMbapHeaderSize + 1) {
         return exceptionReply(frame, size, ExceptionCode::IllegalFunction);
     }
     if (!servesUnit(frame[6], unitId)) {
         return exceptionReply(frame, size, ExceptionCode::GatewayTargetFailed);
     }
-    return wrapAdu(frame, answerPdu(model, frame + kMbapHeaderSize, size - kMbapHeaderSize));
+    return wrapAdu(frame,
+                   answerPdu(model, frame + kMbapHeaderSize, size - kMbapHeaderSize, access));
 }
 
 std::vector<std::uint8_t> exceptionReply(const std::uint8_t* frame, std::size_t size,
@@ -331,7 +354,7 @@ Session::Output Session::feed(const std::uint8_t* data, std::size_t size) {
             break;
         }
         const std::vector<std::uint8_t> reply =
-            answerFrame(m_model, m_unitId, m_buffer.data() + offset, scan.size);
+            answerFrame(m_model, m_unitId, m_buffer.data() + offset, scan.size, m_access);
         out.replies.insert(out.replies.end(), reply.begin(), reply.end());
         ++out.requests;
         offset += scan.size;

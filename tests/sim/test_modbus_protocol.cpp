@@ -257,6 +257,95 @@ TEST(ModbusProtocol, OtherUnitIdGetsGatewayException) {
     }
 }
 
+// ---- read-only access (deltasim's observer port) ----
+
+struct WriteCase {
+    const char* name;
+    Bytes pdu; ///< a request that a read-write connection gets accepted
+};
+
+class ModbusProtocolReadOnly : public ::testing::TestWithParam<WriteCase> {};
+
+TEST_P(ModbusProtocolReadOnly, RefusesEveryWriteWithIllegalFunctionAndChangesNothing) {
+    BankModel bank;
+    bank.holding[5] = 0x1111;
+    const BankModel before = bank;
+    const Bytes req = adu(GetParam().pdu);
+    const std::uint8_t fc = GetParam().pdu[0];
+    EXPECT_TRUE(mb::writesData(fc));
+    const Bytes refused =
+        replyPdu(req, mb::answerFrame(bank, 1, req.data(), req.size(), mb::Access::ReadOnly));
+    EXPECT_EQ(refused, (Bytes{static_cast<std::uint8_t>(fc | 0x80), 0x01}));
+    EXPECT_EQ(bank.coils, before.coils);
+    EXPECT_EQ(bank.holding, before.holding);
+    // The same request on a read-write connection is a good one: only the access refused it.
+    const Bytes accepted = replyPdu(req, answer(bank, req));
+    EXPECT_EQ(accepted.at(0), fc) << "no exception on a read-write connection";
+    EXPECT_TRUE(bank.coils != before.coils || bank.holding != before.holding);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Fc, ModbusProtocolReadOnly,
+    ::testing::Values(WriteCase{"Fc05WriteSingleCoil", {0x05, 0x00, 0x0A, 0xFF, 0x00}},
+                      WriteCase{"Fc06WriteSingleRegister", {0x06, 0x00, 0x01, 0x00, 0x03}},
+                      WriteCase{"Fc15WriteMultipleCoils",
+                                {0x0F, 0x00, 0x13, 0x00, 0x0A, 0x02, 0xCD, 0x01}},
+                      WriteCase{"Fc16WriteMultipleRegisters",
+                                {0x10, 0x00, 0x01, 0x00, 0x02, 0x04, 0x00, 0x0A, 0x01, 0x02}},
+                      // FC23 is refused whole, its read half too.
+                      WriteCase{"Fc23ReadWriteMultipleRegisters",
+                                {0x17, 0x00, 0x04, 0x00, 0x03, 0x00, 0x05, 0x00, 0x02, 0x04, 0x00,
+                                 0xFF, 0x00, 0xFE}}),
+    [](const ::testing::TestParamInfo<WriteCase>& p) { return p.param.name; });
+
+TEST(ModbusProtocol, ReadOnlyRefusesAMalformedWriteWithIllegalFunctionToo) {
+    // Not 03 (bad value) nor 02 (bad address): the function itself is not offered.
+    BankModel bank;
+    for (const Bytes& pdu :
+         {Bytes{0x05, 0x00, 0x01, 0x12, 0x34}, Bytes{0x06, 0xFF, 0xFF, 0, 1}, Bytes{0x10, 0x00}}) {
+        const Bytes req = adu(pdu);
+        EXPECT_EQ(
+            replyPdu(req, mb::answerFrame(bank, 1, req.data(), req.size(), mb::Access::ReadOnly)),
+            (Bytes{static_cast<std::uint8_t>(pdu[0] | 0x80), 0x01}));
+    }
+}
+
+TEST(ModbusProtocol, ReadOnlyAnswersEveryReadLikeReadWrite) {
+    BankModel bank;
+    bank.coils[3] = true;
+    bank.inputs[4] = true;
+    bank.holding[2] = 0xBEEF;
+    bank.inputRegs[6] = 0x1234;
+    for (const Bytes& pdu :
+         {Bytes{0x01, 0x00, 0x00, 0x00, 0x08}, Bytes{0x02, 0x00, 0x00, 0x00, 0x08},
+          Bytes{0x03, 0x00, 0x00, 0x00, 0x04}, Bytes{0x04, 0x00, 0x04, 0x00, 0x04},
+          Bytes{0x03, 0x00, 0x40, 0x00, 0x01} /* past the end: 02 on both */}) {
+        const Bytes req = adu(pdu);
+        EXPECT_FALSE(mb::writesData(pdu[0]));
+        EXPECT_EQ(mb::answerFrame(bank, 1, req.data(), req.size(), mb::Access::ReadOnly),
+                  answer(bank, req))
+            << "FC " << int{pdu[0]};
+    }
+    const Bytes holding = adu({0x03, 0x00, 0x02, 0x00, 0x01});
+    EXPECT_EQ(replyPdu(holding, mb::answerFrame(bank, 1, holding.data(), holding.size(),
+                                                mb::Access::ReadOnly)),
+              (Bytes{0x03, 0x02, 0xBE, 0xEF}));
+}
+
+TEST(ModbusSession, ReadOnlySessionReadsAndRefusesWrites) {
+    BankModel bank;
+    bank.holding[0] = 0x0042;
+    mb::Session session(bank, 1, mb::Access::ReadOnly);
+    Bytes stream = adu({0x06, 0x00, 0x00, 0x00, 0x05}, 1, 1);
+    const Bytes read = adu({0x03, 0x00, 0x00, 0x00, 0x01}, 1, 2);
+    stream.insert(stream.end(), read.begin(), read.end());
+    const auto out = session.feed(stream.data(), stream.size());
+    EXPECT_EQ(out.requests, 2u);
+    EXPECT_EQ(out.replies, (Bytes{0, 1, 0, 0, 0, 3, 1, 0x86, 0x01, //
+                                  0, 2, 0, 0, 0, 5, 1, 0x03, 0x02, 0x00, 0x42}));
+    EXPECT_EQ(bank.holding[0], 0x0042);
+}
+
 // ---- framing ----
 
 struct FrameCase {

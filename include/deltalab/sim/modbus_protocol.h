@@ -8,7 +8,9 @@
 ///   2…254): garbage means the connection must be closed, since the stream cannot be
 ///   resynchronised.
 /// - answerFrame() answers one complete frame against a DataModel (FC 01, 02, 03, 04, 05, 06,
-///   15, 16, 23; every other function code → exception 01).
+///   15, 16, 23; every other function code → exception 01). With Access::ReadOnly (an
+///   observer's connection) the writing function codes 05, 06, 15, 16 and 23 are answered with
+///   exception 01 too, before the model is asked anything.
 /// - Session strings both together for one connection (tests and the fuzzer use it; the
 ///   server uses the two steps directly so that it can inject faults between them).
 
@@ -66,6 +68,14 @@ public:
                                                 const std::vector<std::uint16_t>& values) = 0;
 };
 
+/// What a connection may do. A read-only connection (deltasim's observer port) reads every
+/// table; every function code that writes — 05, 06, 15, 16, and 23 as a whole, though half of
+/// it reads — gets exception 01 (illegal function) and changes nothing.
+enum class Access : std::uint8_t { ReadWrite, ReadOnly };
+
+/// True for the function codes that write (05, 06, 15, 16, 23).
+bool writesData(std::uint8_t functionCode);
+
 /// Why a byte stream cannot be read as Modbus TCP.
 enum class FrameError : std::uint8_t {
     None,
@@ -92,14 +102,16 @@ bool servesUnit(std::uint8_t requested, std::uint8_t own);
 /// The response ADU to one complete frame of `size` bytes (as scanFrame() delimited it).
 /// Frames for another unit get exception 0x0B, so a client never waits for a silent server.
 std::vector<std::uint8_t> answerFrame(DataModel& model, std::uint8_t unitId,
-                                      const std::uint8_t* frame, std::size_t size);
+                                      const std::uint8_t* frame, std::size_t size,
+                                      Access access = Access::ReadWrite);
 
 /// The response ADU that answers `frame` with exception `code` (for injected faults).
 std::vector<std::uint8_t> exceptionReply(const std::uint8_t* frame, std::size_t size,
                                          ExceptionCode code);
 
 /// The response PDU (function code + data) to one request PDU.
-std::vector<std::uint8_t> answerPdu(DataModel& model, const std::uint8_t* pdu, std::size_t size);
+std::vector<std::uint8_t> answerPdu(DataModel& model, const std::uint8_t* pdu, std::size_t size,
+                                    Access access = Access::ReadWrite);
 
 /// One connection's byte stream: feed it bytes, get the replies out.
 class Session {
@@ -111,9 +123,10 @@ public:
         FrameError error = FrameError::None;
     };
 
-    Session(DataModel& model, std::uint8_t unitId)
+    Session(DataModel& model, std::uint8_t unitId, Access access = Access::ReadWrite)
         : m_model(model)
-        , m_unitId(unitId) {}
+        , m_unitId(unitId)
+        , m_access(access) {}
 
     Output feed(const std::uint8_t* data, std::size_t size);
     /// Bytes of an incomplete frame waiting for the rest.
@@ -122,6 +135,7 @@ public:
 private:
     DataModel& m_model;
     std::uint8_t m_unitId;
+    Access m_access;
     std::vector<std::uint8_t> m_buffer;
     bool m_closed = false;
 };
