@@ -118,8 +118,8 @@ public:
 
 void readServer(Reader& r, const QJsonObject& o, SimConfig* c) {
     r.checkKeys(o, "server",
-                {"bind", "port", "unit", "speed", "instant", "maxConnections", "frameTimeoutMs",
-                 "wordOrder"});
+                {"bind", "port", "observerPort", "unit", "speed", "instant", "maxConnections",
+                 "frameTimeoutMs", "idleTimeoutMs", "wordOrder"});
     if (o.contains("bind")) {
         const QHostAddress a(o.value("bind").toString());
         if (a.isNull()) {
@@ -130,6 +130,11 @@ void readServer(Reader& r, const QJsonObject& o, SimConfig* c) {
     int port = c->port;
     r.integer(o, "server", "port", &port, 0, 65535);
     c->port = static_cast<std::uint16_t>(port);
+    if (o.contains("observerPort")) {
+        int observer = 0;
+        r.integer(o, "server", "observerPort", &observer, 0, 65535);
+        c->observerPort = static_cast<std::uint16_t>(observer);
+    }
     int unit = c->unitId;
     r.integer(o, "server", "unit", &unit, 1, 247);
     c->unitId = static_cast<std::uint8_t>(unit);
@@ -146,6 +151,7 @@ void readServer(Reader& r, const QJsonObject& o, SimConfig* c) {
     }
     r.integer(o, "server", "maxConnections", &c->maxConnections, 1, 1024);
     r.integer(o, "server", "frameTimeoutMs", &c->frameTimeoutMs, 1, 600000);
+    r.integer(o, "server", "idleTimeoutMs", &c->idleTimeoutMs, 0, kMaxIdleTimeoutMs);
     if (o.contains("wordOrder")) {
         const QString w = o.value("wordOrder").toString();
         if (w == "ABCD") {

@@ -2,6 +2,7 @@
 #include <deque>
 #include <utility>
 
+#include <QPointer>
 #include <QTcpServer>
 #include <QTcpSocket>
 
@@ -30,20 +31,34 @@ QString peerName(const QTcpSocket* socket) {
 /// delay fault. Lives in the server's thread.
 class VirtualRobotServer::Connection {
 public:
-    explicit Connection(QTcpSocket* s)
+    Connection(QTcpSocket* s, bool observer)
         : socket(s)
-        , peer(peerName(s)) {
+        , peer(peerName(s) + (observer ? " (observer)" : ""))
+        , readOnly(observer) {
         frameTimer.setSingleShot(true);
+        idleTimer.setSingleShot(true);
         delayTimer.setSingleShot(true);
         delayClock.start();
     }
 
+    /// The protocol engine's view of this connection: observers may only read.
+    modbus::Access access() const {
+        return readOnly ? modbus::Access::ReadOnly : modbus::Access::ReadWrite;
+    }
+    /// The transport faults (drop, delay, exceptions) are the students' exercise; an observer
+    /// sees the robot unharmed.
+    bool takesTransportFaults() const { return !readOnly; }
+
     QTcpSocket* socket;
     QString peer;
+    /// Came in through the observer port.
+    bool readOnly;
     std::vector<std::uint8_t> buffer;
     std::uint64_t requests = 0;
     /// Closes the connection when an incomplete frame waits too long.
     QTimer frameTimer;
+    /// Closes the connection when no request comes for idleTimeoutMs.
+    QTimer idleTimer;
     QTimer delayTimer;
     QElapsedTimer delayClock;
     std::deque<std::pair<qint64, QByteArray>> delayed; ///< (due [ms of delayClock], reply)
@@ -67,20 +82,29 @@ VirtualRobotServer::~VirtualRobotServer() {
     stop();
 }
 
-bool VirtualRobotServer::listen(const QHostAddress& address, std::uint16_t port) {
-    stop();
-    m_server = new QTcpServer(this);
-    connect(m_server, &QTcpServer::newConnection, this, &VirtualRobotServer::onNewConnection);
-    if (!m_server->listen(address, port)) {
+QTcpServer* VirtualRobotServer::openPort(const QHostAddress& address, std::uint16_t port,
+                                         bool readOnly) {
+    auto* server = new QTcpServer(this);
+    connect(server, &QTcpServer::newConnection, this,
+            [this, server, readOnly] { onNewConnection(server, readOnly); });
+    if (!server->listen(address, port)) {
         m_error = QString("cannot listen on %1:%2: %3")
                       .arg(address.toString())
                       .arg(port)
-                      .arg(m_server->errorString());
-        delete m_server;
-        m_server = nullptr;
-        return false;
+                      .arg(server->errorString());
+        delete server;
+        return nullptr;
     }
     m_error.clear();
+    return server;
+}
+
+bool VirtualRobotServer::listen(const QHostAddress& address, std::uint16_t port) {
+    stop();
+    m_server = openPort(address, port, false);
+    if (m_server == nullptr) {
+        return false;
+    }
     if (m_config.timeFactor > 0) {
         m_wall.start();
         m_stepsDone = 0;
@@ -102,11 +126,34 @@ QHostAddress VirtualRobotServer::serverAddress() const {
     return m_server != nullptr ? m_server->serverAddress() : QHostAddress();
 }
 
+bool VirtualRobotServer::listenObserver(const QHostAddress& address, std::uint16_t port) {
+    delete m_observer;
+    m_observer = openPort(address, port, true);
+    return m_observer != nullptr;
+}
+
+bool VirtualRobotServer::isObserving() const {
+    return m_observer != nullptr && m_observer->isListening();
+}
+
+std::uint16_t VirtualRobotServer::observerPort() const {
+    return m_observer != nullptr ? m_observer->serverPort() : 0;
+}
+
+QHostAddress VirtualRobotServer::observerAddress() const {
+    return m_observer != nullptr ? m_observer->serverAddress() : QHostAddress();
+}
+
 void VirtualRobotServer::start() {
-    if (listen(m_config.bind, m_config.port)) {
+    const bool ok =
+        listen(m_config.bind, m_config.port) &&
+        (!m_config.observerPort || listenObserver(m_config.bind, *m_config.observerPort));
+    if (ok) {
         emit listening(serverAddress(), serverPort());
     } else {
-        emit errorOccurred(m_error);
+        const QString error = m_error;
+        stop();
+        emit errorOccurred(error);
     }
 }
 
@@ -115,10 +162,12 @@ void VirtualRobotServer::stop() {
     while (!m_connections.empty()) {
         closeConnection(m_connections.back().get(), "server stopped", true);
     }
-    if (m_server != nullptr) {
-        m_server->close();
-        delete m_server;
-        m_server = nullptr;
+    for (QTcpServer** server : {&m_server, &m_observer}) {
+        if (*server != nullptr) {
+            (*server)->close();
+            delete *server;
+            *server = nullptr;
+        }
     }
 }
 
@@ -142,10 +191,16 @@ void VirtualRobotServer::onClockTick() {
     m_stepsDone += todo;
 }
 
-void VirtualRobotServer::onNewConnection() {
-    while (m_server != nullptr && m_server->hasPendingConnections()) {
-        QTcpSocket* socket = m_server->nextPendingConnection();
-        if (connectionCount() >= m_config.maxConnections) {
+void VirtualRobotServer::onNewConnection(QTcpServer* server, bool readOnly) {
+    // A slot of clientConnected may stop() the server meanwhile, which deletes `server`.
+    const QPointer<QTcpServer> alive(server);
+    while (alive && alive->hasPendingConnections()) {
+        QTcpSocket* socket = alive->nextPendingConnection();
+        // Each port has its own cap: a crowd of watchers cannot lock the students out.
+        const auto onThisPort = std::count_if(
+            m_connections.begin(), m_connections.end(),
+            [readOnly](const std::unique_ptr<Connection>& c) { return c->readOnly == readOnly; });
+        if (onThisPort >= m_config.maxConnections) {
             // The cap: refuse politely (FIN) and let the socket go when the peer has gone.
             const QString peer = peerName(socket);
             connect(socket, &QTcpSocket::disconnected, socket, &QObject::deleteLater);
@@ -155,14 +210,18 @@ void VirtualRobotServer::onNewConnection() {
             continue;
         }
         socket->setSocketOption(QAbstractSocket::LowDelayOption, 1);
-        m_connections.push_back(std::make_unique<Connection>(socket));
+        m_connections.push_back(std::make_unique<Connection>(socket, readOnly));
         Connection* c = m_connections.back().get();
         connect(socket, &QTcpSocket::readyRead, this, [this, c] { onReadyRead(c); });
         connect(socket, &QTcpSocket::disconnected, this,
                 [this, c] { closeConnection(c, "closed by the client", false); });
         connect(&c->frameTimer, &QTimer::timeout, this,
                 [this, c] { closeConnection(c, "incomplete frame timed out", true); });
+        connect(&c->idleTimer, &QTimer::timeout, this, [this, c] {
+            closeConnection(c, QString("idle for %1 ms").arg(m_config.idleTimeoutMs), false);
+        });
         connect(&c->delayTimer, &QTimer::timeout, this, [this, c] { onDelayedRepliesDue(c); });
+        restartIdleTimer(c);
         emit clientConnected(c->peer);
         if (socket->bytesAvailable() > 0) {
             onReadyRead(c);
@@ -187,6 +246,8 @@ bool VirtualRobotServer::injectException() {
 void VirtualRobotServer::onReadyRead(Connection* c) {
     const QByteArray data = c->socket->readAll();
     c->buffer.insert(c->buffer.end(), data.begin(), data.end());
+    const bool faulty = c->takesTransportFaults();
+    const std::uint64_t requestsBefore = c->requests;
     std::size_t offset = 0;
     while (true) {
         const std::uint8_t* at = c->buffer.data() + offset;
@@ -202,18 +263,18 @@ void VirtualRobotServer::onReadyRead(Connection* c) {
         }
         ++c->requests;
         const std::uint16_t dropAfter = m_config.transport.dropAfterRequests;
-        if (dropAfter > 0 && c->requests > dropAfter) {
+        if (faulty && dropAfter > 0 && c->requests > dropAfter) {
             closeConnection(
                 c, QString("dropped by fault injection after %1 requests").arg(dropAfter), true);
             return;
         }
         std::vector<std::uint8_t> reply;
-        if (injectException()) {
+        if (faulty && injectException()) {
             reply = modbus::exceptionReply(
                 at, scan.size,
                 static_cast<modbus::ExceptionCode>(m_config.transport.exceptionCode));
         } else {
-            reply = modbus::answerFrame(m_registers, m_config.unitId, at, scan.size);
+            reply = modbus::answerFrame(m_registers, m_config.unitId, at, scan.size, c->access());
             if (m_config.timeFactor <= 0 && !m_registers.model().reached()) {
                 // Instant mode: the move completes before the next request is read, so the
                 // reply to the write still comes first and "reached" is never stale.
@@ -224,6 +285,9 @@ void VirtualRobotServer::onReadyRead(Connection* c) {
         offset += scan.size;
     }
     c->buffer.erase(c->buffer.begin(), c->buffer.begin() + static_cast<std::ptrdiff_t>(offset));
+    if (c->requests != requestsBefore) {
+        restartIdleTimer(c);
+    }
     if (c->buffer.empty()) {
         c->frameTimer.stop();
     } else if (!c->frameTimer.isActive()) {
@@ -234,7 +298,7 @@ void VirtualRobotServer::onReadyRead(Connection* c) {
 void VirtualRobotServer::sendReply(Connection* c, std::vector<std::uint8_t> reply) {
     QByteArray bytes(reinterpret_cast<const char*>(reply.data()),
                      static_cast<qsizetype>(reply.size()));
-    const int delay = m_config.transport.replyDelayMs;
+    const int delay = c->takesTransportFaults() ? m_config.transport.replyDelayMs : 0;
     if (delay <= 0) {
         c->socket->write(bytes);
         return;
@@ -254,6 +318,14 @@ void VirtualRobotServer::onDelayedRepliesDue(Connection* c) {
     }
     if (!c->delayed.empty()) {
         c->delayTimer.start(static_cast<int>(std::max<qint64>(1, c->delayed.front().first - now)));
+    }
+    // A client waiting for a reply we held back is not idle: count from the reply.
+    restartIdleTimer(c);
+}
+
+void VirtualRobotServer::restartIdleTimer(Connection* c) {
+    if (m_config.idleTimeoutMs > 0) {
+        c->idleTimer.start(m_config.idleTimeoutMs);
     }
 }
 

@@ -24,13 +24,14 @@ add_executable(deltalab_sim_server_tests
     test_sim_peers.cpp
     test_deltasim_program.cpp)
 target_link_libraries(deltalab_sim_server_tests
-    PRIVATE deltalab::sim deltalab::sim_app deltalab::warnings Qt6::Test PkgConfig::LIBMODBUS
-            GTest::gtest)
+    PRIVATE deltalab::sim deltalab::sim_app deltalab::test_support deltalab::warnings Qt6::Test
+            PkgConfig::LIBMODBUS GTest::gtest)
 target_compile_definitions(deltalab_sim_server_tests PRIVATE
     DELTALAB_DELTASIM_PATH="$<TARGET_FILE:deltasim>"
     DELTALAB_MBPOLL_PATH="${DELTALAB_MBPOLL}"
     DELTALAB_PYTHON3_PATH="${DELTALAB_PYTHON3}"
-    DELTALAB_PYMODBUS_PEER="${CMAKE_CURRENT_SOURCE_DIR}/pymodbus_peer.py")
+    DELTALAB_PYMODBUS_PEER="${CMAKE_CURRENT_SOURCE_DIR}/pymodbus_peer.py"
+    DELTALAB_PYMODBUS_OBSERVER_PEER="${CMAKE_CURRENT_SOURCE_DIR}/pymodbus_observer_peer.py")
 add_dependencies(deltalab_sim_server_tests deltasim)
 gtest_discover_tests(deltalab_sim_server_tests DISCOVERY_TIMEOUT 60
     PROPERTIES TIMEOUT 60 LABELS sim)

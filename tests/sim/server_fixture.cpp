@@ -23,9 +23,13 @@ ServerThread::ServerThread(const sim::SimConfig& config) {
     m_server = new sim::VirtualRobotServer(config);
     m_server->moveToThread(&m_thread);
     m_thread.start();
-    inServerThread([this](sim::VirtualRobotServer& s) {
-        if (s.listen(QHostAddress(QHostAddress::LocalHost), 0)) {
-            m_port = s.serverPort();
+    inServerThread([this, &config](sim::VirtualRobotServer& s) {
+        if (!s.listen(QHostAddress(QHostAddress::LocalHost), 0)) {
+            return;
+        }
+        m_port = s.serverPort();
+        if (config.observerPort && s.listenObserver(QHostAddress(QHostAddress::LocalHost), 0)) {
+            m_observerPort = s.observerPort();
         }
     });
 }

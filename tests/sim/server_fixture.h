@@ -1,8 +1,8 @@
 #pragma once
 
 /// Helpers for the server tests: a VirtualRobotServer in its own QThread (as the GUI embeds
-/// it) on 127.0.0.1 and a free port, libmodbus clients, and raw sockets for malformed frames.
-/// Every wait here is bounded.
+/// it) on 127.0.0.1 and a free port (and a free observer port when the config has one), libmodbus
+/// clients, and raw sockets for malformed frames. Every wait here is bounded.
 
 #include <cstdint>
 #include <functional>
@@ -30,6 +30,8 @@ public:
 
     /// Listening port (0 if listening failed).
     std::uint16_t port() const { return m_port; }
+    /// The read-only observer port, when the config asked for one (0 otherwise or on failure).
+    std::uint16_t observerPort() const { return m_observerPort; }
     /// Runs `f` in the server's thread and waits for it.
     void inServerThread(const std::function<void(sim::VirtualRobotServer&)>& f);
 
@@ -37,6 +39,7 @@ private:
     QThread m_thread;
     sim::VirtualRobotServer* m_server = nullptr;
     std::uint16_t m_port = 0;
+    std::uint16_t m_observerPort = 0;
 };
 
 struct ModbusDeleter {

@@ -42,6 +42,27 @@ std::vector<std::uint16_t> startDeltasim(QProcess& p, const QStringList& args, i
     return ports;
 }
 
+/// The first `count` stdout lines of a started deltasim (fewer if it stops or stays silent).
+QStringList readLines(QProcess& p, int count) {
+    QStringList lines;
+    while (lines.size() < count) {
+        if (!p.canReadLine() && !p.waitForReadyRead(10000)) {
+            break;
+        }
+        while (p.canReadLine() && lines.size() < count) {
+            lines << QString::fromLocal8Bit(p.readLine()).trimmed();
+        }
+    }
+    return lines;
+}
+
+/// The port of a "deltasim listening on" / "deltasim observer on" line, 0 if it is not one.
+std::uint16_t portOf(const QString& line, const char* kind) {
+    const QRegularExpression re(QString(R"(^deltasim %1 on 127\.0\.0\.1:(\d+)$)").arg(kind));
+    const auto m = re.match(line);
+    return m.hasMatch() ? static_cast<std::uint16_t>(m.captured(1).toUInt()) : 0;
+}
+
 int stopWith(QProcess& p, int signal) {
     ::kill(static_cast<pid_t>(p.processId()), signal);
     if (!p.waitForFinished(5000)) {
@@ -134,6 +155,106 @@ TEST(DeltasimProgram, ConfigFileSetsTheRobotAndItsFaults) {
     EXPECT_EQ(stopWith(p, SIGTERM), 0);
 }
 
+TEST(DeltasimProgram, PrintsAnObserverLineAfterEachListeningLine) {
+    QProcess p;
+    p.start(DELTALAB_DELTASIM_PATH,
+            {"--port", "0", "--robots", "2", "--observer-port", "0", "--instant"});
+    ASSERT_TRUE(p.waitForStarted(5000));
+    const QStringList lines = readLines(p, 4);
+    ASSERT_EQ(lines.size(), 4) << lines.join('|').toStdString();
+    const std::uint16_t robot1 = portOf(lines[0], "listening");
+    const std::uint16_t observer1 = portOf(lines[1], "observer");
+    const std::uint16_t robot2 = portOf(lines[2], "listening");
+    const std::uint16_t observer2 = portOf(lines[3], "observer");
+    ASSERT_TRUE(robot1 && observer1 && robot2 && observer2) << lines.join('|').toStdString();
+    // Robot 2's observer watches robot 2: a move there shows, robot 1 stays where it was.
+    auto student2 = connectClient(robot2);
+    auto watch1 = connectClient(observer1);
+    auto watch2 = connectClient(observer2);
+    ASSERT_TRUE(student2 && watch1 && watch2);
+    std::uint16_t words[6];
+    for (int k = 0; k < 3; ++k) {
+        setFloatAbcd(15.0f, words + 2 * k);
+    }
+    ASSERT_EQ(modbus_write_registers(student2.get(), regs::kHoldTarget, 6, words), 6);
+    std::uint16_t a[2];
+    ASSERT_EQ(modbus_read_input_registers(watch2.get(), regs::kInputAngles, 2, a), 2);
+    EXPECT_FLOAT_EQ(getFloatAbcd(a), 15.0f);
+    ASSERT_EQ(modbus_read_input_registers(watch1.get(), regs::kInputAngles, 2, a), 2);
+    EXPECT_FLOAT_EQ(getFloatAbcd(a), 0.0f);
+    EXPECT_EQ(modbus_write_registers(watch2.get(), regs::kHoldTarget, 6, words), -1);
+    EXPECT_EQ(errno, EMBXILFUN);
+    EXPECT_EQ(stopWith(p, SIGTERM), 0);
+}
+
+TEST(DeltasimProgram, ObserversTakeConsecutivePorts) {
+    for (int attempt = 0; attempt < 5; ++attempt) {
+        QTcpServer probe;
+        ASSERT_TRUE(probe.listen(QHostAddress::LocalHost, 0));
+        const quint16 base = probe.serverPort();
+        probe.close();
+        if (base >= 65535) {
+            continue;
+        }
+        QProcess p;
+        p.start(DELTALAB_DELTASIM_PATH, {"--port", "0", "--robots", "2", "--observer-port",
+                                         QString::number(base), "--instant"});
+        ASSERT_TRUE(p.waitForStarted(5000));
+        const QStringList lines = readLines(p, 4);
+        if (lines.size() != 4) {
+            p.kill();
+            p.waitForFinished(2000);
+            continue; // something else took one of the ports meanwhile
+        }
+        EXPECT_EQ(portOf(lines[1], "observer"), base);
+        EXPECT_EQ(portOf(lines[3], "observer"), base + 1);
+        EXPECT_EQ(stopWith(p, SIGTERM), 0);
+        return;
+    }
+    FAIL() << "no free pair of consecutive ports found";
+}
+
+TEST(DeltasimProgram, ObserverPortTakenExits3AndNeverClaimsToListen) {
+    QTcpServer taken;
+    ASSERT_TRUE(taken.listen(QHostAddress::LocalHost, 0));
+    QProcess p;
+    p.start(DELTALAB_DELTASIM_PATH,
+            {"--port", "0", "--observer-port", QString::number(taken.serverPort())});
+    ASSERT_TRUE(p.waitForFinished(10000));
+    EXPECT_EQ(p.exitCode(), 3);
+    const QString err = QString::fromLocal8Bit(p.readAllStandardError());
+    EXPECT_TRUE(
+        err.startsWith("error: cannot listen on 127.0.0.1:" + QString::number(taken.serverPort())))
+        << err.toStdString();
+    EXPECT_TRUE(p.readAllStandardOutput().isEmpty());
+}
+
+TEST(DeltasimProgram, IdleTimeoutFromTheConfigFileClosesAnIdleClient) {
+    QTemporaryDir dir;
+    ASSERT_TRUE(dir.isValid());
+    const QString path = dir.filePath("lab.json");
+    QFile f(path);
+    ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+    f.write(R"({"server": {"instant": true, "idleTimeoutMs": 200, "observerPort": 0}})");
+    f.close();
+    QProcess p;
+    p.start(DELTALAB_DELTASIM_PATH, {"--config", path, "--port", "0", "--verbose"});
+    ASSERT_TRUE(p.waitForStarted(5000));
+    const QStringList lines = readLines(p, 2);
+    ASSERT_EQ(lines.size(), 2);
+    const std::uint16_t observer = portOf(lines[1], "observer");
+    ASSERT_NE(observer, 0) << "the observer port from the file";
+    const int fd = rawConnect(observer);
+    ASSERT_GE(fd, 0);
+    EXPECT_TRUE(closedByPeer(fd, 5000)) << "idle observers are closed too";
+    ::close(fd);
+    EXPECT_EQ(stopWith(p, SIGTERM), 0);
+    const QString log = QString::fromLocal8Bit(p.readAllStandardError());
+    EXPECT_TRUE(log.contains(QRegularExpression(
+        R"(robot 1: 127\.0\.0\.1:\d+ \(observer\) disconnected: idle for 200 ms)")))
+        << log.toStdString();
+}
+
 struct BadStart {
     const char* name;
     QStringList args;
@@ -172,7 +293,23 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(BadStart{"BadJson", {}, "{\"geometry\": {", "broken.json:1:"},
                       BadStart{"UnknownKey", {}, R"({"geometry": {"fx": 1}})", "geometry.fx"},
                       BadStart{"NegativeValue", {"--delay-ms", "-5"}, nullptr, "--delay-ms -5"},
-                      BadStart{"UnknownFlag", {"--turbo"}, nullptr, "unknown argument"}),
+                      BadStart{"UnknownFlag", {"--turbo"}, nullptr, "unknown argument"},
+                      BadStart{"NegativeIdleTimeout",
+                               {"--idle-timeout-ms", "-5"},
+                               nullptr,
+                               "--idle-timeout-ms -5: expected 0 (never)"},
+                      BadStart{"ObserverOnTheMainPort",
+                               {"--port", "1502", "--observer-port", "1502"},
+                               nullptr,
+                               "overlaps the robots' ports"},
+                      BadStart{"ObserverPortInFile",
+                               {},
+                               R"({"server": {"observerPort": "1600"}})",
+                               "server.observerPort: expected a number"},
+                      BadStart{"IdleTimeoutInFile",
+                               {},
+                               R"({"server": {"idleTimeoutMs": -1}})",
+                               "server.idleTimeoutMs"}),
     [](const ::testing::TestParamInfo<BadStart>& p) { return p.param.name; });
 
 } // namespace

@@ -14,7 +14,8 @@ using deltalab::sim::SimConfig;
 
 TEST(SimConfig, FileOverridesOnlyTheKeysItHas) {
     const auto r = parseSimConfig(R"({
-        "server": {"port": 0, "unit": 3, "speed": 4, "maxConnections": 5},
+        "server": {"port": 0, "unit": 3, "speed": 4, "maxConnections": 5,
+                   "observerPort": 1600, "idleTimeoutMs": 60000},
         "geometry": {"rf": 120},
         "limits": {"min": -30},
         "pid": [{"kp": 1}, {"kp": 2}, {"kp": 3, "ki": 0}],
@@ -31,6 +32,10 @@ TEST(SimConfig, FileOverridesOnlyTheKeysItHas) {
     EXPECT_EQ(c.unitId, 3);
     EXPECT_DOUBLE_EQ(c.timeFactor, 4.0);
     EXPECT_EQ(c.maxConnections, 5);
+    ASSERT_TRUE(c.observerPort.has_value());
+    EXPECT_EQ(*c.observerPort, 1600);
+    EXPECT_EQ(c.idleTimeoutMs, 60000);
+    EXPECT_EQ(c.frameTimeoutMs, 2000) << "untouched";
     EXPECT_DOUBLE_EQ(c.robot.geometry.rf, 120.0);
     EXPECT_DOUBLE_EQ(c.robot.geometry.f, 457.0) << "untouched keys keep their defaults";
     EXPECT_DOUBLE_EQ(c.robot.geometry.limits[2].minDeg, -30.0);
@@ -78,7 +83,19 @@ INSTANTIATE_TEST_SUITE_P(
         BadConfig{"BadFraction", R"({"faults": {"exceptionFraction": 2}})",
                   "faults.exceptionFraction"},
         BadConfig{"BadStall", R"({"faults": {"stallMotor": 4}})", "faults.stallMotor"},
-        BadConfig{"BadPidArray", R"({"pid": [{"kp": 1}]})", "pid"}),
+        BadConfig{"BadPidArray", R"({"pid": [{"kp": 1}]})", "pid"},
+        BadConfig{"NegativeIdleTimeout", R"({"server": {"idleTimeoutMs": -1}})",
+                  "server.idleTimeoutMs: expected a whole number from 0 to 86400000"},
+        BadConfig{"FractionalIdleTimeout", R"({"server": {"idleTimeoutMs": 1.5}})",
+                  "server.idleTimeoutMs"},
+        BadConfig{"TextIdleTimeout", R"({"server": {"idleTimeoutMs": "5 min"}})",
+                  "server.idleTimeoutMs: expected a number"},
+        BadConfig{"ObserverPortTooBig", R"({"server": {"observerPort": 65536}})",
+                  "server.observerPort: expected a whole number from 0 to 65535"},
+        BadConfig{"ObserverPortNull", R"({"server": {"observerPort": null}})",
+                  "server.observerPort: expected a number"},
+        BadConfig{"ObserverKeyTypo", R"({"server": {"observer": 1600}})",
+                  "server.observer: unknown key"}),
     [](const ::testing::TestParamInfo<BadConfig>& p) { return p.param.name; });
 
 TEST(SimOptions, DefaultsAreLoopbackPort1502RealTime) {
@@ -90,6 +107,26 @@ TEST(SimOptions, DefaultsAreLoopbackPort1502RealTime) {
     EXPECT_DOUBLE_EQ(o.config.timeFactor, 1.0);
     EXPECT_EQ(o.robots, 1);
     EXPECT_EQ(o.config.robot.objects.size(), 1u) << "one part on the table by default";
+    EXPECT_FALSE(o.config.observerPort.has_value()) << "no observer port unless asked";
+    EXPECT_EQ(o.config.idleTimeoutMs, 300000) << "5 min";
+    EXPECT_EQ(o.config.frameTimeoutMs, 2000);
+}
+
+TEST(SimOptions, ObserverPortAndIdleTimeout) {
+    const auto o = parseSimOptions(
+        {"--port", "1502", "--observer-port", "1600", "--robots", "3", "--idle-timeout-ms", "0"});
+    ASSERT_TRUE(o.ok()) << o.error.toStdString();
+    ASSERT_TRUE(o.config.observerPort.has_value());
+    EXPECT_EQ(*o.config.observerPort, 1600);
+    EXPECT_EQ(o.config.idleTimeoutMs, 0) << "0 = never";
+    const auto any = parseSimOptions({"--observer-port=0", "--idle-timeout-ms=86400000"});
+    ASSERT_TRUE(any.ok()) << any.error.toStdString();
+    EXPECT_EQ(any.config.observerPort, std::optional<std::uint16_t>(0)) << "0 = a free port";
+    EXPECT_EQ(any.config.idleTimeoutMs, 86400000);
+    // Right behind the robots' ports is fine; both on free ports too.
+    EXPECT_TRUE(
+        parseSimOptions({"--port", "1502", "--robots", "2", "--observer-port", "1504"}).ok());
+    EXPECT_TRUE(parseSimOptions({"--port", "0", "--robots", "2", "--observer-port", "0"}).ok());
 }
 
 TEST(SimOptions, FlagsSetTheConfig) {
@@ -142,6 +179,24 @@ INSTANTIATE_TEST_SUITE_P(
         BadArgs{"Unknown", {"--fast"}, "unknown argument '--fast'"},
         BadArgs{"MissingValue", {"--port"}, "--port needs a value"},
         BadArgs{"BadAddress", {"--bind", "localhost:1"}, "expected an IP address"},
+        BadArgs{"NegativeIdleTimeout",
+                {"--idle-timeout-ms", "-1"},
+                "--idle-timeout-ms -1: expected 0 (never) to 86400000 ms"},
+        BadArgs{"IdleTimeoutNotANumber", {"--idle-timeout-ms", "5min"}, "--idle-timeout-ms 5min"},
+        BadArgs{"IdleTimeoutTooLong", {"--idle-timeout-ms", "86400001"}, "86400000 ms"},
+        BadArgs{"ObserverPortTooBig",
+                {"--observer-port", "65536"},
+                "--observer-port 65536: expected a port from 0 to 65535"},
+        BadArgs{"ObserverPortMissing", {"--observer-port"}, "--observer-port needs a value"},
+        BadArgs{"ObserverOnTheMainPort",
+                {"--port", "1502", "--observer-port", "1502"},
+                "--observer-port 1502: overlaps the robots' ports 1502-1502"},
+        BadArgs{"ObserverInsideTheRobots",
+                {"--port", "1502", "--robots", "4", "--observer-port", "1500"},
+                "overlaps the robots' ports 1502-1505"},
+        BadArgs{"ObserverPortsPast65535",
+                {"--port", "0", "--robots", "3", "--observer-port", "65534"},
+                "the observer ports would run past 65535"},
         BadArgs{"MissingConfig",
                 {"--config", "/nonexistent/deltasim.json"},
                 "/nonexistent/deltasim.json: cannot open"}),

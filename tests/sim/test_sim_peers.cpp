@@ -1,4 +1,5 @@
-// Clients nobody here wrote, against the virtual robot on 127.0.0.1: mbpoll and pymodbus.
+// Clients nobody here wrote, against the virtual robot on 127.0.0.1: mbpoll and pymodbus, on
+// the main port and on the read-only observer port.
 
 #include <map>
 
@@ -45,9 +46,23 @@ std::map<int, double> mbpollValues(const QString& out) {
     return values;
 }
 
+bool haveMbpoll() {
+    return !QString(DELTALAB_MBPOLL_PATH).isEmpty() &&
+           !QString(DELTALAB_MBPOLL_PATH).endsWith("NOTFOUND");
+}
+
+/// "name value" lines of a peer script's output.
+std::map<QString, QString> peerResults(const QString& out) {
+    std::map<QString, QString> result;
+    for (const QString& line : out.split('\n', Qt::SkipEmptyParts)) {
+        const auto space = line.indexOf(' ');
+        result[line.left(space)] = line.mid(space + 1).trimmed();
+    }
+    return result;
+}
+
 TEST(SimPeers, MbpollWritesAbcdFloatsWaitsForReachedAndReadsTheAngles) {
-    if (QString(DELTALAB_MBPOLL_PATH).isEmpty() ||
-        QString(DELTALAB_MBPOLL_PATH).endsWith("NOTFOUND")) {
+    if (!haveMbpoll()) {
         GTEST_SKIP() << "mbpoll is not installed (scripts/deps.sh installs it)";
     }
     SimConfig config = testConfig();
@@ -108,11 +123,7 @@ TEST(SimPeers, PymodbusSeesExceptionsAndManyClientsAreServed) {
         GTEST_SKIP() << "python3-pymodbus is not installed (scripts/deps.sh installs it)";
     }
     ASSERT_EQ(py.exitCode(), 0) << out.toStdString() << err.toStdString();
-    std::map<QString, QString> result;
-    for (const QString& line : out.split('\n', Qt::SkipEmptyParts)) {
-        const auto space = line.indexOf(' ');
-        result[line.left(space)] = line.mid(space + 1).trimmed();
-    }
+    auto result = peerResults(out);
     EXPECT_EQ(result["bad_function"], "1");
     EXPECT_EQ(result["bad_address"], "2");
     EXPECT_EQ(result["nan_target"], "3");
@@ -121,6 +132,89 @@ TEST(SimPeers, PymodbusSeesExceptionsAndManyClientsAreServed) {
     EXPECT_EQ(result["target_back"], "10.000 15.000 20.000");
     EXPECT_EQ(result["readonly_coil"], "2");
     EXPECT_EQ(result["many_clients"], "10 200") << "10 clients × 20 reads, all answered";
+}
+
+TEST(SimPeers, MbpollOnTheObserverPortSeesTheMoveAndIsRefusedTheWrite) {
+    if (!haveMbpoll()) {
+        GTEST_SKIP() << "mbpoll is not installed (scripts/deps.sh installs it)";
+    }
+    SimConfig config = testConfig();
+    config.observerPort = 0;
+    ServerThread server(config);
+    ASSERT_NE(server.observerPort(), 0);
+    const QString host = "127.0.0.1";
+    int rc = 0;
+    // The student moves the robot through the main port...
+    const QString moved =
+        runMbpoll(mbpollBase(server.port()) +
+                      QStringList{"-t", "4:float", "-r", "0", "-1", host, "--", "30", "-10", "45"},
+                  &rc);
+    ASSERT_EQ(rc, 0) << moved.toStdString();
+    // ...the instructor sees the target and the angles through the observer port...
+    const QString target =
+        runMbpoll(mbpollBase(server.observerPort()) +
+                      QStringList{"-t", "4:float", "-r", "0", "-c", "3", "-1", host},
+                  &rc);
+    ASSERT_EQ(rc, 0) << target.toStdString();
+    auto v = mbpollValues(target);
+    ASSERT_EQ(v.size(), 3u) << target.toStdString();
+    EXPECT_DOUBLE_EQ(v.at(0), 30.0);
+    EXPECT_DOUBLE_EQ(v.at(2), -10.0);
+    EXPECT_DOUBLE_EQ(v.at(4), 45.0);
+    const QString angles =
+        runMbpoll(mbpollBase(server.observerPort()) +
+                      QStringList{"-t", "3:float", "-r", "0", "-c", "3", "-1", host},
+                  &rc);
+    ASSERT_EQ(rc, 0) << angles.toStdString();
+    v = mbpollValues(angles);
+    ASSERT_EQ(v.size(), 3u) << angles.toStdString();
+    EXPECT_NEAR(v.at(0), 30.0, 1e-3);
+    EXPECT_NEAR(v.at(4), 45.0, 1e-3);
+    // ...and cannot move it: mbpoll reports libmodbus's "Illegal function".
+    QProcess write;
+    write.setProcessChannelMode(QProcess::MergedChannels);
+    write.start(DELTALAB_MBPOLL_PATH,
+                mbpollBase(server.observerPort()) +
+                    QStringList{"-t", "4:float", "-r", "0", "-1", host, "--", "1", "2", "3"});
+    ASSERT_TRUE(write.waitForFinished(10000));
+    const QString refused = QString::fromLocal8Bit(write.readAll());
+    EXPECT_NE(write.exitCode(), 0) << refused.toStdString();
+    EXPECT_TRUE(refused.contains("Illegal function")) << refused.toStdString();
+    const QString after = runMbpoll(
+        mbpollBase(server.port()) + QStringList{"-t", "4:float", "-r", "0", "-c", "3", "-1", host},
+        &rc);
+    ASSERT_EQ(rc, 0) << after.toStdString();
+    EXPECT_DOUBLE_EQ(mbpollValues(after).at(0), 30.0) << "the target is still the student's";
+}
+
+TEST(SimPeers, PymodbusOnTheObserverPortReadsEverythingAndEveryWriteGets01) {
+    SimConfig config = testConfig();
+    config.observerPort = 0;
+    ServerThread server(config);
+    ASSERT_NE(server.observerPort(), 0);
+    QProcess py;
+    py.start(DELTALAB_PYTHON3_PATH,
+             {DELTALAB_PYMODBUS_OBSERVER_PEER, "127.0.0.1", QString::number(server.port()),
+              QString::number(server.observerPort())});
+    ASSERT_TRUE(py.waitForFinished(60000));
+    const QString out = QString::fromLocal8Bit(py.readAllStandardOutput());
+    const QString err = QString::fromLocal8Bit(py.readAllStandardError());
+    if (err.contains("No module named 'pymodbus'")) {
+        GTEST_SKIP() << "python3-pymodbus is not installed (scripts/deps.sh installs it)";
+    }
+    ASSERT_EQ(py.exitCode(), 0) << out.toStdString() << err.toStdString();
+    auto result = peerResults(out);
+    EXPECT_EQ(result["move"], "0");
+    EXPECT_EQ(result["observer_target"], "25.000 -10.000 35.000");
+    EXPECT_EQ(result["observer_angles"], "25.000 -10.000 35.000");
+    EXPECT_EQ(result["observer_reached"], "1");
+    EXPECT_EQ(result["same_view"], "1") << "holding 0-13, 100-117, coils, inputs 0-20";
+    EXPECT_EQ(result["same_inputs"], "1");
+    for (const char* fc : {"fc05", "fc06", "fc15", "fc16", "fc23"}) {
+        EXPECT_EQ(result[fc], "1") << fc << ": illegal function";
+    }
+    EXPECT_EQ(result["unchanged"], "1");
+    EXPECT_EQ(result["target_after"], "25.000 -10.000 35.000");
 }
 
 } // namespace

@@ -1,17 +1,21 @@
 // VirtualRobotServer over real sockets on 127.0.0.1, with libmodbus as the client: embedding
-// in a thread, many clients, malformed frames, the connection cap and injected faults.
+// in a thread, many clients, malformed frames, the connection cap, the idle timeout, the
+// read-only observer port and injected faults.
 
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <thread>
 
+#include <QElapsedTimer>
 #include <QSignalSpy>
 #include <QThread>
 #include <gtest/gtest.h>
 
 #include <deltalab/core/register_map.h>
 
+#include "qt_gtest.h"
 #include "server_fixture.h"
 
 namespace {
@@ -268,6 +272,236 @@ TEST(SimServer, StalledMotorFaultKeepsThatJointStillEvenInInstantMode) {
     std::uint8_t reached = 1;
     ASSERT_EQ(modbus_read_bits(client.get(), regs::kCoilReached, 1, &reached), 1);
     EXPECT_EQ(reached, 0);
+}
+
+} // namespace
+
+namespace {
+
+// ---- the idle timeout ----
+
+/// A libmodbus client reading the map version over and over, in a thread of its own until
+/// destroyed (libmodbus blocks, so the test's thread stays free to run the server's loop).
+class Poller {
+public:
+    explicit Poller(std::uint16_t port)
+        : m_thread([this, port] {
+            auto client = connectClient(port);
+            while (!m_stop) {
+                std::uint16_t v = 0;
+                const bool ok =
+                    client &&
+                    modbus_read_input_registers(client.get(), regs::kInputMapVersion, 1, &v) == 1 &&
+                    v == regs::kMapVersion;
+                (ok ? m_good : m_bad)++;
+            }
+        }) {}
+    ~Poller() {
+        m_stop = true;
+        m_thread.join();
+    }
+    int good() const { return m_good; }
+    int bad() const { return m_bad; }
+
+private:
+    std::atomic<bool> m_stop{false};
+    std::atomic<int> m_good{0};
+    std::atomic<int> m_bad{0};
+    std::thread m_thread;
+};
+
+TEST(SimServer, IdleTimeoutClosesAnIdleClientButNotOneThatKeepsPolling) {
+    SimConfig config = testConfig();
+    config.idleTimeoutMs = 300;
+    // In this thread, so that the spy sees the reason; the event loop runs in the waits below.
+    VirtualRobotServer server(config);
+    ASSERT_TRUE(server.listen(QHostAddress(QHostAddress::LocalHost), 0));
+    const std::uint16_t port = server.serverPort();
+    QSignalSpy closed(&server, &VirtualRobotServer::clientDisconnected);
+    QElapsedTimer sinceConnect;
+    sinceConnect.start();
+    const int idle = rawConnect(port);
+    ASSERT_GE(idle, 0);
+    Poller poller(port);
+
+    ASSERT_EVENTUALLY(closed.count() >= 1, 5000);
+    EXPECT_GE(sinceConnect.elapsed(), 250) << "not before the timeout";
+    EXPECT_EQ(closed.at(0).at(1).toString(), QString("idle for 300 ms"));
+    EXPECT_TRUE(closedByPeer(idle, 1000)) << "the idle socket sees the close";
+    ::close(idle);
+    // Three more timeouts' worth of polling: the poller is never idle, so never closed.
+    QElapsedTimer polling;
+    polling.start();
+    ASSERT_EVENTUALLY(polling.elapsed() >= 900, 3000);
+    EXPECT_EQ(closed.count(), 1) << closed.at(closed.count() - 1).at(1).toString().toStdString();
+    EXPECT_EQ(server.connectionCount(), 1);
+    EXPECT_EQ(poller.bad(), 0);
+    EXPECT_GT(poller.good(), 10);
+}
+
+// ---- the read-only observer port ----
+
+SimConfig observedConfig() {
+    SimConfig config = testConfig();
+    config.observerPort = 0; // ServerThread picks a free one
+    return config;
+}
+
+/// What the robot shows a client: the move block, the parameters, the coils, the discrete
+/// inputs and the input registers, read with libmodbus.
+struct View {
+    std::vector<std::uint16_t> move = std::vector<std::uint16_t>(14);
+    std::vector<std::uint16_t> parameters = std::vector<std::uint16_t>(18);
+    std::vector<std::uint8_t> coils = std::vector<std::uint8_t>(32);
+    std::vector<std::uint8_t> inputs = std::vector<std::uint8_t>(16);
+    std::vector<std::uint16_t> feedback = std::vector<std::uint16_t>(22);
+    bool ok = false;
+
+    bool operator==(const View& o) const {
+        return ok && o.ok && move == o.move && parameters == o.parameters && coils == o.coils &&
+               inputs == o.inputs && feedback == o.feedback;
+    }
+};
+
+View viewOf(modbus_t* ctx) {
+    View v;
+    v.ok = modbus_read_registers(ctx, regs::kHoldTarget, 14, v.move.data()) == 14 &&
+           modbus_read_registers(ctx, 100, 18, v.parameters.data()) == 18 &&
+           modbus_read_bits(ctx, 0, 32, v.coils.data()) == 32 &&
+           modbus_read_input_bits(ctx, 0, 16, v.inputs.data()) == 16 &&
+           modbus_read_input_registers(ctx, 0, 22, v.feedback.data()) == 22;
+    return v;
+}
+
+TEST(SimServerObserver, SeesTheSameRobotAsTheMainPortAfterAMove) {
+    ServerThread server(observedConfig());
+    ASSERT_NE(server.observerPort(), 0);
+    ASSERT_NE(server.observerPort(), server.port());
+    auto student = connectClient(server.port());
+    auto instructor = connectClient(server.observerPort());
+    ASSERT_TRUE(student && instructor);
+    ASSERT_TRUE(writeTarget(student.get(), 25, -10, 35));
+    ASSERT_EQ(modbus_write_bit(student.get(), regs::kCoilDigitalOutputs, 1), 1);
+
+    std::uint16_t target[6];
+    ASSERT_EQ(modbus_read_registers(instructor.get(), regs::kHoldTarget, 6, target), 6);
+    EXPECT_FLOAT_EQ(getFloatAbcd(target), 25.0f);
+    EXPECT_FLOAT_EQ(getFloatAbcd(target + 2), -10.0f);
+    EXPECT_FLOAT_EQ(getFloatAbcd(target + 4), 35.0f);
+    std::uint16_t angles[6];
+    ASSERT_EQ(modbus_read_input_registers(instructor.get(), regs::kInputAngles, 6, angles), 6);
+    EXPECT_NEAR(getFloatAbcd(angles), 25.0, 1e-4) << "instant: already there";
+    EXPECT_NEAR(getFloatAbcd(angles + 4), 35.0, 1e-4);
+    std::uint8_t reached = 0;
+    ASSERT_EQ(modbus_read_bits(instructor.get(), regs::kCoilReached, 1, &reached), 1);
+    EXPECT_EQ(reached, 1);
+    std::uint8_t out = 0;
+    ASSERT_EQ(modbus_read_bits(instructor.get(), regs::kCoilDigitalOutputs, 1, &out), 1);
+    EXPECT_EQ(out, 1) << "DO[1] set by the student";
+    EXPECT_TRUE(viewOf(instructor.get()) == viewOf(student.get())) << "every table, every value";
+}
+
+struct ObserverWrite {
+    const char* name;
+    /// Writes through libmodbus something a read-write connection gets accepted.
+    std::function<int(modbus_t*)> write;
+};
+
+class SimServerObserverWrite : public ::testing::TestWithParam<ObserverWrite> {};
+
+TEST_P(SimServerObserverWrite, IsRefusedWithIllegalFunctionAndChangesNothing) {
+    ServerThread server(observedConfig());
+    auto student = connectClient(server.port());
+    auto instructor = connectClient(server.observerPort());
+    ASSERT_TRUE(student && instructor);
+    ASSERT_TRUE(writeTarget(student.get(), 5, 6, 7));
+    const View before = viewOf(student.get());
+    ASSERT_TRUE(before.ok);
+
+    errno = 0;
+    EXPECT_EQ(GetParam().write(instructor.get()), -1);
+    EXPECT_EQ(errno, EMBXILFUN) << modbus_strerror(errno);
+    EXPECT_TRUE(viewOf(student.get()) == before) << "nothing changed";
+    std::uint16_t reason = 99;
+    ASSERT_EQ(modbus_read_input_registers(student.get(), regs::kInputReason, 1, &reason), 1);
+    EXPECT_EQ(reason, 0) << "refused before the robot saw it";
+    // The same write through the main port is accepted: only the port refused it.
+    EXPECT_NE(GetParam().write(student.get()), -1) << modbus_strerror(errno);
+    EXPECT_FALSE(viewOf(student.get()) == before);
+}
+
+int writeOverride(modbus_t* c) {
+    return modbus_write_register(c, regs::kHoldOverride, 50);
+}
+int writeCoil(modbus_t* c) {
+    return modbus_write_bit(c, regs::kCoilDigitalOutputs, 1);
+}
+int writeCoils(modbus_t* c) {
+    const std::uint8_t on[8] = {1, 1, 1, 1, 1, 1, 1, 1};
+    return modbus_write_bits(c, regs::kCoilDigitalOutputs, 8, on);
+}
+int writeMove(modbus_t* c) {
+    return writeTarget(c, 10, 20, 30) ? 6 : -1;
+}
+int writeAndReadMove(modbus_t* c) {
+    std::uint16_t words[6];
+    setFloatAbcd(10, words);
+    setFloatAbcd(20, words + 2);
+    setFloatAbcd(30, words + 4);
+    std::uint16_t back[6];
+    return modbus_write_and_read_registers(c, regs::kHoldTarget, 6, words, regs::kHoldTarget, 6,
+                                           back);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Fc, SimServerObserverWrite,
+    ::testing::Values(ObserverWrite{"Fc05", writeCoil}, ObserverWrite{"Fc06", writeOverride},
+                      ObserverWrite{"Fc15", writeCoils}, ObserverWrite{"Fc16", writeMove},
+                      ObserverWrite{"Fc23", writeAndReadMove}),
+    [](const ::testing::TestParamInfo<ObserverWrite>& p) { return p.param.name; });
+
+TEST(SimServerObserver, HasItsOwnConnectionCapAndIsSparedTheTransportFaults) {
+    SimConfig config = observedConfig();
+    config.maxConnections = 1;
+    config.transport.dropAfterRequests = 2;
+    ServerThread server(config);
+    auto student = connectClient(server.port(), 1000);
+    ASSERT_TRUE(student);
+    ASSERT_EQ(readInput(student.get(), regs::kInputMapVersion), regs::kMapVersion);
+    // The main port is full; the observer port still takes its one client.
+    auto instructor = connectClient(server.observerPort(), 1000);
+    ASSERT_TRUE(instructor);
+    for (int i = 0; i < 5; ++i) {
+        EXPECT_EQ(readInput(instructor.get(), regs::kInputMapVersion), regs::kMapVersion)
+            << "request " << i + 1 << ": the drop fault is for the students' port";
+    }
+    const int second = rawConnect(server.observerPort());
+    ASSERT_GE(second, 0);
+    EXPECT_TRUE(closedByPeer(second, 3000)) << "beyond the observer port's own cap";
+    ::close(second);
+    EXPECT_EQ(readInput(student.get(), regs::kInputMapVersion), regs::kMapVersion);
+    EXPECT_EQ(readInput(student.get(), regs::kInputMapVersion), -1) << "request 3 is dropped";
+}
+
+TEST(SimServerObserver, StopClosesTheObserverPortToo) {
+    SimConfig config = testConfig();
+    VirtualRobotServer server(config);
+    ASSERT_TRUE(server.listen(QHostAddress(QHostAddress::LocalHost), 0));
+    EXPECT_FALSE(server.isObserving());
+    EXPECT_EQ(server.observerPort(), 0);
+    ASSERT_TRUE(server.listenObserver(QHostAddress(QHostAddress::LocalHost), 0));
+    EXPECT_TRUE(server.isObserving());
+    EXPECT_NE(server.observerPort(), 0);
+    EXPECT_EQ(server.observerAddress(), QHostAddress(QHostAddress::LocalHost));
+    // A second observer on a port already taken fails and says so.
+    VirtualRobotServer other(config);
+    ASSERT_TRUE(other.listen(QHostAddress(QHostAddress::LocalHost), 0));
+    EXPECT_FALSE(other.listenObserver(QHostAddress(QHostAddress::LocalHost), server.serverPort()));
+    EXPECT_TRUE(other.errorString().contains(QString::number(server.serverPort())))
+        << other.errorString().toStdString();
+    server.stop();
+    EXPECT_FALSE(server.isObserving());
+    EXPECT_FALSE(server.isListening());
 }
 
 } // namespace

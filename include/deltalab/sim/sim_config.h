@@ -1,11 +1,12 @@
 #pragma once
 
 /// The virtual robot's configuration: the robot (deltalab::sim::RobotParameters), the server
-/// (address, port, unit, clock, connection cap) and the injected faults, read from a JSON file
-/// (docs/register-map.md shows a complete one). Unknown keys are errors, so a typo is not
-/// silently ignored.
+/// (address, port, observer port, unit, clock, connection cap, timeouts) and the injected faults,
+/// read from a JSON file (docs/register-map.md shows a complete one). Unknown keys are errors, so a
+/// typo is not silently ignored.
 
 #include <cstdint>
+#include <optional>
 
 #include <QByteArray>
 #include <QHostAddress>
@@ -17,17 +18,28 @@
 
 namespace deltalab::sim {
 
+/// The longest idle timeout a config or flag may ask for [ms] (one day).
+constexpr int kMaxIdleTimeoutMs = 86400000;
+
 struct SimConfig {
     RobotParameters robot;
     TransportFaults transport;
     QHostAddress bind = QHostAddress(QHostAddress::LocalHost);
     std::uint16_t port = 1502; ///< 0 = any free port (the server reports the one it got)
+    /// A second, read-only port on the same robot (an instructor watching): every read works,
+    /// every write is answered with exception 01. None = no observer port; 0 = any free port.
+    std::optional<std::uint16_t> observerPort;
     std::uint8_t unitId = core::regs::kDefaultUnitId;
     /// Simulated seconds per wall-clock second; 0 = instant (targets reached at once).
     double timeFactor = 1.0;
+    /// Clients per port: the main port and the observer port have a cap each, so watchers
+    /// cannot lock the students out nor the other way round.
     int maxConnections = 16;
     /// A connection holding an incomplete frame this long is closed [ms].
     int frameTimeoutMs = 2000;
+    /// A connection that sends no request this long is closed [ms]; 0 = never. The pendant
+    /// polls continuously, so only forgotten or stuck clients are idle this long.
+    int idleTimeoutMs = 300000;
     core::regs::WordOrder wordOrder = core::regs::WordOrder::ABCD;
 
     /// deltasim's defaults: the lab robot with one part on its table.

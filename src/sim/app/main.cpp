@@ -1,5 +1,6 @@
 // deltasim: the virtual delta robot as a program (DESIGN.md §5, §8). One process, N robots,
-// each a VirtualRobotServer on its own port, all driven by this thread's event loop.
+// each a VirtualRobotServer on its own port (and its own read-only observer port when asked),
+// all driven by this thread's event loop.
 
 #include <csignal>
 #include <cstdio>
@@ -70,6 +71,9 @@ int main(int argc, char* argv[]) {
         if (config.port != 0) {
             config.port = static_cast<std::uint16_t>(config.port + i);
         }
+        if (config.observerPort && *config.observerPort != 0) {
+            config.observerPort = static_cast<std::uint16_t>(*config.observerPort + i);
+        }
         auto robot = std::make_unique<deltalab::sim::VirtualRobotServer>(config);
         if (options.verbose) {
             const int number = i + 1;
@@ -85,13 +89,20 @@ int main(int argc, char* argv[]) {
                                               reason.toUtf8().constData());
                              });
         }
-        if (!robot->listen(config.bind, config.port)) {
+        // Both ports are bound before either line is printed: a line means "connect now".
+        if (!robot->listen(config.bind, config.port) ||
+            (config.observerPort && !robot->listenObserver(config.bind, *config.observerPort))) {
             std::fprintf(stderr, "error: %s\n", robot->errorString().toUtf8().constData());
             return 3;
         }
         std::printf("deltasim listening on %s:%u\n",
                     robot->serverAddress().toString().toUtf8().constData(),
                     unsigned{robot->serverPort()});
+        if (robot->isObserving()) {
+            std::printf("deltasim observer on %s:%u\n",
+                        robot->observerAddress().toString().toUtf8().constData(),
+                        unsigned{robot->observerPort()});
+        }
         std::fflush(stdout);
         robots.push_back(std::move(robot));
     }

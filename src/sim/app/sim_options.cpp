@@ -32,25 +32,34 @@ bool toInteger(const QString& text, long long lo, long long hi, long long* out) 
 
 QString simUsage() {
     return QStringLiteral(
-        "usage: deltasim [--bind ADDR] [--port P|0] [--unit U] [--speed F | --instant]\n"
-        "                [--config FILE.json] [--robots N] [--max-connections N] [fault flags]\n"
+        "usage: deltasim [--bind ADDR] [--port P|0] [--observer-port P|0] [--unit U]\n"
+        "                [--speed F | --instant] [--config FILE.json] [--robots N]\n"
+        "                [--max-connections N] [--idle-timeout-ms N] [fault flags]\n"
         "\n"
         "A virtual delta robot serving the DeltaLab register map over Modbus TCP.\n"
         "Prints \"deltasim listening on ADDR:PORT\" (one line per robot) once it accepts\n"
-        "connections; stops cleanly on SIGINT/SIGTERM.\n"
+        "connections, each followed by \"deltasim observer on ADDR:PORT\" when there is an\n"
+        "observer port; stops cleanly on SIGINT/SIGTERM.\n"
         "\n"
         "  --bind ADDR            address to listen on (default 127.0.0.1)\n"
         "  --port P               TCP port (default 1502); 0 picks a free port\n"
+        "  --observer-port P      also a read-only port on the same robot, for an instructor\n"
+        "                         to watch: reads work, writes get exception 01 (default:\n"
+        "                         none); 0 picks a free port; robot i gets P+i\n"
         "  --unit U               Modbus unit id (default 1); 0 and 255 are answered too\n"
         "  --speed F              simulated seconds per real second (default 1)\n"
         "  --instant              no dynamics: every target is reached at once\n"
         "  --config FILE.json     robot, server and fault settings (docs/register-map.md)\n"
         "  --robots N             N independent robots on ports P, P+1, ... (default 1)\n"
-        "  --max-connections N    clients per robot (default 16); more are refused\n"
+        "  --max-connections N    clients per robot and port (default 16); more are refused\n"
         "  --frame-timeout-ms N   close a client whose incomplete frame waits this long\n"
+        "                         (default 2000)\n"
+        "  --idle-timeout-ms N    close a client that sends no request for N ms\n"
+        "                         (default 300000 = 5 min; 0 = never)\n"
         "  --word-order ORDER     float word order: ABCD (default), CDAB, BADC, DCBA\n"
         "  --verbose              log connections to stderr\n"
-        "fault injection (also in the config's \"faults\"; readable at holding 190-201):\n"
+        "fault injection (also in the config's \"faults\"; readable at holding 190-201;\n"
+        "observer connections are spared the transport faults):\n"
         "  --drop-after N         close a connection instead of answering request N+1\n"
         "  --delay-ms N           send every reply N ms late\n"
         "  --exception-rate F     answer this fraction (0-1) of requests with an exception\n"
@@ -67,12 +76,14 @@ SimOptions parseSimOptions(const QStringList& arguments) {
     const QStringList flags = {"--instant", "--verbose", "--help", "-h"};
     const QStringList valued = {"--bind",
                                 "--port",
+                                "--observer-port",
                                 "--unit",
                                 "--speed",
                                 "--config",
                                 "--robots",
                                 "--max-connections",
                                 "--frame-timeout-ms",
+                                "--idle-timeout-ms",
                                 "--word-order",
                                 "--drop-after",
                                 "--delay-ms",
@@ -150,6 +161,12 @@ SimOptions parseSimOptions(const QStringList& arguments) {
                 return o;
             }
             c.port = static_cast<std::uint16_t>(n);
+        } else if (name == "--observer-port") {
+            if (!toInteger(value, 0, 65535, &n)) {
+                bad("expected a port from 0 to 65535");
+                return o;
+            }
+            c.observerPort = static_cast<std::uint16_t>(n);
         } else if (name == "--unit") {
             if (!toInteger(value, 1, 247, &n)) {
                 bad("expected a unit id from 1 to 247");
@@ -182,6 +199,12 @@ SimOptions parseSimOptions(const QStringList& arguments) {
                 return o;
             }
             c.frameTimeoutMs = static_cast<int>(n);
+        } else if (name == "--idle-timeout-ms") {
+            if (!toInteger(value, 0, kMaxIdleTimeoutMs, &n)) {
+                bad(QString("expected 0 (never) to %1 ms").arg(kMaxIdleTimeoutMs));
+                return o;
+            }
+            c.idleTimeoutMs = static_cast<int>(n);
         } else if (name == "--word-order") {
             const std::map<QString, core::regs::WordOrder> orders = {
                 {"ABCD", core::regs::WordOrder::ABCD},
@@ -254,6 +277,18 @@ SimOptions parseSimOptions(const QStringList& arguments) {
     }
     if (o.robots > 1 && c.port != 0 && c.port + o.robots - 1 > 65535) {
         o.error = "--robots: the ports would run past 65535";
+    }
+    // Checked here, after the file and the flags, so that both are judged together.
+    if (o.ok() && c.observerPort && *c.observerPort != 0) {
+        const int observer = *c.observerPort;
+        if (observer + o.robots - 1 > 65535) {
+            o.error = "--observer-port: the observer ports would run past 65535";
+        } else if (c.port != 0 && observer < c.port + o.robots && c.port < observer + o.robots) {
+            o.error = QString("--observer-port %1: overlaps the robots' ports %2-%3")
+                          .arg(observer)
+                          .arg(c.port)
+                          .arg(c.port + o.robots - 1);
+        }
     }
     return o;
 }
