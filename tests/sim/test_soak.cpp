@@ -355,6 +355,7 @@ TEST(SimSoak, ThirtyClientsAt100HzWhileReplayingNoMissedReplyAndFlatMemory) {
     std::vector<std::pair<double, long>> rss; // [s since start], [KiB]
     std::optional<long> baseline;
     int replays = 0;
+    int linkInterruptions = 0; // the replay's link dropped and came back (tolerated, printed)
     std::vector<std::string> replayFailures;
     Clock::time_point nextSample = warmedUp;
     const auto sampleIfDue = [&] {
@@ -392,6 +393,8 @@ TEST(SimSoak, ThirtyClientsAt100HzWhileReplayingNoMissedReplyAndFlatMemory) {
             replay.waitForFinished(5000);
         }
         const QString out = QString::fromUtf8(replay.readAllStandardOutput());
+        linkInterruptions +=
+            static_cast<int>((QLatin1Char('\n') + out).count(QStringLiteral("\nlink ")));
         const QString err = QString::fromUtf8(replay.readAllStandardError());
         const QString last = QStringLiteral("row %1 of %1 reached").arg(kReplayPoints);
         if (!finished || replay.exitStatus() != QProcess::NormalExit || replay.exitCode() != 0 ||
@@ -415,18 +418,21 @@ TEST(SimSoak, ThirtyClientsAt100HzWhileReplayingNoMissedReplyAndFlatMemory) {
         rss.emplace_back(std::chrono::duration<double>(Clock::now() - start).count(), *endRss);
     }
 
-    // Still alive and answering a fresh connection, settled on the list's last point.
-    ASSERT_EQ(sim.state(), QProcess::Running) << sim.readAll().toStdString();
-    {
-        const Modbus check = connectModbus(port, 5s);
-        ASSERT_TRUE(check) << "deltasim refuses a new client after the soak";
+    // Still alive and answering a fresh connection, settled on the list's last point. Not fatal
+    // here: the per-client counts below say more about what went wrong.
+    EXPECT_EQ(sim.state(), QProcess::Running) << sim.readAll().toStdString();
+    if (const Modbus check = connectModbus(port, 5s)) {
         std::array<std::uint16_t, regs::kInputCount> image{};
-        ASSERT_EQ(modbus_read_input_registers(check.get(), regs::kInputAngles, regs::kInputCount,
-                                              image.data()),
-                  regs::kInputCount)
-            << modbus_strerror(errno);
-        EXPECT_EQ(image[regs::kInputMapVersion], regs::kMapVersion);
-        EXPECT_TRUE(image[regs::kInputStatus] & regs::kStatusReached);
+        const int n = modbus_read_input_registers(check.get(), regs::kInputAngles,
+                                                  regs::kInputCount, image.data());
+        EXPECT_EQ(n, regs::kInputCount)
+            << "a fresh client after the soak: " << modbus_strerror(errno);
+        if (n == regs::kInputCount) {
+            EXPECT_EQ(image[regs::kInputMapVersion], regs::kMapVersion);
+            EXPECT_TRUE(image[regs::kInputStatus] & regs::kStatusReached);
+        }
+    } else {
+        ADD_FAILURE() << "deltasim refuses a new client after the soak: " << modbus_strerror(errno);
     }
     gate.release();
     for (std::thread& t : threads) {
@@ -454,11 +460,19 @@ TEST(SimSoak, ThirtyClientsAt100HzWhileReplayingNoMissedReplyAndFlatMemory) {
     std::cout << "soak: " << requests << " requests, " << replies << " replies, " << late
               << " late polls, slowest reply " << maxReplyMs << " ms, " << moving
               << " replies while moving, " << replays << " replays of " << kReplayPoints
-              << " points\nsoak: deltasim VmRSS [KiB]:";
-    for (const auto& [when, kib] : rss) {
-        std::cout << " " << std::fixed << std::setprecision(1) << when << "s=" << kib;
+              << " points (" << linkInterruptions
+              << " link interruptions)\nsoak: deltasim VmRSS [KiB]:";
+    // One sample a second; a long soak prints about 20 of them, always the first and the last.
+    const std::size_t every = std::max<std::size_t>(1, rss.size() / 20);
+    long peak = 0;
+    for (std::size_t i = 0; i < rss.size(); ++i) {
+        peak = std::max(peak, rss[i].second);
+        if (i % every == 0 || i + 1 == rss.size()) {
+            std::cout << " " << std::fixed << std::setprecision(1) << rss[i].first
+                      << "s=" << rss[i].second;
+        }
     }
-    std::cout << std::endl;
+    std::cout << " (peak " << peak << ")" << std::endl;
     EXPECT_TRUE(replayFailures.empty()) << replayFailures.front();
     EXPECT_GT(moving, 0) << "the pollers never saw the robot move: the replay did not overlap";
 
