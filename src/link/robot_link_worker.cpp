@@ -23,6 +23,10 @@ constexpr int kConnectTimeoutFactor = 4;
 constexpr int kMaxReadRegisters = 125;
 /// Most registers one FC16 request may write (Modbus application protocol, 6.12).
 constexpr int kMaxWriteRegisters = 123;
+/// Exceptions that say the server could not act on any request just now (Modbus application
+/// protocol, 7): a target answered with one of them is sent again, not refused.
+constexpr int kExceptionServerFailure = 4;
+constexpr int kExceptionServerBusy = 6;
 
 int functionCode(QModbusDataUnit::RegisterType type, qsizetype count, bool write) {
     switch (type) {
@@ -258,7 +262,14 @@ void RobotLinkWorker::setState(LinkState state, const QString& reason) {
 
 void RobotLinkWorker::sendTarget(const core::JointAngles& targetDeg,
                                  const Eigen::Vector3d& speedsDegPerS, quint16 sequence) {
+    if (m_state != LinkState::Connected) {
+        // Sent before the sender heard that the link dropped (the signals cross): its fate is
+        // the same as a target pending at the drop. Kept, it would go out after the reconnect,
+        // before the sender even knows the link is back — while a replay is paused, say.
+        return;
+    }
     m_pendingTarget = Target{targetDeg, speedsDegPerS, sequence};
+    m_targetHeldUntilMs = 0;
     pump();
 }
 
@@ -374,7 +385,7 @@ void RobotLinkWorker::pump() {
         return;
     }
     // Outgoing work leaves its queue only once its request is really on the wire.
-    if (m_pendingTarget) {
+    if (m_pendingTarget && nowMs() >= m_targetHeldUntilMs) {
         if (issue(RequestKind::WriteTarget, targetUnit(*m_pendingTarget), true)) {
             m_inFlight->target = m_pendingTarget;
             m_pendingTarget.reset();
@@ -595,6 +606,15 @@ void RobotLinkWorker::handleRequestFailure(const InFlight& f, QModbusReply* repl
         }
         break;
     case RequestKind::WriteTarget:
+        if (exception && (code == kExceptionServerFailure || code == kExceptionServerBusy)) {
+            // Not a verdict on the target: the server did not take it (DESIGN.md §4 refuses a
+            // bad target with 03). Sent again a poll later, unless a newer target replaces it.
+            if (!m_pendingTarget) {
+                m_pendingTarget = f.target;
+                m_targetHeldUntilMs = nowMs() + m_settings.pollIntervalMs;
+            }
+            return;
+        }
         if (exception) {
             emit targetRefused(f.target->sequence, code, exceptionText(code));
             return;

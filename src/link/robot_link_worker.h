@@ -147,6 +147,8 @@ private:
     std::optional<InFlight> m_inFlight;
     quint64 m_nextRequestId = 1;
     std::optional<Target> m_pendingTarget;
+    /// A target the server answered busy / failure waits until then before it goes again [ms].
+    qint64 m_targetHeldUntilMs = 0;
     std::deque<std::pair<int, bool>> m_pendingCoils;
     std::deque<PendingRead> m_pendingReads;
     std::deque<PendingWrite> m_pendingWrites;

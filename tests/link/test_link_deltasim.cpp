@@ -266,33 +266,21 @@ TEST(DeltasimFault, ServerAnsweringExceptionsNeverHangsTheLink) {
     // An exception is not an "illegal address": the map is still the full one.
     EXPECT_EQ(link.mapSupport(), MapSupport::Extended);
 
-    // Every target gets exactly one answer: accepted (then reached) or refused with 04.
+    // Every target is accepted once and reached: one answered with 04 (the server could not
+    // take it, which says nothing about the target) is sent again, never refused.
     QSignalSpy accepted(&link, &RobotLink::targetAccepted);
     QSignalSpy refused(&link, &RobotLink::targetRefused);
     QSignalSpy reached(&link, &RobotLink::positionReached);
     constexpr int kTargets = 20;
-    int acceptedCount = 0;
     for (quint16 seq = 1; seq <= kTargets; ++seq) {
-        const int answersBefore = static_cast<int>(accepted.count() + refused.count());
         link.sendJointTarget({static_cast<double>(seq), 10, 20}, {0, 0, 0}, seq);
         ASSERT_TRUE(QTest::qWaitFor(
-            [&] { return accepted.count() + refused.count() > answersBefore; }, 5000))
-            << "target " << seq << " got no answer";
-        if (accepted.count() > 0 && accepted.last().first().value<quint16>() == seq) {
-            ++acceptedCount;
-            ASSERT_TRUE(QTest::qWaitFor(
-                [&] {
-                    return !reached.isEmpty() && reached.last().first().value<quint16>() == seq;
-                },
-                5000))
-                << "accepted target " << seq << " never reported reached";
-        } else {
-            EXPECT_EQ(refused.last().at(1).toInt(), 4);
-        }
+            [&] { return !reached.isEmpty() && reached.last().first().value<quint16>() == seq; },
+            5000))
+            << "target " << seq << " never reported reached";
     }
-    EXPECT_EQ(accepted.count() + refused.count(), kTargets);
-    EXPECT_GT(acceptedCount, 0);
-    EXPECT_GT(refused.count(), 0);
+    EXPECT_EQ(accepted.count(), kTargets);
+    EXPECT_TRUE(refused.isEmpty());
     // Exceptions were seen on the wire, and the connection stayed up throughout.
     int exceptions = 0;
     for (const auto& t : traffic) {

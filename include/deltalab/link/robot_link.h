@@ -17,8 +17,12 @@
 /// sequence number completed (extension), or from a coil read sent a settle delay after the
 /// acknowledgement (original block). Timeouts and retries are set explicitly, a watchdog
 /// abandons replies that never finish, and the link reconnects with backoff after a drop or
-/// repeated timeouts. A target pending when the link drops is discarded: whoever sent it (the
-/// replay engine) decides whether to send it again.
+/// repeated timeouts. A target pending when the link drops is discarded, and so is one that
+/// arrives while the link is not Connected: whoever sent it (the replay engine) learns of the
+/// drop from stateChanged and decides whether to send it again. A target answered with
+/// exception 04 (server device failure) or 06 (server busy) was not taken, and says nothing
+/// about the target: the link sends it again a poll interval later (unless a newer one replaced
+/// it); only other exceptions (03: outside limits…) are reported as targetRefused.
 
 #include <Eigen/Core>
 #include <QObject>
@@ -82,7 +86,8 @@ signals:
     void mapDetected(deltalab::link::MapSupport support);
     void feedbackReceived(const deltalab::link::RobotFeedback& feedback);
     void targetAccepted(quint16 sequence);
-    /// The server answered the target with a Modbus exception (e.g. 03: outside limits).
+    /// The server answered the target with a Modbus exception (e.g. 03: outside limits); never
+    /// for 04 or 06, which the link answers by sending the target again.
     void targetRefused(quint16 sequence, int exceptionCode, const QString& reason);
     void positionReached(quint16 sequence);
     void coilWritten(int address, bool on, bool ok, const QString& error);
