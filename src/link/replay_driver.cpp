@@ -75,6 +75,14 @@ void ReplayDriver::onEngineEvent(const core::ReplayEvent& e) {
     case ReplayEventType::Paused:
         m_pointTimer.stop();
         break;
+    case ReplayEventType::LinkLost:
+        // The wait for the point becomes a wait for the link, with the whole timeout again:
+        // a dropped link pauses the replay; only one that stays away that long ends it.
+        if (m_pointTimeoutMs > 0) {
+            m_linkLostRow = e.row;
+            m_pointTimer.start(m_pointTimeoutMs);
+        }
+        break;
     default:
         break;
     }
@@ -86,10 +94,17 @@ void ReplayDriver::onEngineEvent(const core::ReplayEvent& e) {
         break;
     case ReplayEventType::Stopped:
         m_pointTimer.stop();
-        emit replayEnded(false, m_timedOut ? QStringLiteral("row %1 was not reached in %2 ms")
-                                                 .arg(e.row + 1)
-                                                 .arg(m_pointTimeoutMs)
-                                           : QStringLiteral("stopped at row %1").arg(e.row + 1));
+        if (!m_timedOut) {
+            emit replayEnded(false, QStringLiteral("stopped at row %1").arg(e.row + 1));
+        } else if (m_engine.linkUp()) {
+            emit replayEnded(false, QStringLiteral("row %1 was not reached in %2 ms")
+                                        .arg(e.row + 1)
+                                        .arg(m_pointTimeoutMs));
+        } else {
+            emit replayEnded(false, QStringLiteral("link lost at row %1 and not back in %2 ms")
+                                        .arg(m_linkLostRow + 1)
+                                        .arg(m_pointTimeoutMs));
+        }
         break;
     case ReplayEventType::Failed:
         m_pointTimer.stop();

@@ -31,6 +31,8 @@ public:
     core::ReplayResult stop();
 
     /// A point not reached this long after it was sent stops the replay [ms]; 0 = no limit.
+    /// The same limit applies to a lost link: the replay waits this long after the drop for the
+    /// link to come back (the wait for the point starts again when it is resent).
     void setPointTimeout(int milliseconds) { m_pointTimeoutMs = milliseconds; }
 
     const core::ReplayEngine& engine() const { return m_engine; }
@@ -54,6 +56,7 @@ private:
     int m_pointTimeoutMs = 0;
     bool m_linkUp = false;
     bool m_timedOut = false;
+    std::size_t m_linkLostRow = 0; ///< the row the replay was at when the link dropped
 };
 
 } // namespace deltalab::link
