@@ -1,7 +1,8 @@
 # deltactl: its commands as a library (unit tests) and the real binary end to end.
 file(GLOB DELTALAB_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 list(REMOVE_ITEM DELTALAB_CLI_TESTS ${CMAKE_CURRENT_SOURCE_DIR}/test_link_commands.cpp
-    ${CMAKE_CURRENT_SOURCE_DIR}/test_run_command.cpp)
+    ${CMAKE_CURRENT_SOURCE_DIR}/test_run_command.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/test_replay_faults.cpp)
 # The link commands are driven end to end against the deltasim program, when it is built.
 if(TARGET deltasim)
     list(APPEND DELTALAB_CLI_TESTS ${CMAKE_CURRENT_SOURCE_DIR}/test_link_commands.cpp
@@ -18,6 +19,19 @@ if(TARGET deltasim)
     add_dependencies(deltalab_cli_tests deltasim deltactl)
 endif()
 gtest_discover_tests(deltalab_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+
+# The fault campaign for deltactl replay (issue 8): the binary through a fault-injecting proxy
+# in front of deltasim. ctest -L fault runs it with the link's.
+if(TARGET deltasim)
+    add_executable(deltalab_cli_fault_tests test_replay_faults.cpp)
+    target_link_libraries(deltalab_cli_fault_tests PRIVATE deltalab::core deltalab::test_support
+        deltalab_qt_test_main Qt6::Test GTest::gtest deltalab::warnings)
+    target_compile_definitions(deltalab_cli_fault_tests PRIVATE
+        DELTASIM_BINARY="$<TARGET_FILE:deltasim>" DELTACTL_BINARY="$<TARGET_FILE:deltactl>")
+    add_dependencies(deltalab_cli_fault_tests deltasim deltactl)
+    gtest_discover_tests(deltalab_cli_fault_tests DISCOVERY_TIMEOUT 60
+        PROPERTIES TIMEOUT 150 LABELS fault)
+endif()
 
 # The binary as a user types it (DESIGN.md §8): values, exit codes, messages.
 set(_expect ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.sh)

@@ -1,7 +1,8 @@
 # deltalab::link against independent peers (pymodbus) and broken servers, on 127.0.0.1.
 file(GLOB DELTALAB_LINK_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 list(REMOVE_ITEM DELTALAB_LINK_TESTS ${CMAKE_CURRENT_SOURCE_DIR}/test_link_deltasim.cpp
-    ${CMAKE_CURRENT_SOURCE_DIR}/test_program_driver.cpp)
+    ${CMAKE_CURRENT_SOURCE_DIR}/test_program_driver.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/test_fault_campaign.cpp)
 add_executable(deltalab_link_tests ${DELTALAB_LINK_TESTS})
 target_link_libraries(deltalab_link_tests PRIVATE deltalab::link deltalab::test_support
     deltalab_qt_test_main Qt6::Test GTest::gtest deltalab::warnings)
@@ -17,4 +18,15 @@ if(TARGET deltalab::sim AND TARGET deltasim)
         DELTASIM_BINARY="$<TARGET_FILE:deltasim>")
     add_dependencies(deltalab_link_deltasim_tests deltasim)
     gtest_discover_tests(deltalab_link_deltasim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+
+    # The fault campaign (issue 8): the link through a fault-injecting proxy in front of
+    # deltasim. ctest -L fault runs it with the deltactl one.
+    add_executable(deltalab_link_fault_tests test_fault_campaign.cpp)
+    target_link_libraries(deltalab_link_fault_tests PRIVATE deltalab::link
+        deltalab::test_support deltalab_qt_test_main Qt6::Test GTest::gtest deltalab::warnings)
+    target_compile_definitions(deltalab_link_fault_tests PRIVATE
+        DELTASIM_BINARY="$<TARGET_FILE:deltasim>")
+    add_dependencies(deltalab_link_fault_tests deltasim)
+    gtest_discover_tests(deltalab_link_fault_tests DISCOVERY_TIMEOUT 60
+        PROPERTIES TIMEOUT 120 LABELS fault)
 endif()
