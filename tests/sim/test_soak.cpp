@@ -313,7 +313,9 @@ TEST(SimSoak, ThirtyClientsAt100HzWhileReplayingNoMissedReplyAndFlatMemory) {
     std::uint16_t port = 0;
     static const QRegularExpression kListening(QStringLiteral("listening on [0-9.]+:(\\d+)"));
     const Clock::time_point listenDeadline = Clock::now() + 20s;
-    while (port == 0 && Clock::now() < listenDeadline && sim.waitForReadyRead(1000)) {
+    // A sanitized start on a loaded machine may stay silent past one wait: only an exit stops.
+    while (port == 0 && Clock::now() < listenDeadline && sim.state() != QProcess::NotRunning) {
+        sim.waitForReadyRead(1000);
         simLog += QString::fromLocal8Bit(sim.readAll());
         const auto match = kListening.match(simLog);
         if (match.hasMatch()) {
