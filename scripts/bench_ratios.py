@@ -17,6 +17,7 @@ Only the standard library, so it runs wherever python3 does.
 
 import argparse
 import json
+import re
 import sys
 
 # Ours : the baseline measured in the same run (docs/benchmarks.md).
@@ -34,7 +35,8 @@ TO_NS = {"ns": 1.0, "us": 1e3, "ms": 1e6, "s": 1e9}
 
 
 def display_name(run_name):
-    return run_name[: -len("/real_time")] if run_name.endswith("/real_time") else run_name
+    """The run's own name, without the harness's "/iterations:1", "/manual_time"… suffixes."""
+    return re.sub(r"(/(iterations:\d+|min_time:[\d.]+|real_time|manual_time))+$", "", run_name)
 
 
 def load(path):
@@ -61,9 +63,11 @@ def load(path):
             value = row["real_time"] * TO_NS[row.get("time_unit", "ns")]
             entry.setdefault("runs", []).append(value / points if points else value)
     for entry in runs.values():
-        if "median" not in entry and entry.get("runs"):
-            values = sorted(entry["runs"])
+        values = sorted(entry.get("runs", []))
+        if "median" not in entry and values:
             entry["median"] = values[len(values) // 2]
+        if "min" not in entry and values:
+            # No "min" statistic registered by the binary: the fastest repetition in the file.
             entry["min"] = values[0]
     # Interleaved repetitions come out shuffled: list by name, numbers as numbers.
     def key(name):
