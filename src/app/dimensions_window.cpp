@@ -117,6 +117,7 @@ DimensionsWindow::DimensionsWindow(RobotSession& session, QWidget* parent)
     }
     connect(m_ui->perJointCheck, &QCheckBox::toggled, this, &DimensionsWindow::onPerJointToggled);
     connect(m_ui->applyButton, &QPushButton::clicked, this, &DimensionsWindow::apply);
+    connect(m_ui->sendToRobotButton, &QPushButton::clicked, this, &DimensionsWindow::sendToRobot);
     connect(m_ui->resetButton, &QPushButton::clicked, this,
             [this] { setEnteredGeometry(core::DeltaGeometry::labRobot()); });
 
@@ -133,6 +134,8 @@ DimensionsWindow::DimensionsWindow(RobotSession& session, QWidget* parent)
             [this](link::LinkState state, const QString&) { onLinkStateChanged(state); });
     connect(&robotLink, &link::RobotLink::holdingRegistersRead, this,
             &DimensionsWindow::onHoldingRegistersRead);
+    connect(&robotLink, &link::RobotLink::holdingRegistersWritten, this,
+            &DimensionsWindow::onHoldingRegistersWritten);
 
     // The saved geometry is the one the pendant computes with from the start.
     const core::DeltaGeometry saved = savedGeometry();
@@ -238,6 +241,7 @@ bool DimensionsWindow::apply() {
         emit geometryApplied(g);
     }
     onFieldsEdited();
+    m_robotWriteError.clear();
     requestRobotGeometry();
     return true;
 }
@@ -320,6 +324,8 @@ void DimensionsWindow::showWorkspace(const WorkspaceResult* result) {
 void DimensionsWindow::onLinkStateChanged(link::LinkState state) {
     m_robotGeometry.reset();
     m_robotReadId = 0;
+    m_robotWriteId = 0;
+    m_robotWriteError.clear();
     const link::RobotLink& robotLink = m_session.link();
     if (state != link::LinkState::Connected) {
         m_robotStatus = tr("No robot connected: its own dimensions are not known.");
@@ -380,40 +386,95 @@ void DimensionsWindow::onHoldingRegistersRead(quint64 requestId, const QVector<q
     showRobotReport();
 }
 
-void DimensionsWindow::showRobotReport() {
-    if (!m_robotGeometry) {
-        setColoredText(m_ui->robotLabel, m_robotStatus, kGrey);
+bool DimensionsWindow::sendToRobot() {
+    const link::RobotLink& robotLink = m_session.link();
+    if (!m_robotGeometry || differences(*m_robotGeometry).isEmpty() || m_robotWriteId != 0 ||
+        robotLink.state() != link::LinkState::Connected) {
+        return false;
+    }
+    const core::DeltaGeometry& g = m_session.geometry();
+    std::array<double, kRobotGeometryCount / 2> floats{g.f, g.e, g.rf, g.re};
+    for (int k = 0; k < 3; ++k) {
+        floats[idx(4 + 2 * k)] = g.limits[idx(k)].minDeg;
+        floats[idx(5 + 2 * k)] = g.limits[idx(k)].maxDeg;
+    }
+    QVector<quint16> values;
+    for (const double v : floats) {
+        const auto words = regs::encodeFloat(static_cast<float>(v), robotLink.settings().wordOrder);
+        values << words[0] << words[1];
+    }
+    m_robotWriteError.clear();
+    m_robotWriteId = m_session.link().writeHoldingRegisters(kRobotGeometryFirst, values);
+    showRobotReport();
+    return true;
+}
+
+void DimensionsWindow::onHoldingRegistersWritten(quint64 requestId, bool ok, int exceptionCode,
+                                                 const QString& error) {
+    if (requestId != m_robotWriteId) {
         return;
     }
-    const core::DeltaGeometry& r = *m_robotGeometry;
+    m_robotWriteId = 0;
+    if (!ok) {
+        // The robot keeps what it had (a refused FC16 changes nothing): say why, keep the report.
+        m_robotWriteError = exceptionCode != 0
+                                ? tr("The robot refused the dimensions: exception %1 (%2).")
+                                      .arg(exceptionCode)
+                                      .arg(link::modbusExceptionName(exceptionCode))
+                                : tr("Could not send the dimensions: %1.").arg(error);
+    }
+    // Either way, what counts is what the robot reports now.
+    requestRobotGeometry();
+    showRobotReport();
+}
+
+QStringList DimensionsWindow::differences(const core::DeltaGeometry& robot) const {
     const core::DeltaGeometry& p = m_session.geometry();
     QStringList differ;
     const struct {
         const char* name;
         double robot;
         double pendant;
-    } lengths[] = {{"f", r.f, p.f}, {"e", r.e, p.e}, {"rf", r.rf, p.rf}, {"re", r.re, p.re}};
+    } lengths[] = {
+        {"f", robot.f, p.f}, {"e", robot.e, p.e}, {"rf", robot.rf, p.rf}, {"re", robot.re, p.re}};
     for (const auto& l : lengths) {
         if (!sameValue(l.robot, l.pendant)) {
             differ << QString::fromLatin1(l.name);
         }
     }
     for (int k = 0; k < 3; ++k) {
-        if (!sameValue(r.limits[idx(k)].minDeg, p.limits[idx(k)].minDeg) ||
-            !sameValue(r.limits[idx(k)].maxDeg, p.limits[idx(k)].maxDeg)) {
+        if (!sameValue(robot.limits[idx(k)].minDeg, p.limits[idx(k)].minDeg) ||
+            !sameValue(robot.limits[idx(k)].maxDeg, p.limits[idx(k)].maxDeg)) {
             differ << tr("joint %1 limits").arg(k + 1);
         }
     }
+    return differ;
+}
+
+void DimensionsWindow::showRobotReport() {
+    const QStringList differ = m_robotGeometry ? differences(*m_robotGeometry) : QStringList{};
+    m_ui->sendToRobotButton->setEnabled(!differ.isEmpty() && m_robotWriteId == 0);
+    if (m_robotWriteId != 0) {
+        setColoredText(m_ui->robotLabel, tr("Sending the dimensions to the robot…"), kGrey);
+        return;
+    }
+    if (!m_robotGeometry) {
+        setColoredText(m_ui->robotLabel, m_robotStatus, kGrey);
+        return;
+    }
+    const core::DeltaGeometry& r = *m_robotGeometry;
     const QString reported = tr("Robot reports f %1, e %2, rf %3, re %4 mm, limits %5")
                                  .arg(mm(r.f), mm(r.e), mm(r.rf), mm(r.re), describeLimits(r));
     if (differ.isEmpty()) {
         setColoredText(m_ui->robotLabel, tr("%1 — matches the pendant's dimensions.").arg(reported),
                        kGreen);
     } else {
-        setColoredText(m_ui->robotLabel,
-                       tr("%1 — differs from the pendant's dimensions (%2).")
-                           .arg(reported, differ.join(QStringLiteral(", "))),
-                       kRed);
+        QString text = tr("%1 — differs from the pendant's dimensions (%2).")
+                           .arg(reported, differ.join(QStringLiteral(", ")));
+        if (!m_robotWriteError.isEmpty()) {
+            text += QLatin1Char(' ') + m_robotWriteError;
+        }
+        setColoredText(m_ui->robotLabel, text, kRed);
     }
 }
 

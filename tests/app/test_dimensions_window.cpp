@@ -12,12 +12,14 @@
 #include <QSvgWidget>
 #include <QTest>
 #include <gtest/gtest.h>
-#include "qt_gtest.h"
 
 #include <deltalab/app/app_settings.h>
 #include <deltalab/app/dimensions_window.h>
 #include <deltalab/app/robot_session.h>
 #include <deltalab/core/workspace.h>
+#include <deltalab/sim/virtual_robot_server.h>
+
+#include "qt_gtest.h"
 
 namespace deltalab::app {
 namespace {
@@ -217,6 +219,36 @@ TEST_F(DimensionsWindowTest, SaysWhetherTheEmbeddedRobotsGeometryMatches) {
 
     session.disconnectRobot();
     ASSERT_EVENTUALLY(text(w, "robotLabel").contains(QStringLiteral("No robot")), 5000);
+}
+
+TEST_F(DimensionsWindowTest, SendToRobotWritesTheAppliedGeometryAndTheRobotReportsIt) {
+    DimensionsWindow w(session);
+    w.show();
+    session.connectEmbedded();
+    ASSERT_EVENTUALLY((session.link().state()) == (link::LinkState::Connected), 15000);
+    ASSERT_EVENTUALLY(text(w, "robotLabel").contains(QStringLiteral("matches")), 5000);
+    EXPECT_FALSE(child<QPushButton>(w, "sendToRobotButton")->isEnabled()); // nothing to send
+
+    enterLargeRobot(w);
+    type(w, "reSpin", 1244.3); // not a whole number: survives the float32 registers
+    click(w, "applyButton");
+    ASSERT_EVENTUALLY(text(w, "robotLabel").contains(QStringLiteral("differs")), 5000);
+    click(w, "sendToRobotButton");
+    ASSERT_EVENTUALLY(text(w, "robotLabel").contains(QStringLiteral("matches")), 5000);
+    EXPECT_TRUE(text(w, "robotLabel").contains(QStringLiteral("re 1244.300")))
+        << text(w, "robotLabel").toStdString();
+    EXPECT_FALSE(child<QPushButton>(w, "sendToRobotButton")->isEnabled());
+
+    // The virtual robot itself now has them: its FK is the pendant's.
+    core::DeltaGeometry robot;
+    sim::VirtualRobotServer* server = session.embeddedServer();
+    QMetaObject::invokeMethod(
+        server, [&] { robot = server->registers().model().parameters().geometry; },
+        Qt::BlockingQueuedConnection);
+    EXPECT_NEAR(robot.re, 1244.3, 1e-4);
+    EXPECT_EQ(robot.f, 567);
+    EXPECT_EQ(robot.limits[2].minDeg, -40);
+    EXPECT_EQ(robot.limits[2].maxDeg, 90);
 }
 
 TEST_F(DimensionsWindowTest, DiagramRenders) {

@@ -3,9 +3,14 @@
 /// instructor tries to send is refused by the robot with exception 01, shown in the status
 /// bar, and changes nothing.
 
+#include <QLabel>
+#include <QPushButton>
+#include <QSettings>
 #include <QTest>
 #include <gtest/gtest.h>
 
+#include <deltalab/app/app_settings.h>
+#include <deltalab/app/dimensions_window.h>
 #include <deltalab/app/main_window.h>
 #include <deltalab/app/robot_session.h>
 #include <deltalab/sim/virtual_robot_server.h>
@@ -53,6 +58,11 @@ protected:
         return (a - b).cwiseAbs().maxCoeff() < 0.01;
     }
 
+    void TearDown() override {
+        QSettings settings; // the test main points QSettings at a scratch file
+        settings.remove(settings::kGeometryGroup);
+    }
+
     RobotSession student;
     RobotSession instructor;
     MainWindow window{instructor};
@@ -90,6 +100,32 @@ TEST_F(ObserverPendantTest, InstructorsTargetIsRefusedWith01AndTheRobotKeepsTheS
     const core::JointAngles next(5, 5, 5);
     ASSERT_TRUE(student.sendJointTarget(next, {0, 0, 0}).ok());
     ASSERT_EVENTUALLY(near(instructor.link().lastFeedback().anglesDeg, next), kTimeoutMs);
+}
+
+TEST_F(ObserverPendantTest, InstructorsDimensionsAreRefusedWith01AndTheRobotKeepsItsOwn) {
+    DimensionsWindow* dims = window.dimensionsWindow();
+    ASSERT_EVENTUALLY(dims->robotGeometry().has_value(), kTimeoutMs);
+    core::DeltaGeometry bigger = core::DeltaGeometry::labRobot();
+    bigger.re = 260;
+    dims->setEnteredGeometry(bigger);
+    ASSERT_TRUE(dims->apply());
+    ASSERT_EVENTUALLY(
+        dims->findChild<QPushButton*>(QStringLiteral("sendToRobotButton"))->isEnabled(),
+        kTimeoutMs);
+    ASSERT_TRUE(dims->sendToRobot());
+    auto* label = dims->findChild<QLabel*>(QStringLiteral("robotLabel"));
+    ASSERT_EVENTUALLY(label->text().contains(QStringLiteral("refused the dimensions: exception 1 "
+                                                            "(illegal function)")),
+                      kTimeoutMs);
+    EXPECT_TRUE(label->text().contains(QStringLiteral("re 232.000")))
+        << label->text().toStdString();
+
+    core::DeltaGeometry robot;
+    sim::VirtualRobotServer* server = student.embeddedServer();
+    QMetaObject::invokeMethod(
+        server, [&] { robot = server->registers().model().parameters().geometry; },
+        Qt::BlockingQueuedConnection);
+    EXPECT_EQ(robot, core::DeltaGeometry::labRobot());
 }
 
 } // namespace

@@ -7,7 +7,9 @@
 /// saves it in QSettings (settings::kGeometryGroup), which the next start applies again. The
 /// workspace of the entered dimensions (z range, volume) is shown as a sanity check. When the
 /// connected robot has the DeltaLab map, its own geometry (holding registers 142–161) is read
-/// once per connection and after each Apply, and the window says whether it matches.
+/// once per connection and after each Apply, and the window says whether it matches; when it
+/// does not, "Send to robot" writes the applied geometry to it in one request (a virtual robot
+/// validates and takes all of it or none) and reads it back.
 ///
 /// Threading: a GUI-thread object; every slot runs there. The workspace is sampled on a copy of
 /// the kinematics in a QThreadPool thread (it can take tens of milliseconds for a large robot)
@@ -19,6 +21,7 @@
 #include <optional>
 
 #include <QFutureWatcher>
+#include <QStringList>
 #include <QTimer>
 #include <QVector>
 #include <QWidget>
@@ -52,6 +55,9 @@ public:
     bool apply();
     /// The geometry the robot last reported, if any (this connection).
     const std::optional<core::DeltaGeometry>& robotGeometry() const { return m_robotGeometry; }
+    /// Writes the applied geometry to the robot (when it reports one that differs) and reads it
+    /// back; false when there is nothing to send or no robot to send it to.
+    bool sendToRobot();
 
     /// The geometry saved by Apply, or the lab robot when none (or an invalid one) is saved.
     static core::DeltaGeometry savedGeometry();
@@ -74,9 +80,13 @@ private:
     void onLinkStateChanged(link::LinkState state);
     void onHoldingRegistersRead(quint64 requestId, const QVector<quint16>& values, bool ok,
                                 const QString& error);
+    void onHoldingRegistersWritten(quint64 requestId, bool ok, int exceptionCode,
+                                   const QString& error);
     void startWorkspace();
     void onWorkspaceFinished();
     void requestRobotGeometry();
+    /// Which of f, e, rf, re and the joint limits differ from the pendant's geometry.
+    QStringList differences(const core::DeltaGeometry& robot) const;
     void showRobotReport();
     void showWorkspace(const WorkspaceResult* result);
     static void saveGeometry(const core::DeltaGeometry& geometry);
@@ -91,7 +101,9 @@ private:
     QFutureWatcher<WorkspaceResult> m_workspaceWatcher;
     bool m_workspaceAgain = false; ///< the form changed while a sample was running
 
-    quint64 m_robotReadId = 0; ///< the register read whose answer we wait for, 0 for none
+    quint64 m_robotReadId = 0;  ///< the register read whose answer we wait for, 0 for none
+    quint64 m_robotWriteId = 0; ///< the geometry write whose answer we wait for, 0 for none
+    QString m_robotWriteError;  ///< why the last Send to robot failed, shown with the report
     std::optional<core::DeltaGeometry> m_robotGeometry;
     QString m_robotStatus; ///< shown when there is no geometry to compare
 };
