@@ -82,14 +82,20 @@ ProgramDriver::ProgramDriver(RobotLink& link, const core::DeltaKinematics& kinem
 ProgramDriver::~ProgramDriver() = default;
 
 void ProgramDriver::makeRunner(const core::DeltaKinematics& kinematics) {
+    // R[] and PR[] are the controller's: they outlive a new geometry, as they outlive a run.
     std::map<int, double> registers;
+    std::map<int, core::tp::PositionRegister> positionRegisters;
     if (m_runner) {
         registers = m_runner->registers();
+        positionRegisters = m_runner->positionRegisters();
     }
     core::ProgramRobotPort& port = *this;
     m_runner = std::make_unique<core::tp::ProgramRunner>(port, kinematics, m_options);
     for (const auto& [index, value] : registers) {
         m_runner->setRegister(index, value);
+    }
+    for (const auto& [index, value] : positionRegisters) {
+        m_runner->setPositionRegister(index, value);
     }
     if (!m_linkUp) {
         m_runner->onLinkLost();

@@ -131,6 +131,44 @@ TEST_F(ProgramDriverOnDeltasim, LabelJumpsAndAForLoopReachEnd) {
     EXPECT_NEAR(target[2], 50.0, 1e-4);
 }
 
+TEST_F(ProgramDriverOnDeltasim, RegistersOutliveANewGeometryAndTheNextRun) {
+    ASSERT_NO_FATAL_FAILURE(start(0));
+    const core::tp::Program first = parseChecked("R[4]=12.5 ;\n"
+                                                 "J P[1] 100% FINE ;\n"
+                                                 "PR[2]=JPOS ;\n"
+                                                 "PR[2,3]=PR[2,3]+5 ;\n"
+                                                 "END ;\n",
+                                                 points);
+    ASSERT_EQ(driver->start(first, points), core::tp::RunResult::Ok);
+    ASSERT_EVENTUALLY(ended, 10000);
+    ASSERT_TRUE(endedOk) << endMessage;
+    const core::tp::PositionRegister taught = driver->runner().positionRegister(2);
+    EXPECT_TRUE(taught.joint);
+    EXPECT_NEAR(taught.values[2], points[0].anglesDeg[2] + 5, 1e-3);
+
+    // The instructor applies other dimensions between two runs.
+    core::DeltaGeometry g = core::DeltaGeometry::labRobot();
+    g.re = 240;
+    ASSERT_TRUE(driver->setKinematics(core::DeltaKinematics(g)));
+    EXPECT_EQ(driver->runner().registerValue(4), 12.5);
+    EXPECT_EQ(driver->runner().positionRegister(2).values, taught.values);
+
+    // The next run moves to what the last one taught.
+    ended = false;
+    const core::tp::Program second = parseChecked("J PR[2] 100% FINE ;\n"
+                                                  "R[5]=R[4]*2 ;\n"
+                                                  "END ;\n",
+                                                  points);
+    ASSERT_EQ(driver->start(second, points), core::tp::RunResult::Ok);
+    ASSERT_EVENTUALLY(ended, 10000);
+    ASSERT_TRUE(endedOk) << endMessage;
+    EXPECT_EQ(driver->runner().registerValue(5), 25.0);
+    const auto target = server->registers().model().targetDeg();
+    for (std::size_t j = 0; j < 3; ++j) {
+        EXPECT_NEAR(target[j], taught.values[j], 1e-3) << "joint " << j + 1;
+    }
+}
+
 TEST_F(ProgramDriverOnDeltasim, OutputWritesAreSeenInTheRobotsCoils) {
     ASSERT_NO_FATAL_FAILURE(start(0));
     const core::tp::Program program = parseChecked("RO[1]=ON ;\n"

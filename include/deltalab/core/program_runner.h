@@ -157,6 +157,9 @@ public:
     std::size_t callDepth() const { return m_stack.size(); }
     double registerValue(int index) const;
     void setRegister(int index, double value) { m_registers[index] = value; }
+    void setPositionRegister(int index, const PositionRegister& value) {
+        m_posRegisters[index] = value;
+    }
     PositionRegister positionRegister(int index) const;
     const std::map<int, double>& registers() const { return m_registers; }
     const std::map<int, PositionRegister>& positionRegisters() const { return m_posRegisters; }

@@ -56,7 +56,7 @@ public:
     ~ProgramDriver() override;
 
     /// Replaces the runner's kinematics (a new geometry) while no program is active; the R[]
-    /// registers are kept. False while active.
+    /// and PR[] registers are kept. False while active.
     bool setKinematics(const core::DeltaKinematics& kinematics);
 
     /// Starts `program` (checked by the caller with TpChecker); P[n] from its /POS or `points`.
