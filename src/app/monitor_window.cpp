@@ -74,6 +74,9 @@ QValueAxis* makeAxis(const QString& title, const QString& format) {
     axis->setTickType(QValueAxis::TicksDynamic);
     axis->setTickAnchor(0.0);
     axis->setMinorTickCount(1);
+    // Qt Charts sizes the label column for the range it had at the last layout; when a move
+    // widens the speed range ("0" → "-150") it elides the new labels to "…" instead.
+    axis->setTruncateLabels(false);
     return axis;
 }
 

@@ -110,6 +110,9 @@ PositionWindow::PositionWindow(RobotSession& session, QWidget* parent)
     view->setModel(&model);
     view->setItemDelegate(new PointCellDelegate(view));
     view->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+    // One text line per point (the style's default row is half as tall again): more points
+    // in view, like the original tool's grid.
+    view->verticalHeader()->setDefaultSectionSize(view->fontMetrics().height() + 6);
 
     connect(m_ui->openButton, &QPushButton::clicked, this, &PositionWindow::open);
     connect(m_ui->saveButton, &QPushButton::clicked, this, &PositionWindow::save);
