@@ -21,6 +21,13 @@ namespace deltalab::cli {
 
 namespace {
 
+/// Exit code for a target the robot refused. Exception 03 means the robot's own limits are
+/// narrower than ours: bad input, as if we had caught it. Any other code (01 from a read-only
+/// observer port, 02, 0B…) is the robot or the path to it failing us, not the user's input.
+int exitForRefusal(int exceptionCode) {
+    return exceptionCode == 3 ? kExitBadInput : kExitCommunication;
+}
+
 constexpr const char* kMoveUsage =
     "deltactl move A1 A2 A3 --host H --port P [--unit U] [--timeout S] [--geometry f,e,rf,re] "
     "[--limits MIN,MAX] [--word-order ABCD|CDAB|BADC|DCBA]";
@@ -124,7 +131,7 @@ int runMove(const Tokens& tokens, std::ostream& out, std::ostream& err) {
                      [&](quint16, int code, const QString& reason) {
                          err << "error: the robot refused the target: exception " << code << " ("
                              << reason.toStdString() << ")\n";
-                         loop.done(kExitBadInput);
+                         loop.done(exitForRefusal(code));
                      });
     // The pose printed is the one read with the reached flag: that poll's feedback follows the
     // positionReached signal (the cached feedback is still the previous poll's before it).
@@ -196,6 +203,10 @@ int runReplay(const Tokens& tokens, std::ostream& out, std::ostream& err) {
 
     AppGuard app;
     link::RobotLink robot;
+    // Connected before the driver's own handler, which may end the replay at once.
+    int refusalCode = 0;
+    QObject::connect(&robot, &link::RobotLink::targetRefused, &robot,
+                     [&](quint16, int code, const QString&) { refusalCode = code; });
     link::ReplayDriver driver(robot);
     driver.setPointTimeout(static_cast<int>(link->timeoutS * 1000.0));
     // No overall deadline: each point has its own, and the first must connect within it.
@@ -224,15 +235,16 @@ int runReplay(const Tokens& tokens, std::ostream& out, std::ostream& err) {
                              out << e.describe() << "\n" << std::flush;
                          }
                      });
-    QObject::connect(&driver, &link::ReplayDriver::replayEnded, &loop.loop(),
-                     [&](bool ok, const QString& message) {
-                         if (!ok) {
-                             err << "error: " << message.toStdString() << "\n";
-                         }
-                         const bool refused =
-                             driver.engine().error().kind == core::ReplayErrorKind::TargetRefused;
-                         loop.done(ok ? kExitOk : (refused ? kExitBadInput : kExitCommunication));
-                     });
+    QObject::connect(
+        &driver, &link::ReplayDriver::replayEnded, &loop.loop(),
+        [&](bool ok, const QString& message) {
+            if (!ok) {
+                err << "error: " << message.toStdString() << "\n";
+            }
+            const bool refused =
+                driver.engine().error().kind == core::ReplayErrorKind::TargetRefused;
+            loop.done(ok ? kExitOk : refused ? exitForRefusal(refusalCode) : kExitCommunication);
+        });
     QTimer connectDeadline;
     connectDeadline.setSingleShot(true);
     QObject::connect(&connectDeadline, &QTimer::timeout, &loop.loop(), [&] {

@@ -247,4 +247,76 @@ TEST_P(DeltactlNoServer, Exits3WithinTheTimeout) {
 INSTANTIATE_TEST_SUITE_P(Commands, DeltactlNoServer, ::testing::Values("move", "replay", "monitor"),
                          [](const auto& p) { return std::string(p.param); });
 
+/// A robot that refuses what deltactl validated: its own limits are narrower (exception 03,
+/// exit 2 as for any target outside the limits), or it is a read-only observer port
+/// (exception 01: not the user's input, exit 3).
+class DeltactlRefused : public ::testing::Test {
+protected:
+    void SetUp() override {
+        ASSERT_TRUE(dir.isValid());
+        QFile config(dir.filePath(QStringLiteral("narrow.json")));
+        ASSERT_TRUE(config.open(QIODevice::WriteOnly));
+        config.write(R"({"limits": {"min": -10, "max": 60}})");
+        config.close();
+        observerPort = deltalab::test::freeLoopbackPort();
+        ASSERT_TRUE(
+            robot.start(QStringLiteral(DELTASIM_BINARY),
+                        {QStringLiteral("--port"), QStringLiteral("0"), QStringLiteral("--instant"),
+                         QStringLiteral("--config"), config.fileName(),
+                         QStringLiteral("--observer-port"), QString::number(observerPort)}))
+            << robot.log().toStdString();
+    }
+
+    QStringList at(quint16 port) const {
+        return {QStringLiteral("--host"), QStringLiteral("127.0.0.1"), QStringLiteral("--port"),
+                QString::number(port),    QStringLiteral("--timeout"), QStringLiteral("10")};
+    }
+
+    QString csv() {
+        const QString path = dir.filePath(QStringLiteral("points.csv"));
+        QFile f(path);
+        EXPECT_TRUE(f.open(QIODevice::WriteOnly));
+        f.write("point,a1,a2,a3,v1,v2,v3\n"
+                "P[1],10,20,30,0,0,0\n"
+                "P[2],10,70,30,0,0,0\n" // inside deltactl's -20…89, outside the robot's -10…60
+                "P[3],0,0,0,0,0,0\n");
+        return path;
+    }
+
+    deltalab::test::PeerProcess robot;
+    quint16 observerPort = 0;
+    QTemporaryDir dir;
+};
+
+TEST_F(DeltactlRefused, MoveOutsideTheRobotsOwnLimitsExits2WithException3) {
+    const CommandRun run = deltactl(QStringList{"move", "10", "70", "30"} + at(robot.port()));
+    EXPECT_EQ(run.code, 2) << run.err.toStdString();
+    EXPECT_TRUE(run.err.contains(QStringLiteral("refused the target: exception 3")))
+        << run.err.toStdString();
+}
+
+TEST_F(DeltactlRefused, ReplayStopsAtTheRefusedRowAndExits2) {
+    const CommandRun run = deltactl(QStringList{"replay", csv()} + at(robot.port()));
+    EXPECT_EQ(run.code, 2) << run.err.toStdString();
+    EXPECT_EQ(lines(run.out), QStringList{"row 1 of 3 reached"}) << run.out.toStdString();
+    EXPECT_TRUE(run.err.contains(QStringLiteral("row 2"))) << run.err.toStdString();
+}
+
+TEST_F(DeltactlRefused, MoveOnAnObserverPortExits3WithException1) {
+    const CommandRun run = deltactl(QStringList{"move", "10", "20", "30"} + at(observerPort));
+    EXPECT_EQ(run.code, 3) << run.err.toStdString();
+    EXPECT_TRUE(run.err.contains(QStringLiteral("exception 1 (illegal function)")))
+        << run.err.toStdString();
+}
+
+TEST_F(DeltactlRefused, ReplayOnAnObserverPortExits3AndMonitorWorks) {
+    const CommandRun replay = deltactl(QStringList{"replay", csv()} + at(observerPort));
+    EXPECT_EQ(replay.code, 3) << replay.err.toStdString();
+    EXPECT_TRUE(lines(replay.out).filter(QStringLiteral("reached")).isEmpty())
+        << replay.out.toStdString();
+    const CommandRun monitor = deltactl(QStringList{"monitor", "--count", "1"} + at(observerPort));
+    EXPECT_EQ(monitor.code, 0) << monitor.err.toStdString();
+    EXPECT_EQ(lines(monitor.out).size(), 1) << monitor.out.toStdString();
+}
+
 } // namespace
