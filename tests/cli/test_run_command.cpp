@@ -97,6 +97,21 @@ TEST_F(DeltactlRun, SquareRunsItsFourLMovesToEnd) {
         << run.out.toStdString();
 }
 
+TEST_F(DeltactlRun, ABusyRobotDelaysTheProgramButSkipsNoMove) {
+    // A fifth of all requests, targets included, answered 06 (server busy): each refused
+    // target is sent again, never dropped and never taken for a refusal.
+    ASSERT_NO_FATAL_FAILURE(
+        startRobot(R"({"faults": {"exceptionFraction": 0.2, "exceptionCode": 6, "seed": 7}})"));
+    const CommandRun run = deltactl(QStringList{"run", kPrograms + "/square.ls"} + at());
+    EXPECT_EQ(run.code, 0) << run.err.toStdString();
+    EXPECT_EQ(
+        lines(run.out),
+        (QStringList{"7: J P[1:Corner A] 50% FINE", "8: L P[2:Corner B] 100mm/sec CNT50",
+                     "9: L P[3:Corner C] 100mm/sec CNT50", "10: L P[4:Corner D] 6000cm/min CNT50",
+                     "11: L P[1:Corner A] 100mm/sec FINE", "END: 8 statements"}))
+        << run.out.toStdString();
+}
+
 TEST_F(DeltactlRun, CounterLoopMakesFiveStrokesAndEnds) {
     ASSERT_NO_FATAL_FAILURE(startRobot());
     const CommandRun run = deltactl(QStringList{"run", kPrograms + "/counter_loop.ls"} + at());
