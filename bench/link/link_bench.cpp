@@ -48,6 +48,8 @@
 #include <deltalab/link/robot_link.h>
 #include <deltalab/sim/virtual_robot_server.h>
 
+#include "../support/event_loop_wait.h"
+
 namespace {
 
 namespace regs = deltalab::core::regs;
@@ -89,18 +91,7 @@ void report(benchmark::State& state, std::vector<double> us) {
 
 /// Runs this thread's event loop until `done` or the limit; false on the limit.
 bool waitFor(const std::function<bool()>& done, int limitMs = kWaitLimitMs) {
-    QElapsedTimer clock;
-    clock.start();
-    // Queued signals wake the loop; this timer only bounds a wait for one that never comes.
-    QTimer wake;
-    wake.start(20);
-    while (!done()) {
-        if (clock.elapsed() > limitMs) {
-            return false;
-        }
-        QCoreApplication::processEvents(QEventLoop::WaitForMoreEvents);
-    }
-    return true;
+    return deltalab::bench::waitFor(done, limitMs);
 }
 
 /// A VirtualRobotServer (instant mode) created in, and living in, a thread of its own. It also

@@ -55,6 +55,8 @@
 #include <deltalab/link/replay_driver.h>
 #include <deltalab/link/robot_link.h>
 
+#include "../support/event_loop_wait.h"
+
 namespace {
 
 namespace regs = deltalab::core::regs;
@@ -121,18 +123,7 @@ void report(benchmark::State& state, std::size_t points, double wallS) {
 
 /// Runs this thread's event loop until `done` or the limit; false on the limit.
 bool waitFor(const std::function<bool()>& done, int limitMs = kWaitLimitMs) {
-    QElapsedTimer clock;
-    clock.start();
-    // Queued signals wake the loop; this timer only bounds a wait for one that never comes.
-    QTimer wake;
-    wake.start(20);
-    while (!done()) {
-        if (clock.elapsed() > limitMs) {
-            return false;
-        }
-        QCoreApplication::processEvents(QEventLoop::WaitForMoreEvents);
-    }
-    return true;
+    return deltalab::bench::waitFor(done, limitMs);
 }
 
 /// `pollMs` 0: the status is read right after the write; otherwise on the next tick of a

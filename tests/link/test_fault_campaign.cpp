@@ -23,6 +23,7 @@
 #include <deltalab/link/robot_link.h>
 
 #include "fault_proxy.h"
+#include "link_test_support.h"
 #include "peer_process.h"
 #include "qt_gtest.h"
 
@@ -38,14 +39,8 @@ constexpr int kConnectMs = 15000;
 constexpr int kCampaignMs = 60000;
 
 LinkSettings settingsFor(quint16 port) {
-    LinkSettings s;
-    s.host = QStringLiteral("127.0.0.1");
-    s.port = port;
-    s.pollIntervalMs = 20;
-    s.timeoutMs = 300;
-    s.reconnectMinMs = 50;
-    s.reconnectMaxMs = 200;
-    s.maxConsecutiveTimeouts = 3;
+    LinkSettings s = test::fastLoopbackSettings(port);
+    s.maxConsecutiveTimeouts = 3; // the campaign counts on three missed replies per reconnect
     return s;
 }
 
@@ -118,17 +113,6 @@ std::vector<int> targetRows(const FaultProxy& proxy, const core::PointList& poin
         return ::testing::AssertionFailure() << "the last write is row " << previous;
     }
     return ::testing::AssertionSuccess();
-}
-
-std::vector<std::size_t> reachedRows(const QSignalSpy& events) {
-    std::vector<std::size_t> rows;
-    for (const auto& e : events) {
-        const auto event = e.first().value<core::ReplayEvent>();
-        if (event.type == core::ReplayEventType::PointReached) {
-            rows.push_back(event.row);
-        }
-    }
-    return rows;
 }
 
 /// The deltasim program on a fixed port, so that it can be killed and started again there.
@@ -273,7 +257,7 @@ TEST(FaultCampaign, GuiReplayReachesEveryPointInOrderThroughEveryFault) {
     for (std::size_t i = 0; i < allRows.size(); ++i) {
         allRows[i] = i;
     }
-    EXPECT_EQ(reachedRows(events), allRows);
+    EXPECT_EQ(test::reachedRows(events), allRows);
     EXPECT_EQ(driver.engine().pointsReached(), static_cast<std::size_t>(kPoints));
     // On the wire: only the list's points, in list order (a row may go again after a fault).
     EXPECT_TRUE(inListOrder(targetRows(proxy, points), kPoints));

@@ -18,6 +18,7 @@
 #include <deltalab/link/robot_link.h>
 #include <deltalab/sim/virtual_robot_server.h>
 
+#include "link_test_support.h"
 #include "peer_process.h"
 #include "qt_gtest.h"
 
@@ -27,17 +28,8 @@ namespace {
 namespace regs = core::regs;
 using regs::WordOrder;
 
-LinkSettings settingsFor(quint16 port, WordOrder order = WordOrder::ABCD) {
-    LinkSettings s;
-    s.host = QStringLiteral("127.0.0.1");
-    s.port = port;
-    s.pollIntervalMs = 20;
-    s.timeoutMs = 300;
-    s.reconnectMinMs = 50;
-    s.reconnectMaxMs = 200;
-    s.wordOrder = order;
-    return s;
-}
+using test::fastLoopbackSettings;
+using test::reachedRows;
 
 /// The lab robot; `timeFactor` 0 = instant (every accepted target reached at once).
 sim::SimConfig simConfig(double timeFactor, WordOrder order = WordOrder::ABCD) {
@@ -62,18 +54,6 @@ core::PointList threePoints() {
     list.add({"P[2]", {20, 30, 40}, {0, 0, 0}});
     list.add({"P[3]", {5, 5, 5}, {0, 0, 0}});
     return list;
-}
-
-/// Rows of the PointReached events, in the order they came.
-std::vector<std::size_t> reachedRows(const QSignalSpy& events) {
-    std::vector<std::size_t> rows;
-    for (const auto& e : events) {
-        const auto event = e.first().value<core::ReplayEvent>();
-        if (event.type == core::ReplayEventType::PointReached) {
-            rows.push_back(event.row);
-        }
-    }
-    return rows;
 }
 
 bool connectLink(RobotLink& link, const LinkSettings& s) {
@@ -101,7 +81,7 @@ TEST_P(DeltasimWordOrder, ServerHoldsExactlyTheFloatsSent) {
     sim::VirtualRobotServer server(simConfig(0, c.order));
     ASSERT_TRUE(server.listen(QHostAddress::LocalHost, 0)) << server.errorString().toStdString();
     RobotLink link;
-    ASSERT_TRUE(connectLink(link, settingsFor(server.serverPort(), c.order)));
+    ASSERT_TRUE(connectLink(link, fastLoopbackSettings(server.serverPort(), c.order)));
     ASSERT_EQ(link.mapSupport(), MapSupport::Extended);
 
     const core::JointAngles target{23.456, -7.25, 33.125};
@@ -154,7 +134,7 @@ TEST_P(DeltasimReplay, EachPointIsReachedInOrderBeforeTheNextIsSent) {
     sim::VirtualRobotServer server(simConfig(GetParam()));
     ASSERT_TRUE(server.listen(QHostAddress::LocalHost, 0)) << server.errorString().toStdString();
     RobotLink link;
-    ASSERT_TRUE(connectLink(link, settingsFor(server.serverPort())));
+    ASSERT_TRUE(connectLink(link, fastLoopbackSettings(server.serverPort())));
     ReplayDriver driver(link);
     driver.setPointTimeout(10000);
     QSignalSpy events(&driver, &ReplayDriver::replayEvent);
@@ -217,7 +197,7 @@ TEST_P(DeltasimRefuses, TargetIsRefusedWithException3AndThePreviousTargetKept) {
     sim::VirtualRobotServer server(simConfig(0));
     ASSERT_TRUE(server.listen(QHostAddress::LocalHost, 0)) << server.errorString().toStdString();
     RobotLink link;
-    ASSERT_TRUE(connectLink(link, settingsFor(server.serverPort())));
+    ASSERT_TRUE(connectLink(link, fastLoopbackSettings(server.serverPort())));
     QSignalSpy reached(&link, &RobotLink::positionReached);
     link.sendJointTarget({10, 20, 30}, {0, 0, 0}, 1);
     ASSERT_TRUE(reached.wait(5000));
@@ -234,7 +214,9 @@ TEST_P(DeltasimRefuses, TargetIsRefusedWithException3AndThePreviousTargetKept) {
     EXPECT_EQ(moveBlock(server), before);
     EXPECT_EQ(server.registers().lastReject(), GetParam().reason);
     // The link saw the reason too (input 19) and still works.
-    ASSERT_EVENTUALLY((link.lastFeedback().rejectReason) == (static_cast<std::uint16_t>(GetParam().reason)), 5000);
+    ASSERT_EVENTUALLY((link.lastFeedback().rejectReason) ==
+                          (static_cast<std::uint16_t>(GetParam().reason)),
+                      5000);
     EXPECT_EQ(link.state(), LinkState::Connected);
     link.sendJointTarget({5, 5, 5}, {0, 0, 0}, 3);
     ASSERT_EVENTUALLY(reached.last().first().value<quint16>() == 3, 5000);
@@ -262,7 +244,7 @@ TEST(DeltasimFault, ServerAnsweringExceptionsNeverHangsTheLink) {
     RobotLink link;
     QSignalSpy states(&link, &RobotLink::stateChanged);
     QSignalSpy traffic(&link, &RobotLink::trafficLogged);
-    ASSERT_TRUE(connectLink(link, settingsFor(server.serverPort())));
+    ASSERT_TRUE(connectLink(link, fastLoopbackSettings(server.serverPort())));
     // An exception is not an "illegal address": the map is still the full one.
     EXPECT_EQ(link.mapSupport(), MapSupport::Extended);
 
@@ -308,7 +290,7 @@ TEST(DeltasimFault, ExceptionOnTheDetectionReadIsRetriedNotTakenForTheOriginalBl
         ASSERT_TRUE(server.listen(QHostAddress::LocalHost, 0));
         RobotLink link;
         QSignalSpy traffic(&link, &RobotLink::trafficLogged);
-        ASSERT_TRUE(connectLink(link, settingsFor(server.serverPort())));
+        ASSERT_TRUE(connectLink(link, fastLoopbackSettings(server.serverPort())));
         ASSERT_FALSE(traffic.isEmpty());
         const auto first = traffic.first().first().value<TrafficEntry>();
         if (first.functionCode == 4 && first.exceptionCode == 6) {
@@ -329,7 +311,7 @@ TEST(DeltasimFault, SlowServerWithinTheTimeoutStillWorks) {
     RobotLink link;
     QSignalSpy states(&link, &RobotLink::stateChanged);
     QSignalSpy traffic(&link, &RobotLink::trafficLogged);
-    ASSERT_TRUE(connectLink(link, settingsFor(server.serverPort()))); // timeout 300 ms
+    ASSERT_TRUE(connectLink(link, fastLoopbackSettings(server.serverPort()))); // timeout 300 ms
     QSignalSpy reached(&link, &RobotLink::positionReached);
     link.sendJointTarget({10, 20, 30}, {0, 0, 0}, 11);
     ASSERT_TRUE(reached.wait(5000));
@@ -352,7 +334,7 @@ TEST(DeltasimFault, ServerSlowerThanTheTimeoutIsDroppedAndReconnectedWhenItRecov
     auto server = std::make_unique<sim::VirtualRobotServer>(slowConfig);
     ASSERT_TRUE(server->listen(QHostAddress::LocalHost, port));
     RobotLink link;
-    LinkSettings s = settingsFor(port);
+    LinkSettings s = fastLoopbackSettings(port);
     s.timeoutMs = 150;
     s.maxConsecutiveTimeouts = 2;
     QSignalSpy states(&link, &RobotLink::stateChanged);
@@ -382,7 +364,7 @@ TEST(DeltasimProcess, KilledMidReplayPausesReconnectsAndResumesAtThePoint) {
     // Real time: each 10° move takes ≈ 0.3 s, so the kill lands while P[2] is on its way.
     ASSERT_TRUE(robot->start(QStringLiteral(DELTASIM_BINARY), args)) << robot->log().toStdString();
     RobotLink link;
-    ASSERT_TRUE(connectLink(link, settingsFor(port)));
+    ASSERT_TRUE(connectLink(link, fastLoopbackSettings(port)));
     ReplayDriver driver(link);
     driver.setPointTimeout(10000);
     QSignalSpy events(&driver, &ReplayDriver::replayEvent);

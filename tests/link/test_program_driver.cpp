@@ -18,6 +18,7 @@
 #include <deltalab/link/robot_link.h>
 #include <deltalab/sim/virtual_robot_server.h>
 
+#include "link_test_support.h"
 #include "qt_gtest.h"
 
 namespace deltalab::link {
@@ -47,14 +48,7 @@ protected:
         server = std::make_unique<sim::VirtualRobotServer>(c);
         ASSERT_TRUE(server->listen(QHostAddress::LocalHost, 0))
             << server->errorString().toStdString();
-        LinkSettings s;
-        s.host = QStringLiteral("127.0.0.1");
-        s.port = server->serverPort();
-        s.pollIntervalMs = 20;
-        s.timeoutMs = 300;
-        s.reconnectMinMs = 50;
-        s.reconnectMaxMs = 200;
-        link.connectTo(s);
+        link.connectTo(test::fastLoopbackSettings(server->serverPort()));
         ASSERT_EVENTUALLY(link.state() == LinkState::Connected, 10000);
         driver = std::make_unique<ProgramDriver>(link, core::DeltaKinematics{});
         driver->setMotionTimeout(10000);

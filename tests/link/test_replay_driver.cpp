@@ -9,6 +9,7 @@
 
 #include <deltalab/link/replay_driver.h>
 
+#include "link_test_support.h"
 #include "peer_process.h"
 #include "qt_gtest.h"
 
@@ -33,16 +34,7 @@ protected:
                extra;
     }
 
-    LinkSettings settingsFor(quint16 port) const {
-        LinkSettings s;
-        s.host = QStringLiteral("127.0.0.1");
-        s.port = port;
-        s.pollIntervalMs = 20;
-        s.timeoutMs = 300;
-        s.reconnectMinMs = 50;
-        s.reconnectMaxMs = 200;
-        return s;
-    }
+    static LinkSettings settingsFor(quint16 port) { return test::fastLoopbackSettings(port); }
 
     /// θ1 of every target write in the peer's log, in order.
     std::vector<float> targetsLogged() const {

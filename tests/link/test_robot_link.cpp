@@ -11,6 +11,7 @@
 
 #include <deltalab/link/robot_link.h>
 
+#include "link_test_support.h"
 #include "peer_process.h"
 #include "qt_gtest.h"
 
@@ -32,16 +33,7 @@ protected:
         return peer.start(QStringLiteral("/usr/bin/python3"), args);
     }
 
-    LinkSettings settingsFor(quint16 port) const {
-        LinkSettings s;
-        s.host = QStringLiteral("127.0.0.1");
-        s.port = port;
-        s.pollIntervalMs = 20;
-        s.timeoutMs = 300;
-        s.reconnectMinMs = 50;
-        s.reconnectMaxMs = 200;
-        return s;
-    }
+    static LinkSettings settingsFor(quint16 port) { return test::fastLoopbackSettings(port); }
 
     bool connectLink(const LinkSettings& s) {
         QSignalSpy mapSpy(&link, &RobotLink::mapDetected);

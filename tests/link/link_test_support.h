@@ -1,0 +1,43 @@
+#pragma once
+
+/// What the link tests share: link settings for a peer on 127.0.0.1 tuned for tests, and the
+/// rows a replay reported reached.
+
+#include <cstddef>
+#include <vector>
+
+#include <QSignalSpy>
+
+#include <deltalab/core/replay_engine.h>
+#include <deltalab/link/link_types.h>
+
+namespace deltalab::test {
+
+/// 127.0.0.1:`port` with 20 ms polls, 300 ms timeouts and reconnects after 50–200 ms: a test
+/// sees a drop and a recovery within a second.
+inline link::LinkSettings
+fastLoopbackSettings(quint16 port, core::regs::WordOrder order = core::regs::WordOrder::ABCD) {
+    link::LinkSettings s;
+    s.host = QStringLiteral("127.0.0.1");
+    s.port = port;
+    s.pollIntervalMs = 20;
+    s.timeoutMs = 300;
+    s.reconnectMinMs = 50;
+    s.reconnectMaxMs = 200;
+    s.wordOrder = order;
+    return s;
+}
+
+/// Rows of the PointReached events in a spy on ReplayDriver::replayEvent, in the order they came.
+inline std::vector<std::size_t> reachedRows(const QSignalSpy& events) {
+    std::vector<std::size_t> rows;
+    for (const auto& e : events) {
+        const auto event = e.first().value<core::ReplayEvent>();
+        if (event.type == core::ReplayEventType::PointReached) {
+            rows.push_back(event.row);
+        }
+    }
+    return rows;
+}
+
+} // namespace deltalab::test
