@@ -43,6 +43,12 @@ QStringList lines(const QString& text) {
     return text.split(QLatin1Char('\n'), Qt::SkipEmptyParts);
 }
 
+/// What `deltactl run square.ls` prints: each of its moves, then the end.
+const QStringList kSquareTrace{
+    "7: J P[1:Corner A] 50% FINE",        "8: L P[2:Corner B] 100mm/sec CNT50",
+    "9: L P[3:Corner C] 100mm/sec CNT50", "10: L P[4:Corner D] 6000cm/min CNT50",
+    "11: L P[1:Corner A] 100mm/sec FINE", "END: 8 statements"};
+
 class DeltactlRun : public ::testing::Test {
 protected:
     /// deltasim --instant, with a --config file when `configJson` is given.
@@ -89,12 +95,7 @@ TEST_F(DeltactlRun, SquareRunsItsFourLMovesToEnd) {
     ASSERT_NO_FATAL_FAILURE(startRobot());
     const CommandRun run = deltactl(QStringList{"run", kPrograms + "/square.ls"} + at());
     EXPECT_EQ(run.code, 0) << run.err.toStdString();
-    EXPECT_EQ(
-        lines(run.out),
-        (QStringList{"7: J P[1:Corner A] 50% FINE", "8: L P[2:Corner B] 100mm/sec CNT50",
-                     "9: L P[3:Corner C] 100mm/sec CNT50", "10: L P[4:Corner D] 6000cm/min CNT50",
-                     "11: L P[1:Corner A] 100mm/sec FINE", "END: 8 statements"}))
-        << run.out.toStdString();
+    EXPECT_EQ(lines(run.out), kSquareTrace) << run.out.toStdString();
 }
 
 TEST_F(DeltactlRun, ABusyRobotDelaysTheProgramButSkipsNoMove) {
@@ -104,12 +105,7 @@ TEST_F(DeltactlRun, ABusyRobotDelaysTheProgramButSkipsNoMove) {
         startRobot(R"({"faults": {"exceptionFraction": 0.2, "exceptionCode": 6, "seed": 7}})"));
     const CommandRun run = deltactl(QStringList{"run", kPrograms + "/square.ls"} + at());
     EXPECT_EQ(run.code, 0) << run.err.toStdString();
-    EXPECT_EQ(
-        lines(run.out),
-        (QStringList{"7: J P[1:Corner A] 50% FINE", "8: L P[2:Corner B] 100mm/sec CNT50",
-                     "9: L P[3:Corner C] 100mm/sec CNT50", "10: L P[4:Corner D] 6000cm/min CNT50",
-                     "11: L P[1:Corner A] 100mm/sec FINE", "END: 8 statements"}))
-        << run.out.toStdString();
+    EXPECT_EQ(lines(run.out), kSquareTrace) << run.out.toStdString();
 }
 
 TEST_F(DeltactlRun, CounterLoopMakesFiveStrokesAndEnds) {
