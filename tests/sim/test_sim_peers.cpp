@@ -61,6 +61,29 @@ std::map<QString, QString> peerResults(const QString& out) {
     return result;
 }
 
+/// A pymodbus peer script run to completion (bounded): its "key value" lines, or why not.
+struct PymodbusRun {
+    bool finished = false;
+    bool missingPymodbus = false; ///< python3-pymodbus is not installed
+    int exitCode = -1;
+    QString log; ///< stdout and stderr, for a failure message
+    std::map<QString, QString> results;
+};
+
+PymodbusRun runPymodbusPeer(const QString& script, const QStringList& args) {
+    QProcess py;
+    py.start(DELTALAB_PYTHON3_PATH, QStringList{script} + args);
+    PymodbusRun run;
+    run.finished = py.waitForFinished(60000);
+    const QString out = QString::fromLocal8Bit(py.readAllStandardOutput());
+    const QString err = QString::fromLocal8Bit(py.readAllStandardError());
+    run.missingPymodbus = err.contains("No module named 'pymodbus'");
+    run.exitCode = py.exitCode();
+    run.log = out + err;
+    run.results = peerResults(out);
+    return run;
+}
+
 TEST(SimPeers, MbpollWritesAbcdFloatsWaitsForReachedAndReadsTheAngles) {
     if (!haveMbpoll()) {
         GTEST_SKIP() << "mbpoll is not installed (scripts/deps.sh installs it)";
@@ -113,17 +136,14 @@ TEST(SimPeers, MbpollWritesAbcdFloatsWaitsForReachedAndReadsTheAngles) {
 TEST(SimPeers, PymodbusSeesExceptionsAndManyClientsAreServed) {
     ServerThread server;
     ASSERT_NE(server.port(), 0);
-    QProcess py;
-    py.start(DELTALAB_PYTHON3_PATH,
-             {DELTALAB_PYMODBUS_PEER, "127.0.0.1", QString::number(server.port())});
-    ASSERT_TRUE(py.waitForFinished(60000));
-    const QString out = QString::fromLocal8Bit(py.readAllStandardOutput());
-    const QString err = QString::fromLocal8Bit(py.readAllStandardError());
-    if (err.contains("No module named 'pymodbus'")) {
+    PymodbusRun run =
+        runPymodbusPeer(DELTALAB_PYMODBUS_PEER, {"127.0.0.1", QString::number(server.port())});
+    ASSERT_TRUE(run.finished) << run.log.toStdString();
+    if (run.missingPymodbus) {
         GTEST_SKIP() << "python3-pymodbus is not installed (scripts/deps.sh installs it)";
     }
-    ASSERT_EQ(py.exitCode(), 0) << out.toStdString() << err.toStdString();
-    auto result = peerResults(out);
+    ASSERT_EQ(run.exitCode, 0) << run.log.toStdString();
+    auto& result = run.results;
     EXPECT_EQ(result["bad_function"], "1");
     EXPECT_EQ(result["bad_address"], "2");
     EXPECT_EQ(result["nan_target"], "3");
@@ -192,18 +212,15 @@ TEST(SimPeers, PymodbusOnTheObserverPortReadsEverythingAndEveryWriteGets01) {
     config.observerPort = 0;
     ServerThread server(config);
     ASSERT_NE(server.observerPort(), 0);
-    QProcess py;
-    py.start(DELTALAB_PYTHON3_PATH,
-             {DELTALAB_PYMODBUS_OBSERVER_PEER, "127.0.0.1", QString::number(server.port()),
-              QString::number(server.observerPort())});
-    ASSERT_TRUE(py.waitForFinished(60000));
-    const QString out = QString::fromLocal8Bit(py.readAllStandardOutput());
-    const QString err = QString::fromLocal8Bit(py.readAllStandardError());
-    if (err.contains("No module named 'pymodbus'")) {
+    PymodbusRun run = runPymodbusPeer(
+        DELTALAB_PYMODBUS_OBSERVER_PEER,
+        {"127.0.0.1", QString::number(server.port()), QString::number(server.observerPort())});
+    ASSERT_TRUE(run.finished) << run.log.toStdString();
+    if (run.missingPymodbus) {
         GTEST_SKIP() << "python3-pymodbus is not installed (scripts/deps.sh installs it)";
     }
-    ASSERT_EQ(py.exitCode(), 0) << out.toStdString() << err.toStdString();
-    auto result = peerResults(out);
+    ASSERT_EQ(run.exitCode, 0) << run.log.toStdString();
+    auto& result = run.results;
     EXPECT_EQ(result["move"], "0");
     EXPECT_EQ(result["observer_target"], "25.000 -10.000 35.000");
     EXPECT_EQ(result["observer_angles"], "25.000 -10.000 35.000");
