@@ -1,6 +1,7 @@
 // The deltasim program as DESIGN.md §8 specifies it, run as a process.
 
 #include <csignal>
+#include <functional>
 #include <vector>
 
 #include <QProcess>
@@ -102,30 +103,39 @@ TEST(DeltasimProgram, StopsCleanlyOnSigint) {
     EXPECT_EQ(stopWith(p, SIGINT), 0);
 }
 
-TEST(DeltasimProgram, RobotsTakeConsecutivePorts) {
-    // Find a free pair of ports; retry if something else grabs one meanwhile.
-    for (int attempt = 0; attempt < 5; ++attempt) {
+/// Calls `attempt(base)` with a port that was free a moment ago (and base + 1 < 65536) until it
+/// returns true — false means something else took base or base + 1 meanwhile; at most 5 tries.
+bool onAFreePairOfPorts(const std::function<bool(quint16 base)>& attempt) {
+    for (int tries = 0; tries < 5; ++tries) {
         QTcpServer probe;
-        ASSERT_TRUE(probe.listen(QHostAddress::LocalHost, 0));
+        if (!probe.listen(QHostAddress::LocalHost, 0)) {
+            return false;
+        }
         const quint16 base = probe.serverPort();
         probe.close();
-        if (base >= 65535) {
-            continue;
+        if (base < 65535 && attempt(base)) {
+            return true;
         }
+    }
+    return false;
+}
+
+TEST(DeltasimProgram, RobotsTakeConsecutivePorts) {
+    const bool ran = onAFreePairOfPorts([](quint16 base) {
         QProcess p;
         const auto ports =
             startDeltasim(p, {"--port", QString::number(base), "--robots", "2", "--instant"}, 2);
         if (ports.size() != 2) {
             p.kill();
             p.waitForFinished(2000);
-            continue;
+            return false;
         }
         EXPECT_EQ(ports[0], base);
         EXPECT_EQ(ports[1], base + 1);
         EXPECT_EQ(stopWith(p, SIGTERM), 0);
-        return;
-    }
-    FAIL() << "no free pair of consecutive ports found";
+        return true;
+    });
+    EXPECT_TRUE(ran) << "no free pair of consecutive ports found";
 }
 
 TEST(DeltasimProgram, ConfigFileSetsTheRobotAndItsFaults) {
@@ -188,30 +198,23 @@ TEST(DeltasimProgram, PrintsAnObserverLineAfterEachListeningLine) {
 }
 
 TEST(DeltasimProgram, ObserversTakeConsecutivePorts) {
-    for (int attempt = 0; attempt < 5; ++attempt) {
-        QTcpServer probe;
-        ASSERT_TRUE(probe.listen(QHostAddress::LocalHost, 0));
-        const quint16 base = probe.serverPort();
-        probe.close();
-        if (base >= 65535) {
-            continue;
-        }
+    const bool ran = onAFreePairOfPorts([](quint16 base) {
         QProcess p;
         p.start(DELTALAB_DELTASIM_PATH, {"--port", "0", "--robots", "2", "--observer-port",
                                          QString::number(base), "--instant"});
-        ASSERT_TRUE(p.waitForStarted(5000));
+        EXPECT_TRUE(p.waitForStarted(5000));
         const QStringList lines = readLines(p, 4);
         if (lines.size() != 4) {
             p.kill();
             p.waitForFinished(2000);
-            continue; // something else took one of the ports meanwhile
+            return false;
         }
         EXPECT_EQ(portOf(lines[1], "observer"), base);
         EXPECT_EQ(portOf(lines[3], "observer"), base + 1);
         EXPECT_EQ(stopWith(p, SIGTERM), 0);
-        return;
-    }
-    FAIL() << "no free pair of consecutive ports found";
+        return true;
+    });
+    EXPECT_TRUE(ran) << "no free pair of consecutive ports found";
 }
 
 TEST(DeltasimProgram, ObserverPortTakenExits3AndNeverClaimsToListen) {
