@@ -11,6 +11,7 @@
 #include <QCoreApplication>
 #include <QSettings>
 #include <QStandardPaths>
+#include <QTemporaryDir>
 #include <gtest/gtest.h>
 
 int main(int argc, char** argv) {
@@ -20,11 +21,18 @@ int main(int argc, char** argv) {
     ::testing::InitGoogleTest(&argc, argv);
 #ifdef DELTALAB_TEST_WIDGETS
     QApplication app(argc, argv);
-    // Settings and files of GUI tests go to a throw-away location, never the user's.
+    // Settings and files of GUI tests go to a throw-away location, never the user's. Settings
+    // get a folder of this process's own: ctest -j2 runs two test processes at once, and one
+    // starting must not wipe or overwrite the settings another is between saving and reading.
     QStandardPaths::setTestModeEnabled(true);
     QApplication::setOrganizationName(QStringLiteral("DeltaLabTests"));
     QApplication::setApplicationName(QStringLiteral("DeltaLabTests"));
-    QSettings().clear();
+    const QTemporaryDir settingsDir;
+    if (!settingsDir.isValid()) {
+        return 1;
+    }
+    QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settingsDir.path());
+    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, settingsDir.path());
 #else
     QCoreApplication app(argc, argv);
 #endif
