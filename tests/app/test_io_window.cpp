@@ -106,7 +106,10 @@ TEST_F(IoWindowTest, TogglingRo1TurnsTheEffectorLampAndStatusOn) {
 
     QTest::mouseClick(window->robotOutputButton(1), Qt::LeftButton);
     ASSERT_EVENTUALLY(!window->effectorLamp()->isOn(), kTimeoutMs);
-    EXPECT_FALSE(session.link().lastFeedback().status & regs::kStatusEffectorOn);
+    // The lamp is coil 0 and the status bit is input 18: two reads of one poll, and the write
+    // can land between them, so the status may say OFF a poll after the lamp.
+    ASSERT_EVENTUALLY(!(session.link().lastFeedback().status & regs::kStatusEffectorOn),
+                      kTimeoutMs);
 }
 
 /// Real time ×2 so that a move lasts long enough to be seen polling.
