@@ -18,43 +18,16 @@
 
 #include <deltalab/core/register_map.h>
 
+#include "deltactl_process.h"
 #include "peer_process.h"
 
 namespace {
 
 namespace regs = deltalab::core::regs;
 
-struct CommandRun {
-    int code = -1;
-    QString out;
-    QString err;
-    qint64 elapsedMs = 0;
-};
-
-/// Runs the deltactl binary to completion (bounded) and collects what it printed.
-CommandRun deltactl(const QStringList& args, int limitMs = 30000) {
-    QProcess process;
-    QSignalSpy finished(&process, &QProcess::finished);
-    QElapsedTimer clock;
-    clock.start();
-    process.start(QStringLiteral(DELTACTL_BINARY), args);
-    CommandRun run;
-    if (!finished.wait(limitMs)) {
-        process.kill();
-        finished.wait(5000);
-        run.err = QStringLiteral("deltactl did not finish in %1 ms").arg(limitMs);
-        return run;
-    }
-    run.elapsedMs = clock.elapsed();
-    run.code = process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -1;
-    run.out = QString::fromUtf8(process.readAllStandardOutput());
-    run.err = QString::fromUtf8(process.readAllStandardError());
-    return run;
-}
-
-QStringList lines(const QString& text) {
-    return text.split(QLatin1Char('\n'), Qt::SkipEmptyParts);
-}
+using deltalab::test::CommandRun;
+using deltalab::test::deltactl;
+using deltalab::test::lines;
 
 class DeltactlAgainstDeltasim : public ::testing::Test {
 protected:

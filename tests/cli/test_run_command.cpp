@@ -10,37 +10,21 @@
 #include <QTest>
 #include <gtest/gtest.h>
 
+#include "deltactl_process.h"
 #include "peer_process.h"
 
 namespace {
 
 const QString kPrograms = QStringLiteral(DELTALAB_PROGRAMS_DIR);
 
-struct CommandRun {
-    int code = -1;
-    QString out;
-    QString err;
-};
+using deltalab::test::CommandRun;
+using deltalab::test::lines;
 
-CommandRun deltactl(const QStringList& args, int limitMs = 60000) {
-    QProcess process;
-    QSignalSpy finished(&process, &QProcess::finished);
-    process.start(QStringLiteral(DELTACTL_BINARY), args);
-    CommandRun run;
-    if (!finished.wait(limitMs)) {
-        process.kill();
-        finished.wait(5000);
-        run.err = QStringLiteral("deltactl did not finish in %1 ms").arg(limitMs);
-        return run;
-    }
-    run.code = process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -1;
-    run.out = QString::fromUtf8(process.readAllStandardOutput());
-    run.err = QString::fromUtf8(process.readAllStandardError());
-    return run;
-}
+/// A program run may take longer than a single move or replay.
+constexpr int kRunLimitMs = 60000;
 
-QStringList lines(const QString& text) {
-    return text.split(QLatin1Char('\n'), Qt::SkipEmptyParts);
+CommandRun deltactl(const QStringList& args) {
+    return deltalab::test::deltactl(args, kRunLimitMs);
 }
 
 /// What `deltactl run square.ls` prints: each of its moves, then the end.
