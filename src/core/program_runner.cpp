@@ -92,6 +92,24 @@ void ProgramRunner::setOverride(int percent) {
     m_override = std::clamp(percent, 1, 100);
 }
 
+// Labels and FOR/ENDFOR pairs of a loaded program.
+void ProgramRunner::Loaded::index() {
+    std::vector<std::size_t> open;
+    match.assign(program.lines.size(), kNone);
+    for (std::size_t i = 0; i < program.lines.size(); ++i) {
+        const Statement& s = program.lines[i].statement;
+        if (s.kind == StatementKind::Label) {
+            labels.emplace(s.index, i);
+        } else if (s.kind == StatementKind::For) {
+            open.push_back(i);
+        } else if (s.kind == StatementKind::EndFor && !open.empty()) {
+            match[i] = open.back();
+            match[open.back()] = i;
+            open.pop_back();
+        }
+    }
+}
+
 RunResult ProgramRunner::start(const Program& program, const PointList& points,
                                ProgramLoader loader, bool startPaused) {
     if (active()) {
@@ -114,24 +132,7 @@ RunResult ProgramRunner::start(const Program& program, const PointList& points,
     Loaded main;
     main.program = program;
     m_programs.push_back(std::move(main));
-    // Labels and FOR/ENDFOR pairs of every loaded program.
-    auto index = [](Loaded& l) {
-        std::vector<std::size_t> open;
-        l.match.assign(l.program.lines.size(), kNone);
-        for (std::size_t i = 0; i < l.program.lines.size(); ++i) {
-            const Statement& s = l.program.lines[i].statement;
-            if (s.kind == StatementKind::Label) {
-                l.labels.emplace(s.index, i);
-            } else if (s.kind == StatementKind::For) {
-                open.push_back(i);
-            } else if (s.kind == StatementKind::EndFor && !open.empty()) {
-                l.match[i] = open.back();
-                l.match[open.back()] = i;
-                open.pop_back();
-            }
-        }
-    };
-    index(m_programs.back());
+    m_programs.back().index();
     m_stack.push_back({0, 0});
     m_currentProgram = 0;
     m_current = program.lines.empty() ? SourcePos{} : program.lines[0].statement.pos;
@@ -355,20 +356,7 @@ bool ProgramRunner::call(const std::string& name, std::size_t returnLine) {
         if (l.program.name.empty()) {
             l.program.name = name;
         }
-        std::vector<std::size_t> open;
-        l.match.assign(l.program.lines.size(), kNone);
-        for (std::size_t i = 0; i < l.program.lines.size(); ++i) {
-            const Statement& s = l.program.lines[i].statement;
-            if (s.kind == StatementKind::Label) {
-                l.labels.emplace(s.index, i);
-            } else if (s.kind == StatementKind::For) {
-                open.push_back(i);
-            } else if (s.kind == StatementKind::EndFor && !open.empty()) {
-                l.match[i] = open.back();
-                l.match[open.back()] = i;
-                open.pop_back();
-            }
-        }
+        l.index();
         m_programs.push_back(std::move(l));
         found = m_programs.size() - 1;
     }

@@ -175,6 +175,9 @@ private:
         Program program;
         std::map<int, std::size_t> labels; ///< label → line index
         std::vector<std::size_t> match;    ///< FOR ↔ ENDFOR line index; npos when unmatched
+
+        /// Fills labels and match from program.
+        void index();
     };
     struct Segment {
         JointAngles angles = JointAngles::Zero();
