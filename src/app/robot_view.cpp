@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include <QLinearGradient>
 #include <QMouseEvent>
@@ -439,11 +440,14 @@ void RobotView::requestEnvelope() {
 
 void RobotView::onEnvelopeFinished() {
     const QFuture<EnvelopeResult> future = m_envelopeWatcher.future();
-    if (future.resultCount() > 0 && future.result().geometry == kinematics().geometry()) {
-        m_envelope = future.result().outlines;
-        m_envelopeValid = true;
-        update();
-        emit envelopeChanged();
+    if (future.resultCount() > 0) {
+        EnvelopeResult result = future.result();
+        if (result.geometry == kinematics().geometry()) {
+            m_envelope = std::move(result.outlines);
+            m_envelopeValid = true;
+            update();
+            emit envelopeChanged();
+        }
     }
     if (m_envelopeAgain) {
         m_envelopeAgain = false;
