@@ -12,6 +12,7 @@
 #include <deltalab/link/replay_driver.h>
 #include <deltalab/link/robot_link.h>
 
+#include "app_guard.h"
 #include "cli_args.h"
 #include "commands.h"
 #include "link_options.h"
@@ -59,19 +60,6 @@ private:
     QEventLoop m_loop;
     QTimer m_deadline;
     bool m_timedOut = false;
-};
-
-/// QCoreApplication for the command's lifetime when the caller (main, a test) has none.
-struct AppGuard {
-    AppGuard() {
-        if (!QCoreApplication::instance()) {
-            static int argc = 1;
-            static char name[] = "deltactl";
-            static char* argv[] = {name, nullptr};
-            m_app = std::make_unique<QCoreApplication>(argc, argv);
-        }
-    }
-    std::unique_ptr<QCoreApplication> m_app;
 };
 
 std::string describeLink(const link::RobotLink& l) {

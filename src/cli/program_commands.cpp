@@ -22,6 +22,7 @@
 #include <deltalab/link/program_driver.h>
 #include <deltalab/link/robot_link.h>
 
+#include "app_guard.h"
 #include "cli_args.h"
 #include "commands.h"
 #include "link_options.h"
@@ -120,19 +121,6 @@ bool loadAndCheck(const CliArgs& args, std::ostream& err, const core::DeltaKinem
     *code = kExitOk;
     return true;
 }
-
-/// QCoreApplication for the command's lifetime when the caller (main, a test) has none.
-struct AppGuard {
-    AppGuard() {
-        if (!QCoreApplication::instance()) {
-            static int argc = 1;
-            static char name[] = "deltactl";
-            static char* argv[] = {name, nullptr};
-            m_app = std::make_unique<QCoreApplication>(argc, argv);
-        }
-    }
-    std::unique_ptr<QCoreApplication> m_app;
-};
 
 /// Whether `deltactl run` prints a line when the statement starts.
 bool printed(core::tp::StatementKind kind) {
