@@ -179,10 +179,18 @@ TEST_F(LinkAgainstPeer, ServerAbsentAtConnectIsRetriedUntilItAppears) {
     const quint16 port = test::freeLoopbackPort();
     QSignalSpy states(&link, &RobotLink::stateChanged);
     link.connectTo(settingsFor(port));
-    ASSERT_EVENTUALLY(states.count() >= 3, 5000); // connecting, refused + retry, ...
+    // connecting, refused + retry, connecting again, ...: the state at any moment may be either,
+    // so look for the retry among the changes seen, not in the current one.
+    const auto sawRetry = [&] {
+        for (const QList<QVariant>& change : states) {
+            if (change.at(1).toString().contains(QStringLiteral("retrying"))) {
+                return true;
+            }
+        }
+        return false;
+    };
+    ASSERT_EVENTUALLY(states.count() >= 3 && sawRetry(), 5000);
     EXPECT_NE(link.state(), LinkState::Connected);
-    EXPECT_TRUE(link.stateReason().contains(QStringLiteral("retrying")))
-        << link.stateReason().toStdString();
     ASSERT_TRUE(startPeer({}, port)) << peer.log().toStdString();
     ASSERT_EVENTUALLY((link.state()) == (LinkState::Connected), 10000);
 }
