@@ -8,8 +8,14 @@ function(deltalab_fuzzer name)
     set(found ${CMAKE_CURRENT_BINARY_DIR}/found-${name})
     file(MAKE_DIRECTORY ${found})
     string(REPLACE "fuzz_" "" seeds ${name})
+    # A target's dictionary (fuzz/<seeds>.dict), when it has one, and room for long inputs: the
+    # deep-nesting class of crash needs thousands of bytes.
+    set(dict)
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${seeds}.dict)
+        set(dict -dict=${CMAKE_CURRENT_SOURCE_DIR}/${seeds}.dict -max_len=16384)
+    endif()
     add_test(NAME Fuzz.${name}
-        COMMAND ${name} ${found} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${seeds}
+        COMMAND ${name} ${found} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${seeds} ${dict}
             -runs=${DELTALAB_FUZZ_RUNS} -seed=${DELTALAB_FUZZ_SEED} -max_total_time=60 -timeout=10
             -rss_limit_mb=2048
             -print_final_stats=1)

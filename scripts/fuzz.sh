@@ -20,5 +20,8 @@ else
   target=$1; seconds=${2:-600}
   seeds=fuzz/corpus/${target#fuzz_}
   mkdir -p "build-fuzz/fuzz/found-$target"
-  (cd build-fuzz/fuzz && "./$target" "found-$target" "../../$seeds" -max_total_time="$seconds" -timeout=10)
+  dict=fuzz/${target#fuzz_}.dict
+  extra=()
+  if [ -f "$dict" ]; then extra=(-dict="../../$dict" -max_len=16384); fi
+  (cd build-fuzz/fuzz && "./$target" "found-$target" "../../$seeds" "${extra[@]}" -max_total_time="$seconds" -timeout=10)
 fi

@@ -2,6 +2,7 @@
 #include <cctype>
 #include <map>
 
+#include <deltalab/core/register_map.h>
 #include <deltalab/core/tp_checker.h>
 #include <deltalab/core/tp_printer.h>
 
@@ -16,6 +17,25 @@ bool sameName(const std::string& a, const std::string& b) {
            });
 }
 
+/// How many of each I/O kind the robot's register map has (docs/register-map.md); 0 for the
+/// registers, which have no upper bound.
+int ioCount(RefKind kind) {
+    switch (kind) {
+    case RefKind::RI:
+        return 1; // the effector sensor is the only robot input
+    case RefKind::DI:
+        return regs::kDigitalInputCount;
+    case RefKind::RO:
+        return regs::kRobotOutputCount;
+    case RefKind::DO:
+        return regs::kDigitalOutputCount;
+    case RefKind::R:
+    case RefKind::PR:
+        return 0;
+    }
+    return 0;
+}
+
 class Checker {
 public:
     Checker(const Program& program, const CheckOptions& options)
@@ -24,10 +44,11 @@ public:
 
     std::vector<Problem> run() {
         collectLabels();
+        collectLoops();
         std::vector<SourcePos> forStack;
         StatementKind previous = StatementKind::Empty;
-        for (const ProgramLine& line : m_program.lines) {
-            const Statement& s = line.statement;
+        for (m_line = 0; m_line < m_program.lines.size(); ++m_line) {
+            const Statement& s = m_program.lines[m_line].statement;
             checkStatement(s, previous);
             if (s.kind == StatementKind::For) {
                 forStack.push_back(s.pos);
@@ -54,16 +75,51 @@ private:
     }
 
     void collectLabels() {
-        for (const ProgramLine& line : m_program.lines) {
-            const Statement& s = line.statement;
+        for (std::size_t i = 0; i < m_program.lines.size(); ++i) {
+            const Statement& s = m_program.lines[i].statement;
             if (s.kind != StatementKind::Label) {
                 continue;
             }
-            const auto [it, inserted] = m_labels.emplace(s.index, s.indexPos.line);
+            const auto [it, inserted] = m_labels.emplace(s.index, i);
             if (!inserted) {
-                report(s.indexPos, "duplicate label LBL[" + std::to_string(s.index) +
-                                       "] (first on line " + std::to_string(it->second) + ")");
+                report(s.indexPos,
+                       "duplicate label LBL[" + std::to_string(s.index) + "] (first on line " +
+                           std::to_string(m_program.lines[it->second].sourceLine) + ")");
             }
+        }
+    }
+
+    /// The FOR … ENDFOR pairs, matched as the runner matches them (innermost first).
+    void collectLoops() {
+        std::vector<std::size_t> open;
+        for (std::size_t i = 0; i < m_program.lines.size(); ++i) {
+            const StatementKind kind = m_program.lines[i].statement.kind;
+            if (kind == StatementKind::For) {
+                open.push_back(i);
+            } else if (kind == StatementKind::EndFor && !open.empty()) {
+                m_loops.push_back({open.back(), i});
+                open.pop_back();
+            }
+        }
+    }
+
+    /// A jump from outside a FOR body to a label inside it would reach the ENDFOR without its
+    /// FOR having run, so the loop's count and end are undefined: refused, as FANUC raises an
+    /// alarm at such an ENDFOR. Leaving a loop by a jump is fine.
+    void checkJumpIntoLoop(std::size_t from, std::size_t label, SourcePos pos) {
+        const Loop* outermost = nullptr;
+        for (const Loop& loop : m_loops) {
+            const bool labelInside = loop.forLine < label && label < loop.endLine;
+            const bool fromInside = loop.forLine < from && from < loop.endLine;
+            if (labelInside && !fromInside && (!outermost || loop.forLine < outermost->forLine)) {
+                outermost = &loop;
+            }
+        }
+        if (outermost) {
+            report(pos, "jump into the FOR loop of line " +
+                            std::to_string(m_program.lines[outermost->forLine].sourceLine) +
+                            " from outside it: its ENDFOR would run without the FOR (jump to "
+                            "a label before the FOR instead)");
         }
     }
 
@@ -76,8 +132,29 @@ private:
     }
 
     void checkLabel(int label, SourcePos pos) {
-        if (checkIndex("LBL", label, pos) && m_labels.count(label) == 0) {
+        if (!checkIndex("LBL", label, pos)) {
+            return;
+        }
+        const auto it = m_labels.find(label);
+        if (it == m_labels.end()) {
             report(pos, "unknown label LBL[" + std::to_string(label) + "]");
+            return;
+        }
+        checkJumpIntoLoop(m_line, it->second, pos);
+    }
+
+    /// The index of an I/O signal: ≥ 1 and within the register map.
+    void checkIo(RefKind kind, int index, SourcePos pos) {
+        if (!checkIndex(toString(kind), index, pos)) {
+            return;
+        }
+        const int count = ioCount(kind);
+        if (count > 0 && index > count) {
+            const std::string name = toString(kind);
+            report(pos,
+                   name + "[" + std::to_string(index) + "] does not exist: the robot has " +
+                       (count == 1 ? name + "[1] only"
+                                   : name + "[1].." + name + "[" + std::to_string(count) + "]"));
         }
     }
 
@@ -118,8 +195,10 @@ private:
 
     void checkExpr(const Expr& e) {
         if (e.kind == ExprKind::Ref) {
-            if (checkIndex(toString(e.ref), e.index, e.pos) && e.ref == RefKind::PR &&
-                (e.element < 1 || e.element > 6)) {
+            if (ioCount(e.ref) > 0) {
+                checkIo(e.ref, e.index, e.pos);
+            } else if (checkIndex(toString(e.ref), e.index, e.pos) && e.ref == RefKind::PR &&
+                       (e.element < 1 || e.element > 6)) {
                 report(e.pos, "PR element " + std::to_string(e.element) + " is outside 1..6");
             }
         }
@@ -172,7 +251,7 @@ private:
             }
             break;
         case StatementKind::Output:
-            checkIndex(toString(s.io), s.index, s.indexPos);
+            checkIo(s.io, s.index, s.indexPos);
             break;
         case StatementKind::RegisterAssign:
             checkIndex("R", s.index, s.indexPos);
@@ -230,7 +309,13 @@ private:
 
     const Program& m_program;
     const CheckOptions& m_options;
-    std::map<int, std::size_t> m_labels; ///< label → source line of its LBL
+    struct Loop {
+        std::size_t forLine; ///< index in m_program.lines of the FOR
+        std::size_t endLine; ///< … of its ENDFOR
+    };
+    std::map<int, std::size_t> m_labels; ///< label → index in m_program.lines of its LBL
+    std::vector<Loop> m_loops;
+    std::size_t m_line = 0; ///< index of the line being checked
     std::vector<Problem> m_problems;
 };
 

@@ -12,6 +12,13 @@ namespace {
 
 /// Largest `N:` line number accepted (FANUC controllers number far fewer lines).
 constexpr double kMaxLineNumber = 99999;
+/// Deepest nesting of parentheses and unary operators (`-`, `NOT`) in one expression. Every
+/// later stage (checker, printer, runner, the tree's destructor) walks an expression
+/// recursively, so the parser bounds its depth rather than let a hostile file exhaust the stack.
+constexpr int kMaxExprNesting = 32;
+/// Most binary operators in one line's expressions: a chain `1+1+…` is a tree as deep as it is
+/// long. Real programs use a handful; FANUC's editor limits a line far below this.
+constexpr int kMaxExprOperators = 256;
 
 std::string upper(std::string s) {
     for (char& c : s) {
@@ -163,7 +170,15 @@ public:
             return false;
         }
         BinaryOp op{};
-        while ((this->*matchOp)(&op)) {
+        while (true) {
+            const SourcePos opPos = m_lx.position();
+            if (!(this->*matchOp)(&op)) {
+                break;
+            }
+            if (++m_operators > kMaxExprOperators) {
+                return fail(opPos, "expression too long: more than " +
+                                       std::to_string(kMaxExprOperators) + " operators in a line");
+            }
             Expr bin;
             bin.kind = ExprKind::Binary;
             bin.op = op;
@@ -255,13 +270,29 @@ public:
         const SourcePos pos = m_lx.position();
         const bool negate = isSymbol("-");
         if (negate || isKeyword("NOT")) {
+            if (!enterNesting(pos)) {
+                return false;
+            }
             m_lx.next();
             e->kind = negate ? ExprKind::Negate : ExprKind::Not;
             e->pos = pos;
             e->operands.resize(1);
-            return parseUnary(&e->operands[0]);
+            const bool ok = parseUnary(&e->operands[0]);
+            --m_nesting;
+            return ok;
         }
         return parsePrimary(e);
+    }
+
+    /// One more level of parentheses or unary operator at `pos`; false past kMaxExprNesting.
+    bool enterNesting(SourcePos pos) {
+        if (m_nesting >= kMaxExprNesting) {
+            return fail(pos, "expression nested too deeply: more than " +
+                                 std::to_string(kMaxExprNesting) +
+                                 " levels of parentheses and unary operators");
+        }
+        ++m_nesting;
+        return true;
     }
 
     /// R, PR, RI, DI, RO, DO for an identifier's upper-case text.
@@ -287,10 +318,16 @@ public:
             e->number = t.number;
             return true;
         }
-        if (acceptSymbol("(")) {
+        if (isSymbol("(")) {
+            if (!enterNesting(t.pos)) {
+                return false;
+            }
+            m_lx.next();
             e->kind = ExprKind::Paren;
             e->operands.resize(1);
-            return parseExpr(&e->operands[0]) && expectSymbol(")");
+            const bool ok = parseExpr(&e->operands[0]) && expectSymbol(")");
+            --m_nesting;
+            return ok;
         }
         if (t.kind == TokenKind::Identifier) {
             const std::string word = upper(t.text);
@@ -755,6 +792,8 @@ private:
     TpLexer& m_lx;
     std::vector<Problem>& m_problems;
     bool m_failed = false;
+    int m_nesting = 0;   ///< open parentheses and unary operators of the expression being parsed
+    int m_operators = 0; ///< binary operators parsed so far on this line
 };
 
 struct SourceLine {

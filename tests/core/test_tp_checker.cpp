@@ -88,14 +88,50 @@ INSTANTIATE_TEST_SUITE_P(
         StaticCase{"CaseOutsideSelect", "R[1]=1 ;\n=2,JMP LBL[1] ;\nLBL[1] ;\n", 2, 1,
                    "a SELECT case ('=value, …') outside a SELECT"},
         StaticCase{"UnknownCall", "CALL PLACE ;\n", 1, 6, "unknown program 'PLACE'"},
-        StaticCase{"UnknownCallInIf", "IF RI[1]=ON,CALL NOPE ;\n", 1, 18,
-                   "unknown program 'NOPE'"}));
+        StaticCase{"UnknownCallInIf", "IF RI[1]=ON,CALL NOPE ;\n", 1, 18, "unknown program 'NOPE'"},
+        // I/O outside the register map (docs/register-map.md): RO 1..8, DO 1..16, DI 1..16, RI 1.
+        StaticCase{"DoPastMap", "DO[17]=ON ;\n", 1, 4,
+                   "DO[17] does not exist: the robot has DO[1]..DO[16]"},
+        StaticCase{"DoFarPastMap", "DO[65536]=OFF ;\n", 1, 4,
+                   "DO[65536] does not exist: the robot has DO[1]..DO[16]"},
+        StaticCase{"RoPastMap", "RO[9]=PULSE ;\n", 1, 4,
+                   "RO[9] does not exist: the robot has RO[1]..RO[8]"},
+        StaticCase{"WaitDiPastMap", "WAIT DI[17]=ON ;\n", 1, 6,
+                   "DI[17] does not exist: the robot has DI[1]..DI[16]"},
+        StaticCase{"WaitRiPastMap", "WAIT RI[2]=ON ;\n", 1, 6,
+                   "RI[2] does not exist: the robot has RI[1] only"},
+        StaticCase{"ReadRoPastMapInExpr", "R[1]=RO[9]+DI[16] ;\n", 1, 6,
+                   "RO[9] does not exist: the robot has RO[1]..RO[8]"},
+        // A jump into a FOR body would run its ENDFOR without the FOR.
+        StaticCase{"JumpIntoFor",
+                   "JMP LBL[1] ;\nFOR R[1]=1 TO 3 ;\nLBL[1] ;\nR[2]=R[1] ;\nENDFOR ;\n", 1, 9,
+                   "jump into the FOR loop of line 2 from outside it: its ENDFOR would run "
+                   "without the FOR (jump to a label before the FOR instead)"},
+        StaticCase{"BackwardJumpIntoFor",
+                   "FOR R[1]=1 TO 3 ;\nLBL[1] ;\nENDFOR ;\nIF R[1]<9,JMP LBL[1] ;\n", 4, 19,
+                   "jump into the FOR loop of line 1 from outside it: its ENDFOR would run "
+                   "without the FOR (jump to a label before the FOR instead)"},
+        StaticCase{"TimeoutIntoInnerFor",
+                   "FOR R[1]=1 TO 3 ;\nWAIT DI[1]=ON TIMEOUT,LBL[2] ;\nFOR R[2]=1 TO 2 ;\n"
+                   "LBL[2] ;\nENDFOR ;\nENDFOR ;\n",
+                   2, 27,
+                   "jump into the FOR loop of line 3 from outside it: its ENDFOR would run "
+                   "without the FOR (jump to a label before the FOR instead)"}));
 
 TEST(TpChecker, CleanProgramsHaveNoProblems) {
     EXPECT_TRUE(checkText("LBL[1] ;\nJ P[1] 50% CNT100 ;\nL P[2] 100mm/sec FINE ;\nCALL GRIP ;\n"
                           "FOR R[1]=1 TO 3 ;\nFOR R[2]=1 TO 2 ;\nENDFOR ;\nENDFOR ;\n"
                           "SELECT R[1]=1,JMP LBL[1] ;\n=2,JMP LBL[1] ;\nELSE,CALL GRIP ;\n"
                           "WAIT RI[1]=ON TIMEOUT,LBL[1] ;\nJMP LBL[1] ;\n")
+                    .empty());
+}
+
+TEST(TpChecker, IoAtTheEdgesOfTheMapAndJumpsWithinOrOutOfLoopsAreFine) {
+    EXPECT_TRUE(checkText("RO[8]=ON ;\nDO[16]=OFF ;\nWAIT DI[16]=ON ;\nWAIT RI[1]=OFF ;\n"
+                          "R[1]=RO[1]+DO[1]+DI[1] ;\n")
+                    .empty());
+    EXPECT_TRUE(checkText("LBL[1] ;\nFOR R[1]=1 TO 3 ;\nLBL[2] ;\nIF R[1]=2,JMP LBL[3] ;\n"
+                          "IF R[2]=1,JMP LBL[2] ;\nENDFOR ;\nLBL[3] ;\nJMP LBL[1] ;\n")
                     .empty());
 }
 

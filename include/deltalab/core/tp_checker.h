@@ -12,7 +12,9 @@
 ///   cm/min, not %"), speed ≤ 0 or a J speed above 100%, "CNT120 is outside 0..100",
 ///   OVERRIDE outside 1..100%, PR element outside 1..6;
 /// - "index 0: R[0] does not exist, indices start at 1" (P, PR, R, LBL, RI, DI, RO, DO);
+/// - I/O outside the register map: "DO[17] does not exist: the robot has DO[1]..DO[16]";
 /// - "FOR without ENDFOR", "ENDFOR without FOR", a SELECT case or ELSE not under a SELECT;
+/// - a jump from outside a FOR loop to a label inside it ("jump into the FOR loop of line L …");
 /// - "unknown program 'NAME'" for a CALL that is neither this program nor one the resolver
 ///   knows.
 ///

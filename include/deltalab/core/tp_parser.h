@@ -10,7 +10,9 @@
 /// A body line is `[N:] statement ; [(note)]…` or blank. Parsing never stops at an error: a
 /// line with a syntax error becomes a StatementKind::Invalid line and its first problem is
 /// reported ("expected ';' at the end of the statement"), then the next line is parsed, so an
-/// editor can show every broken line at once. No function throws.
+/// editor can show every broken line at once. No function throws. Expressions are bounded (32
+/// levels of parentheses and unary operators, 256 binary operators a line) so that no input can
+/// make a later, recursive stage exhaust the stack.
 
 #include <string_view>
 #include <vector>
