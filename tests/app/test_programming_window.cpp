@@ -27,11 +27,11 @@ namespace {
 
 using core::tp::RunState;
 
-/// resources/programs of the source tree (this file is tests/app/…).
+/// resources/programs of the source tree, from the test data folder's absolute path (__FILE__
+/// is relative when the compiler launcher rewrites paths, as ccache's base_dir does).
 QString programsDir() {
-    return QFileInfo(QStringLiteral(__FILE__))
-        .absoluteDir()
-        .absoluteFilePath(QStringLiteral("../../resources/programs"));
+    return QDir(QStringLiteral(DELTALAB_TEST_DATA_DIR "/../../../resources/programs"))
+        .absolutePath();
 }
 
 class ProgrammingWindowTest : public ::testing::Test {
