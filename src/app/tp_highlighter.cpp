@@ -1,6 +1,7 @@
 #include <algorithm>
 
 #include <deltalab/app/tp_highlighter.h>
+#include <deltalab/core/tp_language.h>
 
 namespace deltalab::app {
 
@@ -20,6 +21,23 @@ QRegularExpression pattern(const QString& re) {
     return QRegularExpression(re, QRegularExpression::CaseInsensitiveOption);
 }
 
+/// `A|B|…` of the language's words with one of `roles` (core/tp_language.h); CNT takes its
+/// digits (CNT100).
+QString words(std::initializer_list<core::tp::WordRole> roles) {
+    QStringList alternatives;
+    for (const core::tp::WordInfo& w : core::tp::kWords) {
+        if (std::find(roles.begin(), roles.end(), w.role) == roles.end()) {
+            continue;
+        }
+        QString text = QString::fromLatin1(w.text.data(), static_cast<qsizetype>(w.text.size()));
+        if (w.word == core::tp::Word::CNT) {
+            text += QStringLiteral(R"(\d*)");
+        }
+        alternatives << text;
+    }
+    return alternatives.join(QLatin1Char('|'));
+}
+
 } // namespace
 
 TpHighlighter::TpHighlighter(QTextDocument* document)
@@ -29,16 +47,17 @@ TpHighlighter::TpHighlighter(QTextDocument* document)
     // Later rules win where they overlap.
     m_rules.push_back(
         {pattern(QStringLiteral(R"(\b\d+(\.\d+)?\b)")), makeFormat(QColor(0x09, 0x86, 0x58))});
-    m_rules.push_back({pattern(QStringLiteral(
-                           R"(\b(J|L|JMP|CALL|END|ABORT|PAUSE|MESSAGE|IF|SELECT|ELSE|FOR|TO|)"
-                           R"(DOWNTO|ENDFOR|WAIT|TIMEOUT|OFFSET|UFRAME_NUM|UTOOL_NUM|OVERRIDE|)"
-                           R"(FINE|CNT\d*|ON|OFF|PULSE|AND|OR|NOT|DIV|MOD|LPOS|JPOS)\b)")),
+    using core::tp::WordRole;
+    m_rules.push_back({pattern(QStringLiteral(R"(\b(%1)\b)")
+                                   .arg(words({WordRole::Command, WordRole::Clause, WordRole::Value,
+                                               WordRole::Operator}))),
                        makeFormat(QColor(0x00, 0x4f, 0xb5), true)});
     m_rules.push_back({pattern(QStringLiteral(R"(\b(mm/sec|cm/min|sec)\b|%)")),
                        makeFormat(QColor(0x09, 0x86, 0x58))});
     m_rules.push_back(
-        {pattern(QStringLiteral(R"(\b(PR|R|P)\[[^\]]*\])")), makeFormat(QColor(0x8b, 0x3d, 0xb5))});
-    m_rules.push_back({pattern(QStringLiteral(R"(\b(RI|DI|RO|DO)\[[^\]]*\])")),
+        {pattern(QStringLiteral(R"(\b(%1)\[[^\]]*\])").arg(words({WordRole::Register}))),
+         makeFormat(QColor(0x8b, 0x3d, 0xb5))});
+    m_rules.push_back({pattern(QStringLiteral(R"(\b(%1)\[[^\]]*\])").arg(words({WordRole::Io}))),
                        makeFormat(QColor(0xc2, 0x5e, 0x00))});
     m_rules.push_back({pattern(QStringLiteral(R"(\bLBL\[[^\]]*\])")),
                        makeFormat(QColor(0xb3, 0x12, 0x4e), true)});

@@ -252,7 +252,7 @@ int runRun(const Tokens& tokens, std::ostream& out, std::ostream& err) {
                              return;
                          }
                          const core::tp::Statement* s = statementAt(e.program, e.pos.line);
-                         if (s && printed(s->kind)) {
+                         if (s && printed(s->kind())) {
                              out << (e.program == mainName ? "" : e.program + " ") << e.pos.line
                                  << ": " << core::tp::TpPrinter::statement(*s) << "\n"
                                  << std::flush;

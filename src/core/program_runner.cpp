@@ -98,11 +98,11 @@ void ProgramRunner::Loaded::index() {
     match.assign(program.lines.size(), kNone);
     for (std::size_t i = 0; i < program.lines.size(); ++i) {
         const Statement& s = program.lines[i].statement;
-        if (s.kind == StatementKind::Label) {
-            labels.emplace(s.index, i);
-        } else if (s.kind == StatementKind::For) {
+        if (const ins::Label* l = s.as<ins::Label>()) {
+            labels.emplace(l->index, i);
+        } else if (s.is<ins::For>()) {
             open.push_back(i);
-        } else if (s.kind == StatementKind::EndFor && !open.empty()) {
+        } else if (s.is<ins::EndFor>() && !open.empty()) {
             match[i] = open.back();
             match[open.back()] = i;
             open.pop_back();
@@ -300,7 +300,7 @@ void ProgramRunner::run() {
             continue;
         }
         const Statement& s = loaded.program.lines[frame.pc].statement;
-        if (s.kind == StatementKind::Empty) {
+        if (s.is<ins::Empty>()) {
             ++frame.pc;
             continue;
         }
@@ -663,8 +663,8 @@ bool ProgramRunner::pollWait() {
     case WaitKind::Time:
         return m_now >= m_wait.deadlineS;
     case WaitKind::Condition: {
-        const Statement& s = *m_wait.statement;
-        const auto v = eval(s.expr);
+        const ins::WaitCondition& w = m_wait.statement->get<ins::WaitCondition>();
+        const auto v = eval(w.condition);
         if (!v) {
             return false;
         }
@@ -673,8 +673,8 @@ bool ProgramRunner::pollWait() {
         }
         const double timeout = m_options.waitTimeoutS;
         if (timeout > 0 && m_now - m_wait.startS >= timeout) {
-            if (s.hasBranch) {
-                jumpTo(s.branch.label);
+            if (w.timeout) {
+                jumpTo(w.timeout->label);
                 return true;
             }
             fail("wait timeout after " + TpPrinter::number(timeout) + " s");
@@ -690,7 +690,7 @@ void ProgramRunner::execute(const Statement& s) {
     const std::size_t here = frame.pc;
     const Loaded& loaded = m_programs[frame.program];
     frame.pc = here + 1;
-    switch (s.kind) {
+    switch (s.kind()) {
     case StatementKind::Empty:
     case StatementKind::Comment:
     case StatementKind::Disabled:
@@ -700,10 +700,10 @@ void ProgramRunner::execute(const Statement& s) {
         fail("syntax error");
         break;
     case StatementKind::Jump:
-        jumpTo(s.index);
+        jumpTo(s.get<ins::Jump>().label);
         break;
     case StatementKind::Call:
-        call(s.text, here + 1);
+        call(s.get<ins::Call>().program, here + 1);
         break;
     case StatementKind::End:
         m_stack.pop_back();
@@ -719,112 +719,131 @@ void ProgramRunner::execute(const Statement& s) {
         notify(RunEventType::Paused);
         break;
     case StatementKind::Message:
-        notify(RunEventType::Message, s.text);
+        notify(RunEventType::Message, s.get<ins::Message>().text);
         break;
     case StatementKind::Motion:
-        startMotion(s.motion);
+        startMotion(s.get<ins::Motion>());
         break;
     case StatementKind::UFrame:
-        m_userFrame = s.index;
+        m_userFrame = s.get<ins::UFrame>().index;
         break;
     case StatementKind::UTool:
-        m_userTool = s.index;
+        m_userTool = s.get<ins::UTool>().index;
         break;
     case StatementKind::Override:
-        setOverride(s.index);
+        setOverride(s.get<ins::Override>().percent);
         break;
     case StatementKind::Output: {
-        const IoSignal signal = signalOf(s.io);
-        const bool on = s.output != OutputValue::Off;
-        m_port.setOutput(signal, s.index, on);
-        if (s.output == OutputValue::Pulse) {
+        const ins::Output& o = s.get<ins::Output>();
+        const IoSignal signal = signalOf(o.io);
+        const bool on = o.value != OutputValue::Off;
+        m_port.setOutput(signal, o.index, on);
+        if (o.value == OutputValue::Pulse) {
             m_pulses.push_back(
-                {signal, s.index, m_now + s.pulseS.value_or(m_options.defaultPulseS)});
+                {signal, o.index, m_now + o.pulseS.value_or(m_options.defaultPulseS)});
         }
         notify(RunEventType::OutputSet, TpPrinter::statement(s));
         break;
     }
-    case StatementKind::RegisterAssign:
-        if (const auto v = eval(s.expr)) {
-            m_registers[s.index] = *v;
+    case StatementKind::RegisterAssign: {
+        const ins::RegisterAssign& r = s.get<ins::RegisterAssign>();
+        if (const auto v = eval(r.value)) {
+            m_registers[r.index] = *v;
         }
         break;
+    }
     case StatementKind::PosRegAssign: {
+        const ins::PosRegAssign& a = s.get<ins::PosRegAssign>();
         PositionRegister pr;
-        switch (s.source) {
+        switch (a.source) {
         case PosRegSource::Jpos:
         case PosRegSource::Lpos: {
-            const JointAngles a = m_port.currentAngles();
-            pr.joint = s.source == PosRegSource::Jpos;
-            const Eigen::Vector3d v = pr.joint ? a : m_kin.forward(a).position;
+            const JointAngles angles = m_port.currentAngles();
+            pr.joint = a.source == PosRegSource::Jpos;
+            const Eigen::Vector3d v = pr.joint ? angles : m_kin.forward(angles).position;
             pr.values = {v.x(), v.y(), v.z(), 0, 0, 0};
             break;
         }
         case PosRegSource::P: {
             const Program& program = loaded.program;
             const PositionEntry* p =
-                program.positions.empty() ? nullptr : program.position(s.sourceIndex);
+                program.positions.empty() ? nullptr : program.position(a.sourceIndex);
             if (p && !p->joint) {
                 pr.values = {p->values.x(),      p->values.y(),      p->values.z(),
                              p->orientation.x(), p->orientation.y(), p->orientation.z()};
             } else {
-                JointAngles a;
-                if (!resolveP(s.sourceIndex, &a)) {
+                JointAngles angles;
+                if (!resolveP(a.sourceIndex, &angles)) {
                     return;
                 }
                 pr.joint = true;
-                pr.values = {a.x(), a.y(), a.z(), 0, 0, 0};
+                pr.values = {angles.x(), angles.y(), angles.z(), 0, 0, 0};
             }
             break;
         }
         case PosRegSource::PR:
-            pr = positionRegister(s.sourceIndex);
+            pr = positionRegister(a.sourceIndex);
             break;
         }
-        m_posRegisters[s.index] = pr;
+        m_posRegisters[a.index] = pr;
         break;
     }
-    case StatementKind::PosRegElement:
-        if (const auto v = eval(s.expr)) {
-            if (s.element < 1 || s.element > 6) {
-                fail("PR element " + std::to_string(s.element) + " is outside 1..6");
+    case StatementKind::PosRegElement: {
+        const ins::PosRegElement& e = s.get<ins::PosRegElement>();
+        if (const auto v = eval(e.value)) {
+            if (e.element < 1 || e.element > 6) {
+                fail("PR element " + std::to_string(e.element) + " is outside 1..6");
                 return;
             }
-            m_posRegisters[s.index].values[static_cast<std::size_t>(s.element - 1)] = *v;
+            m_posRegisters[e.index].values[static_cast<std::size_t>(e.element - 1)] = *v;
         }
         break;
-    case StatementKind::If:
-        if (const auto v = eval(s.expr)) {
+    }
+    case StatementKind::If: {
+        const ins::If& i = s.get<ins::If>();
+        if (const auto v = eval(i.condition)) {
             if (*v != 0) {
-                takeBranch(s.branch, here + 1);
+                takeBranch(i.branch, here + 1);
             }
         }
         break;
+    }
     case StatementKind::Select: {
-        const double value = registerValue(s.index);
+        const double value = registerValue(s.get<ins::Select>().index);
         std::size_t end = here + 1;
         const auto& lines = loaded.program.lines;
-        while (end < lines.size() && (lines[end].statement.kind == StatementKind::SelectCase ||
-                                      lines[end].statement.kind == StatementKind::SelectElse ||
-                                      lines[end].statement.kind == StatementKind::Empty)) {
+        while (end < lines.size() && (lines[end].statement.is<ins::SelectCase>() ||
+                                      lines[end].statement.is<ins::SelectElse>() ||
+                                      lines[end].statement.is<ins::Empty>())) {
             ++end;
         }
         frame.pc = end;
         for (std::size_t i = here; i < end; ++i) {
             const Statement& c = lines[i].statement;
-            if (c.kind == StatementKind::Empty) {
-                continue;
+            // The SELECT's own case, then each `=value,` case, then ELSE.
+            const Expr* caseValue = nullptr;
+            const Branch* branch = nullptr;
+            if (const ins::Select* sel = c.as<ins::Select>()) {
+                caseValue = &sel->value;
+                branch = &sel->branch;
+            } else if (const ins::SelectCase* sc = c.as<ins::SelectCase>()) {
+                caseValue = &sc->value;
+                branch = &sc->branch;
+            } else if (const ins::SelectElse* se = c.as<ins::SelectElse>()) {
+                branch = &se->branch;
+            } else {
+                continue; // a blank line inside the block
             }
-            bool match = c.kind == StatementKind::SelectElse;
+            bool match = caseValue == nullptr;
             if (!match) {
-                const auto v = eval(c.expr);
+                const auto v = eval(*caseValue);
                 if (!v) {
                     return;
                 }
                 match = *v == value;
             }
             if (match) {
-                takeBranch(c.branch, end);
+                takeBranch(*branch, end);
                 break;
             }
         }
@@ -839,14 +858,15 @@ void ProgramRunner::execute(const Statement& s) {
             fail("FOR without ENDFOR");
             return;
         }
-        const auto from = eval(s.expr);
-        const auto to = from ? eval(s.expr2) : std::nullopt;
+        const ins::For& f = s.get<ins::For>();
+        const auto from = eval(f.start);
+        const auto to = from ? eval(f.end) : std::nullopt;
         if (!to) {
             return;
         }
-        m_registers[s.index] = *from;
+        m_registers[f.index] = *from;
         m_forEnd[{frame.program, here}] = *to;
-        if (s.downTo ? *from < *to : *from > *to) {
+        if (f.downTo ? *from < *to : *from > *to) {
             frame.pc = endFor + 1;
         }
         break;
@@ -857,7 +877,7 @@ void ProgramRunner::execute(const Statement& s) {
             fail("ENDFOR without FOR");
             return;
         }
-        const Statement& f = loaded.program.lines[forLine].statement;
+        const ins::For& f = loaded.program.lines[forLine].statement.get<ins::For>();
         const double end = m_forEnd[{frame.program, forLine}];
         const double next = registerValue(f.index) + (f.downTo ? -1 : 1);
         m_registers[f.index] = next;
@@ -870,10 +890,10 @@ void ProgramRunner::execute(const Statement& s) {
         m_wait = Wait{};
         m_wait.kind = WaitKind::Time;
         m_wait.startS = m_now;
-        m_wait.deadlineS = m_now + s.seconds;
+        m_wait.deadlineS = m_now + s.get<ins::WaitTime>().seconds;
         break;
     case StatementKind::WaitCondition: {
-        const auto v = eval(s.expr);
+        const auto v = eval(s.get<ins::WaitCondition>().condition);
         if (!v || *v != 0) {
             break;
         }

@@ -45,28 +45,97 @@ public:
     std::vector<Problem> run() {
         collectLabels();
         collectLoops();
-        std::vector<SourcePos> forStack;
-        StatementKind previous = StatementKind::Empty;
         for (m_line = 0; m_line < m_program.lines.size(); ++m_line) {
             const Statement& s = m_program.lines[m_line].statement;
-            checkStatement(s, previous);
-            if (s.kind == StatementKind::For) {
-                forStack.push_back(s.pos);
-            } else if (s.kind == StatementKind::EndFor) {
-                if (forStack.empty()) {
-                    report(s.pos, "ENDFOR without FOR");
-                } else {
-                    forStack.pop_back();
-                }
-            }
-            if (s.kind != StatementKind::Empty) {
-                previous = s.kind;
+            m_statement = &s;
+            std::visit(*this, s.instruction);
+            if (!s.is<ins::Empty>()) {
+                m_previous = &s;
             }
         }
-        for (const SourcePos& pos : forStack) {
+        for (const SourcePos& pos : m_forStack) {
             report(pos, "FOR without ENDFOR");
         }
         return std::move(m_problems);
+    }
+
+    // One check per instruction kind (std::visit): a new kind fails to compile until it has one.
+    void operator()(const ins::Empty&) {}
+    void operator()(const ins::Invalid&) {} // the parser reported it
+    void operator()(const ins::Comment&) {}
+    void operator()(const ins::Disabled&) {}
+    void operator()(const ins::Label& l) { checkIndex("LBL", l.index, l.indexPos); }
+    void operator()(const ins::Jump& j) { checkLabel(j.label, j.labelPos); }
+    void operator()(const ins::Call& c) { checkCall(c.program, c.programPos); }
+    void operator()(const ins::End&) {}
+    void operator()(const ins::Abort&) {}
+    void operator()(const ins::Pause&) {}
+    void operator()(const ins::Message&) {}
+    void operator()(const ins::Motion& m) { checkMotion(m); }
+    void operator()(const ins::UFrame&) {}
+    void operator()(const ins::UTool&) {}
+    void operator()(const ins::Override& o) {
+        if (o.percent < 1 || o.percent > 100) {
+            report(o.percentPos, "OVERRIDE must be 1..100%");
+        }
+    }
+    void operator()(const ins::Output& o) { checkIo(o.io, o.index, o.indexPos); }
+    void operator()(const ins::RegisterAssign& r) {
+        checkIndex("R", r.index, r.indexPos);
+        checkExpr(r.value);
+    }
+    void operator()(const ins::PosRegAssign& a) {
+        checkIndex("PR", a.index, a.indexPos);
+        if (a.source == PosRegSource::P) {
+            checkTaught(a.sourceIndex, a.sourcePos);
+        } else if (a.source == PosRegSource::PR) {
+            checkIndex("PR", a.sourceIndex, a.sourcePos);
+        }
+    }
+    void operator()(const ins::PosRegElement& e) {
+        checkIndex("PR", e.index, e.indexPos);
+        if (e.element < 1 || e.element > 6) {
+            report(e.indexPos, "PR element " + std::to_string(e.element) + " is outside 1..6");
+        }
+        checkExpr(e.value);
+    }
+    void operator()(const ins::If& i) {
+        checkExpr(i.condition);
+        checkBranch(i.branch);
+    }
+    void operator()(const ins::Select& sel) {
+        checkIndex("R", sel.index, sel.indexPos);
+        checkExpr(sel.value);
+        checkBranch(sel.branch);
+    }
+    void operator()(const ins::SelectCase& c) {
+        checkUnderSelect("a SELECT case ('=value, …') outside a SELECT");
+        checkExpr(c.value);
+        checkBranch(c.branch);
+    }
+    void operator()(const ins::SelectElse& e) {
+        checkUnderSelect("ELSE outside a SELECT");
+        checkBranch(e.branch);
+    }
+    void operator()(const ins::For& f) {
+        checkIndex("R", f.index, f.indexPos);
+        checkExpr(f.start);
+        checkExpr(f.end);
+        m_forStack.push_back(m_statement->pos);
+    }
+    void operator()(const ins::EndFor&) {
+        if (m_forStack.empty()) {
+            report(m_statement->pos, "ENDFOR without FOR");
+        } else {
+            m_forStack.pop_back();
+        }
+    }
+    void operator()(const ins::WaitTime&) {}
+    void operator()(const ins::WaitCondition& w) {
+        checkExpr(w.condition);
+        if (w.timeout) {
+            checkLabel(w.timeout->label, w.timeout->pos);
+        }
     }
 
 private:
@@ -76,14 +145,14 @@ private:
 
     void collectLabels() {
         for (std::size_t i = 0; i < m_program.lines.size(); ++i) {
-            const Statement& s = m_program.lines[i].statement;
-            if (s.kind != StatementKind::Label) {
+            const ins::Label* l = m_program.lines[i].statement.as<ins::Label>();
+            if (!l) {
                 continue;
             }
-            const auto [it, inserted] = m_labels.emplace(s.index, i);
+            const auto [it, inserted] = m_labels.emplace(l->index, i);
             if (!inserted) {
-                report(s.indexPos,
-                       "duplicate label LBL[" + std::to_string(s.index) + "] (first on line " +
+                report(l->indexPos,
+                       "duplicate label LBL[" + std::to_string(l->index) + "] (first on line " +
                            std::to_string(m_program.lines[it->second].sourceLine) + ")");
             }
         }
@@ -93,10 +162,10 @@ private:
     void collectLoops() {
         std::vector<std::size_t> open;
         for (std::size_t i = 0; i < m_program.lines.size(); ++i) {
-            const StatementKind kind = m_program.lines[i].statement.kind;
-            if (kind == StatementKind::For) {
+            const Statement& s = m_program.lines[i].statement;
+            if (s.is<ins::For>()) {
                 open.push_back(i);
-            } else if (kind == StatementKind::EndFor && !open.empty()) {
+            } else if (s.is<ins::EndFor>() && !open.empty()) {
                 m_loops.push_back({open.back(), i});
                 open.pop_back();
             }
@@ -231,79 +300,10 @@ private:
         }
     }
 
-    void checkStatement(const Statement& s, StatementKind previous) {
-        switch (s.kind) {
-        case StatementKind::Label:
-            checkIndex("LBL", s.index, s.indexPos);
-            break;
-        case StatementKind::Jump:
-            checkLabel(s.index, s.indexPos);
-            break;
-        case StatementKind::Call:
-            checkCall(s.text, s.indexPos);
-            break;
-        case StatementKind::Motion:
-            checkMotion(s.motion);
-            break;
-        case StatementKind::Override:
-            if (s.index < 1 || s.index > 100) {
-                report(s.indexPos, "OVERRIDE must be 1..100%");
-            }
-            break;
-        case StatementKind::Output:
-            checkIo(s.io, s.index, s.indexPos);
-            break;
-        case StatementKind::RegisterAssign:
-            checkIndex("R", s.index, s.indexPos);
-            checkExpr(s.expr);
-            break;
-        case StatementKind::PosRegAssign:
-            checkIndex("PR", s.index, s.indexPos);
-            if (s.source == PosRegSource::P) {
-                checkTaught(s.sourceIndex, s.sourcePos);
-            } else if (s.source == PosRegSource::PR) {
-                checkIndex("PR", s.sourceIndex, s.sourcePos);
-            }
-            break;
-        case StatementKind::PosRegElement:
-            checkIndex("PR", s.index, s.indexPos);
-            if (s.element < 1 || s.element > 6) {
-                report(s.indexPos, "PR element " + std::to_string(s.element) + " is outside 1..6");
-            }
-            checkExpr(s.expr);
-            break;
-        case StatementKind::If:
-            checkExpr(s.expr);
-            checkBranch(s.branch);
-            break;
-        case StatementKind::Select:
-            checkIndex("R", s.index, s.indexPos);
-            checkExpr(s.expr);
-            checkBranch(s.branch);
-            break;
-        case StatementKind::SelectCase:
-        case StatementKind::SelectElse:
-            if (previous != StatementKind::Select && previous != StatementKind::SelectCase) {
-                report(s.pos, s.kind == StatementKind::SelectElse
-                                  ? "ELSE outside a SELECT"
-                                  : "a SELECT case ('=value, …') outside a SELECT");
-            }
-            checkExpr(s.expr);
-            checkBranch(s.branch);
-            break;
-        case StatementKind::For:
-            checkIndex("R", s.index, s.indexPos);
-            checkExpr(s.expr);
-            checkExpr(s.expr2);
-            break;
-        case StatementKind::WaitCondition:
-            checkExpr(s.expr);
-            if (s.hasBranch) {
-                checkLabel(s.branch.label, s.branch.pos);
-            }
-            break;
-        default:
-            break;
+    /// A SELECT case or ELSE continues the SELECT (or case) on the line before it.
+    void checkUnderSelect(const char* message) {
+        if (!m_previous || !(m_previous->is<ins::Select>() || m_previous->is<ins::SelectCase>())) {
+            report(m_statement->pos, message);
         }
     }
 
@@ -315,7 +315,10 @@ private:
     };
     std::map<int, std::size_t> m_labels; ///< label → index in m_program.lines of its LBL
     std::vector<Loop> m_loops;
-    std::size_t m_line = 0; ///< index of the line being checked
+    std::size_t m_line = 0;                 ///< index of the line being checked
+    const Statement* m_statement = nullptr; ///< … its statement
+    const Statement* m_previous = nullptr;  ///< the last non-empty statement before it
+    std::vector<SourcePos> m_forStack;      ///< the FORs open at this line
     std::vector<Problem> m_problems;
 };
 

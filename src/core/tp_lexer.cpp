@@ -107,6 +107,7 @@ Token TpLexer::scan() {
         }
         t.kind = TokenKind::Identifier;
         t.text = std::string(m_text.substr(start, m_offset - start));
+        t.word = findWord(t.text);
         return t;
     }
     if (isDigit(c) || (c == '.' && m_offset + 1 < m_text.size() && isDigit(m_text[m_offset + 1]))) {

@@ -1,14 +1,19 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include <deltalab/core/tp_language.h>
 #include <deltalab/core/tp_printer.h>
 
 namespace deltalab::core::tp {
 
 namespace {
 
-std::string bracket(const char* what, int index, const std::string& name) {
-    std::string s = std::string(what) + "[" + std::to_string(index);
+std::string word(Word w) {
+    return std::string(spelling(w));
+}
+
+std::string bracket(const std::string& what, int index, const std::string& name) {
+    std::string s = what + "[" + std::to_string(index);
     if (!name.empty()) {
         s += ":" + name;
     }
@@ -16,7 +21,8 @@ std::string bracket(const char* what, int index, const std::string& name) {
 }
 
 std::string branch(const Branch& b) {
-    return b.call ? "CALL " + b.program : "JMP LBL[" + std::to_string(b.label) + "]";
+    return b.call ? word(Word::CALL) + " " + b.program
+                  : word(Word::JMP) + " " + bracket(word(Word::LBL), b.label, {});
 }
 
 } // namespace
@@ -39,7 +45,7 @@ std::string TpPrinter::expression(const Expr& e) {
     case ExprKind::Number:
         return number(e.number);
     case ExprKind::OnOff:
-        return e.number != 0 ? "ON" : "OFF";
+        return word(e.number != 0 ? Word::ON : Word::OFF);
     case ExprKind::Ref: {
         std::string s = std::string(toString(e.ref)) + "[" + std::to_string(e.index);
         if (e.ref == RefKind::PR) {
@@ -55,113 +61,131 @@ std::string TpPrinter::expression(const Expr& e) {
     case ExprKind::Negate:
         return "-" + expression(e.operands[0]);
     case ExprKind::Not:
-        return "NOT " + expression(e.operands[0]);
+        return word(Word::NOT) + " " + expression(e.operands[0]);
     case ExprKind::Binary: {
-        const bool word = e.op == BinaryOp::IntDiv || e.op == BinaryOp::Mod ||
-                          e.op == BinaryOp::And || e.op == BinaryOp::Or;
-        const std::string op = word ? std::string(" ") + toString(e.op) + " " : toString(e.op);
+        const bool spelled = e.op == BinaryOp::IntDiv || e.op == BinaryOp::Mod ||
+                             e.op == BinaryOp::And || e.op == BinaryOp::Or;
+        const std::string op = spelled ? std::string(" ") + toString(e.op) + " " : toString(e.op);
         return expression(e.operands[0]) + op + expression(e.operands[1]);
     }
     }
     return {};
 }
 
-std::string TpPrinter::statement(const Statement& s) {
-    switch (s.kind) {
-    case StatementKind::Empty:
-    case StatementKind::Invalid:
-        return {};
-    case StatementKind::Comment:
-        return "!" + s.text;
-    case StatementKind::Disabled:
-        return "//" + s.text;
-    case StatementKind::Label:
-        return bracket("LBL", s.index, s.text);
-    case StatementKind::Jump:
-        return "JMP LBL[" + std::to_string(s.index) + "]";
-    case StatementKind::Call:
-        return "CALL " + s.text;
-    case StatementKind::End:
-        return "END";
-    case StatementKind::Abort:
-        return "ABORT";
-    case StatementKind::Pause:
-        return "PAUSE";
-    case StatementKind::Message:
-        return "MESSAGE[" + s.text + "]";
-    case StatementKind::Motion: {
-        const MotionStatement& m = s.motion;
-        std::string text = m.type == MotionType::Joint ? "J " : "L ";
-        text += bracket(m.target.positionRegister ? "PR" : "P", m.target.index, m.target.name);
-        text += " " + number(m.speed) + toString(m.unit) + " ";
-        text += m.fine ? "FINE" : "CNT" + std::to_string(m.cnt);
+namespace {
+
+/// One instruction's canonical text: an overload per kind, so a new kind fails to compile
+/// until it can be printed.
+struct InstructionPrinter {
+    std::string operator()(const ins::Empty&) const { return {}; }
+    std::string operator()(const ins::Invalid&) const { return {}; }
+    std::string operator()(const ins::Comment& c) const { return "!" + c.text; }
+    std::string operator()(const ins::Disabled& d) const { return "//" + d.text; }
+    std::string operator()(const ins::Label& l) const {
+        return bracket(word(Word::LBL), l.index, l.name);
+    }
+    std::string operator()(const ins::Jump& j) const {
+        return word(Word::JMP) + " " + bracket(word(Word::LBL), j.label, {});
+    }
+    std::string operator()(const ins::Call& c) const { return word(Word::CALL) + " " + c.program; }
+    std::string operator()(const ins::End&) const { return word(Word::END); }
+    std::string operator()(const ins::Abort&) const { return word(Word::ABORT); }
+    std::string operator()(const ins::Pause&) const { return word(Word::PAUSE); }
+    std::string operator()(const ins::Message& m) const {
+        return word(Word::MESSAGE) + "[" + m.text + "]";
+    }
+    std::string operator()(const ins::Motion& m) const {
+        std::string text = word(m.type == MotionType::Joint ? Word::J : Word::L) + " ";
+        text += bracket(word(m.target.positionRegister ? Word::PR : Word::P), m.target.index,
+                        m.target.name);
+        text += " " + TpPrinter::number(m.speed) + toString(m.unit) + " ";
+        text += m.fine ? word(Word::FINE) : word(Word::CNT) + std::to_string(m.cnt);
         if (m.offsetPr) {
-            text += " Offset,PR[" + std::to_string(*m.offsetPr) + "]";
+            text += " Offset," + bracket(word(Word::PR), *m.offsetPr, {});
         }
         return text;
     }
-    case StatementKind::UFrame:
-        return "UFRAME_NUM=" + std::to_string(s.index);
-    case StatementKind::UTool:
-        return "UTOOL_NUM=" + std::to_string(s.index);
-    case StatementKind::Override:
-        return "OVERRIDE=" + std::to_string(s.index) + "%";
-    case StatementKind::Output: {
-        std::string text = bracket(toString(s.io), s.index, s.name) + "=";
-        switch (s.output) {
+    std::string operator()(const ins::UFrame& f) const {
+        return word(Word::UFRAME_NUM) + "=" + std::to_string(f.index);
+    }
+    std::string operator()(const ins::UTool& t) const {
+        return word(Word::UTOOL_NUM) + "=" + std::to_string(t.index);
+    }
+    std::string operator()(const ins::Override& o) const {
+        return word(Word::OVERRIDE) + "=" + std::to_string(o.percent) + "%";
+    }
+    std::string operator()(const ins::Output& o) const {
+        std::string text = bracket(toString(o.io), o.index, o.name) + "=";
+        switch (o.value) {
         case OutputValue::On:
-            return text + "ON";
+            return text + word(Word::ON);
         case OutputValue::Off:
-            return text + "OFF";
+            return text + word(Word::OFF);
         case OutputValue::Pulse:
-            return text + "PULSE" + (s.pulseS ? "," + number(*s.pulseS) + "sec" : "");
+            return text + word(Word::PULSE) +
+                   (o.pulseS ? "," + TpPrinter::number(*o.pulseS) + "sec" : "");
         }
         return text;
     }
-    case StatementKind::RegisterAssign:
-        return bracket("R", s.index, s.name) + "=" + expression(s.expr);
-    case StatementKind::PosRegAssign: {
-        std::string text = bracket("PR", s.index, s.name) + "=";
-        switch (s.source) {
+    std::string operator()(const ins::RegisterAssign& r) const {
+        return bracket(word(Word::R), r.index, r.name) + "=" + TpPrinter::expression(r.value);
+    }
+    std::string operator()(const ins::PosRegAssign& a) const {
+        std::string text = bracket(word(Word::PR), a.index, a.name) + "=";
+        switch (a.source) {
         case PosRegSource::Lpos:
-            return text + "LPOS";
+            return text + word(Word::LPOS);
         case PosRegSource::Jpos:
-            return text + "JPOS";
+            return text + word(Word::JPOS);
         case PosRegSource::P:
-            return text + "P[" + std::to_string(s.sourceIndex) + "]";
+            return text + bracket(word(Word::P), a.sourceIndex, {});
         case PosRegSource::PR:
-            return text + "PR[" + std::to_string(s.sourceIndex) + "]";
+            return text + bracket(word(Word::PR), a.sourceIndex, {});
         }
         return text;
     }
-    case StatementKind::PosRegElement: {
-        std::string text = "PR[" + std::to_string(s.index) + "," + std::to_string(s.element);
-        if (!s.name.empty()) {
-            text += ":" + s.name;
+    std::string operator()(const ins::PosRegElement& e) const {
+        std::string text =
+            word(Word::PR) + "[" + std::to_string(e.index) + "," + std::to_string(e.element);
+        if (!e.name.empty()) {
+            text += ":" + e.name;
         }
-        return text + "]=" + expression(s.expr);
+        return text + "]=" + TpPrinter::expression(e.value);
     }
-    case StatementKind::If:
-        return "IF " + expression(s.expr) + "," + branch(s.branch);
-    case StatementKind::Select:
-        return "SELECT " + bracket("R", s.index, s.name) + "=" + expression(s.expr) + "," +
-               branch(s.branch);
-    case StatementKind::SelectCase:
-        return "=" + expression(s.expr) + "," + branch(s.branch);
-    case StatementKind::SelectElse:
-        return "ELSE," + branch(s.branch);
-    case StatementKind::For:
-        return "FOR " + bracket("R", s.index, s.name) + "=" + expression(s.expr) +
-               (s.downTo ? " DOWNTO " : " TO ") + expression(s.expr2);
-    case StatementKind::EndFor:
-        return "ENDFOR";
-    case StatementKind::WaitTime:
-        return "WAIT " + number(s.seconds) + "(sec)";
-    case StatementKind::WaitCondition:
-        return "WAIT " + expression(s.expr) +
-               (s.hasBranch ? " TIMEOUT,LBL[" + std::to_string(s.branch.label) + "]" : "");
+    std::string operator()(const ins::If& i) const {
+        return word(Word::IF) + " " + TpPrinter::expression(i.condition) + "," + branch(i.branch);
     }
-    return {};
+    std::string operator()(const ins::Select& s) const {
+        return word(Word::SELECT) + " " + bracket(word(Word::R), s.index, s.name) + "=" +
+               TpPrinter::expression(s.value) + "," + branch(s.branch);
+    }
+    std::string operator()(const ins::SelectCase& c) const {
+        return "=" + TpPrinter::expression(c.value) + "," + branch(c.branch);
+    }
+    std::string operator()(const ins::SelectElse& e) const {
+        return word(Word::ELSE) + "," + branch(e.branch);
+    }
+    std::string operator()(const ins::For& f) const {
+        return word(Word::FOR) + " " + bracket(word(Word::R), f.index, f.name) + "=" +
+               TpPrinter::expression(f.start) + " " + word(f.downTo ? Word::DOWNTO : Word::TO) +
+               " " + TpPrinter::expression(f.end);
+    }
+    std::string operator()(const ins::EndFor&) const { return word(Word::ENDFOR); }
+    std::string operator()(const ins::WaitTime& w) const {
+        return word(Word::WAIT) + " " + TpPrinter::number(w.seconds) + "(sec)";
+    }
+    std::string operator()(const ins::WaitCondition& w) const {
+        return word(Word::WAIT) + " " + TpPrinter::expression(w.condition) +
+               (w.timeout ? " " + word(Word::TIMEOUT) + "," +
+                                bracket(word(Word::LBL), w.timeout->label, {})
+                          : "");
+    }
+};
+
+} // namespace
+
+std::string TpPrinter::statement(const Statement& s) {
+    return std::visit(InstructionPrinter{}, s.instruction);
 }
 
 std::string TpPrinter::print(const Program& program) {
@@ -180,7 +204,7 @@ std::string TpPrinter::print(const Program& program) {
             std::snprintf(buf, sizeof buf, program.lsFile ? "%4d:  " : "%d: ", *line.number);
             text += buf;
         }
-        if (line.statement.kind != StatementKind::Empty) {
+        if (!line.statement.is<ins::Empty>()) {
             text += statement(line.statement) + " ;";
         }
         for (const std::string& note : line.notes) {

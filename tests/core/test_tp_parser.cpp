@@ -36,16 +36,16 @@ TEST(TpParser, ThesisExampleParsesWithNumbersNotesAndValues) {
     ASSERT_EQ(r.program.lines.size(), 9u);
     const ProgramLine& l1 = r.program.lines[0];
     EXPECT_EQ(l1.number, 1);
-    EXPECT_EQ(l1.statement.kind, StatementKind::Label);
-    EXPECT_EQ(l1.statement.index, 1);
-    EXPECT_EQ(l1.statement.text, "Begining");
+    ASSERT_EQ(l1.statement.kind(), StatementKind::Label);
+    EXPECT_EQ(l1.statement.get<ins::Label>().index, 1);
+    EXPECT_EQ(l1.statement.get<ins::Label>().name, "Begining");
     ASSERT_EQ(l1.notes.size(), 1u);
     EXPECT_EQ(l1.notes[0], "Label to jump to");
-    EXPECT_EQ(r.program.lines[1].statement.kind, StatementKind::UFrame);
-    EXPECT_EQ(r.program.lines[1].statement.index, 1);
+    ASSERT_EQ(r.program.lines[1].statement.kind(), StatementKind::UFrame);
+    EXPECT_EQ(r.program.lines[1].statement.get<ins::UFrame>().index, 1);
     const ProgramLine& l4 = r.program.lines[3];
-    ASSERT_EQ(l4.statement.kind, StatementKind::Motion);
-    const MotionStatement& j = l4.statement.motion;
+    ASSERT_EQ(l4.statement.kind(), StatementKind::Motion);
+    const MotionStatement& j = l4.statement.get<ins::Motion>();
     EXPECT_EQ(j.type, MotionType::Joint);
     EXPECT_EQ(j.target.index, 1);
     EXPECT_EQ(j.target.name, "Perch");
@@ -55,18 +55,20 @@ TEST(TpParser, ThesisExampleParsesWithNumbersNotesAndValues) {
     EXPECT_EQ(j.cnt, 100);
     ASSERT_EQ(l4.notes.size(), 2u);
     EXPECT_EQ(l4.notes[1], "CNT=round off going to point");
-    EXPECT_EQ(r.program.lines[4].statement.kind, StatementKind::Output);
-    EXPECT_EQ(r.program.lines[5].statement.output, OutputValue::Off);
-    const MotionStatement& l = r.program.lines[7].statement.motion;
+    EXPECT_EQ(r.program.lines[4].statement.kind(), StatementKind::Output);
+    ASSERT_TRUE(r.program.lines[5].statement.is<ins::Output>());
+    EXPECT_EQ(r.program.lines[5].statement.get<ins::Output>().value, OutputValue::Off);
+    ASSERT_TRUE(r.program.lines[7].statement.is<ins::Motion>());
+    const MotionStatement& l = r.program.lines[7].statement.get<ins::Motion>();
     EXPECT_EQ(l.type, MotionType::Linear);
     EXPECT_EQ(l.unit, SpeedUnit::MmPerSec);
     EXPECT_EQ(l.speed, 100.0);
     EXPECT_TRUE(l.fine);
-    EXPECT_EQ(r.program.lines[8].statement.kind, StatementKind::Jump);
+    EXPECT_EQ(r.program.lines[8].statement.kind(), StatementKind::Jump);
     // Positions are 1-based line and column in the file.
     EXPECT_EQ(r.program.lines[7].statement.pos.line, 8u);
     EXPECT_EQ(r.program.lines[7].statement.pos.column, 4u);
-    EXPECT_EQ(r.program.lines[7].statement.motion.speedPos.column, 11u);
+    EXPECT_EQ(r.program.lines[7].statement.get<ins::Motion>().speedPos.column, 11u);
 }
 
 TEST(TpParser, FullLsFileReadsHeaderBodyAndJointAndCartesianPositions) {
@@ -115,15 +117,16 @@ TEST(TpParser, ExpressionsFollowPrecedenceAndKeepParentheses) {
     const ParseResult r = TpParser::parse("R[1]=2+3*R[2] MOD 4 ;\n"
                                           "IF (R[1]>3 AND DI[2]=ON) OR RI[1]=OFF,CALL SUB ;\n");
     ASSERT_TRUE(r.ok()) << r.problems.front().toString();
-    const Expr& e = r.program.lines[0].statement.expr;
+    ASSERT_TRUE(r.program.lines[0].statement.is<ins::RegisterAssign>());
+    const Expr& e = r.program.lines[0].statement.get<ins::RegisterAssign>().value;
     ASSERT_EQ(e.kind, ExprKind::Binary);
     EXPECT_EQ(e.op, BinaryOp::Add);
     EXPECT_EQ(e.operands[1].op, BinaryOp::Mod);
     EXPECT_EQ(e.operands[1].operands[0].op, BinaryOp::Mul);
-    const Statement& s = r.program.lines[1].statement;
-    EXPECT_EQ(s.kind, StatementKind::If);
-    EXPECT_EQ(s.expr.op, BinaryOp::Or);
-    EXPECT_EQ(s.expr.operands[0].kind, ExprKind::Paren);
+    ASSERT_EQ(r.program.lines[1].statement.kind(), StatementKind::If);
+    const ins::If& s = r.program.lines[1].statement.get<ins::If>();
+    EXPECT_EQ(s.condition.op, BinaryOp::Or);
+    EXPECT_EQ(s.condition.operands[0].kind, ExprKind::Paren);
     EXPECT_TRUE(s.branch.call);
     EXPECT_EQ(s.branch.program, "SUB");
 }
@@ -212,8 +215,8 @@ TEST(TpParser, RoundTripOfTheShippedExamplesIsStable) {
         ASSERT_EQ(second.program.lines.size(), first.program.lines.size());
         ASSERT_EQ(second.program.positions.size(), first.program.positions.size());
         for (std::size_t i = 0; i < first.program.lines.size(); ++i) {
-            EXPECT_EQ(second.program.lines[i].statement.kind,
-                      first.program.lines[i].statement.kind);
+            EXPECT_EQ(second.program.lines[i].statement.kind(),
+                      first.program.lines[i].statement.kind());
             EXPECT_EQ(second.program.lines[i].number, first.program.lines[i].number);
             EXPECT_EQ(second.program.lines[i].notes, first.program.lines[i].notes);
         }
@@ -292,15 +295,15 @@ TEST(TpParser, EveryBrokenLineIsReportedAndTheRestStillParses) {
     EXPECT_EQ(r.problems[0].pos.line, 1u);
     EXPECT_EQ(r.problems[1].pos.line, 3u);
     ASSERT_EQ(r.program.lines.size(), 3u);
-    EXPECT_EQ(r.program.lines[0].statement.kind, StatementKind::Invalid);
-    EXPECT_EQ(r.program.lines[1].statement.kind, StatementKind::Output);
+    EXPECT_EQ(r.program.lines[0].statement.kind(), StatementKind::Invalid);
+    EXPECT_EQ(r.program.lines[1].statement.kind(), StatementKind::Output);
 }
 
 TEST(TpParser, CrlfBomAndBlankLinesKeepFileLineNumbers) {
     const ParseResult r = TpParser::parse("\xEF\xBB\xBFLBL[1] ;\r\n\r\n  JMP LBL[1] ;\r\n");
     ASSERT_TRUE(r.ok());
     ASSERT_EQ(r.program.lines.size(), 3u);
-    EXPECT_EQ(r.program.lines[1].statement.kind, StatementKind::Empty);
+    EXPECT_EQ(r.program.lines[1].statement.kind(), StatementKind::Empty);
     EXPECT_EQ(r.program.lines[2].statement.pos.line, 3u);
     EXPECT_EQ(r.program.lines[2].statement.pos.column, 3u);
 }

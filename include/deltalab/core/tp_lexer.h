@@ -11,9 +11,11 @@
 /// (a comment's or a MESSAGE's) up to a delimiter with rawUntil().
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <string_view>
 
+#include <deltalab/core/tp_language.h>
 #include <deltalab/core/tp_syntax.h>
 
 namespace deltalab::core::tp {
@@ -24,6 +26,7 @@ struct Token {
     TokenKind kind = TokenKind::End;
     std::string text;  ///< as written (Identifier, Symbol), contents (String), message (Error)
     double number = 0; ///< Number
+    std::optional<Word> word; ///< Identifier: the language's word it spells (tp_language.h)
     SourcePos pos;
 };
 

@@ -16,6 +16,8 @@
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <utility>
+#include <variant>
 #include <vector>
 
 #include <Eigen/Core>
@@ -88,7 +90,41 @@ enum class SpeedUnit { Percent, MmPerSec, CmPerMin };
 
 const char* toString(SpeedUnit unit); ///< "%", "mm/sec", "cm/min"
 
+/// The instruction kinds, in the order of Instruction's alternatives (checked at compile time:
+/// each ins:: struct names its kind). A switch over them has no `default:`, so the compiler
+/// names every switch a new kind still needs.
+enum class StatementKind {
+    Empty,
+    Invalid,
+    Comment,
+    Disabled,
+    Label,
+    Jump,
+    Call,
+    End,
+    Abort,
+    Pause,
+    Message,
+    Motion,
+    UFrame,
+    UTool,
+    Override,
+    Output,
+    RegisterAssign,
+    PosRegAssign,
+    PosRegElement,
+    If,
+    Select,
+    SelectCase,
+    SelectElse,
+    For,
+    EndFor,
+    WaitTime,
+    WaitCondition,
+};
+
 struct MotionStatement {
+    static constexpr StatementKind kind = StatementKind::Motion;
     MotionType type = MotionType::Joint;
     MotionTarget target;
     double speed = 0;
@@ -113,59 +149,199 @@ enum class OutputValue { On, Off, Pulse };
 
 enum class PosRegSource { Lpos, Jpos, P, PR }; ///< what `PR[n] = …` copies
 
-enum class StatementKind {
-    Empty,          ///< blank line (or a line holding only a line number)
-    Invalid,        ///< a syntax error was reported for this line
-    Comment,        ///< ! text
-    Disabled,       ///< // text (not executed)
-    Label,          ///< LBL[index] or LBL[index:text]
-    Jump,           ///< JMP LBL[index]
-    Call,           ///< CALL text
-    End,            ///< END
-    Abort,          ///< ABORT
-    Pause,          ///< PAUSE
-    Message,        ///< MESSAGE[text]
-    Motion,         ///< motion
-    UFrame,         ///< UFRAME_NUM = index
-    UTool,          ///< UTOOL_NUM = index
-    Override,       ///< OVERRIDE = index %
-    Output,         ///< RO/DO[index] = output (PULSE: optional pulseS)
-    RegisterAssign, ///< R[index] = expr
-    PosRegAssign,   ///< PR[index] = LPOS | JPOS | P[sourceIndex] | PR[sourceIndex]
-    PosRegElement,  ///< PR[index, element] = expr
-    If,             ///< IF expr, branch
-    Select,         ///< SELECT R[index] = expr, branch
-    SelectCase,     ///< = expr, branch (a following case of the SELECT above)
-    SelectElse,     ///< ELSE, branch
-    For,            ///< FOR R[index] = expr TO|DOWNTO expr2
-    EndFor,         ///< ENDFOR
-    WaitTime,       ///< WAIT seconds (sec)
-    WaitCondition,  ///< WAIT expr [TIMEOUT, LBL[branch.label]]
+/// The instructions, one small struct per kind. A statement holds exactly one of them
+/// (Instruction); code that handles every kind visits it (std::visit), so a new kind that is
+/// not handled somewhere fails to compile there. docs/architecture.md: "Add a TP instruction".
+namespace ins {
+
+struct Empty { ///< blank line (or a line holding only a line number)
+    static constexpr StatementKind kind = StatementKind::Empty;
+};
+struct Invalid { ///< a syntax error was reported for this line
+    static constexpr StatementKind kind = StatementKind::Invalid;
+};
+struct Comment { ///< ! text
+    static constexpr StatementKind kind = StatementKind::Comment;
+    std::string text;
+};
+struct Disabled { ///< // text (not executed)
+    static constexpr StatementKind kind = StatementKind::Disabled;
+    std::string text;
+};
+struct Label { ///< LBL[index] or LBL[index:name]
+    static constexpr StatementKind kind = StatementKind::Label;
+    int index = 0;
+    SourcePos indexPos;
+    std::string name;
+};
+struct Jump { ///< JMP LBL[label]
+    static constexpr StatementKind kind = StatementKind::Jump;
+    int label = 0;
+    SourcePos labelPos;
+};
+struct Call { ///< CALL program
+    static constexpr StatementKind kind = StatementKind::Call;
+    std::string program;
+    SourcePos programPos;
+};
+struct End { ///< END
+    static constexpr StatementKind kind = StatementKind::End;
+};
+struct Abort { ///< ABORT
+    static constexpr StatementKind kind = StatementKind::Abort;
+};
+struct Pause { ///< PAUSE
+    static constexpr StatementKind kind = StatementKind::Pause;
+};
+struct Message { ///< MESSAGE[text]
+    static constexpr StatementKind kind = StatementKind::Message;
+    std::string text;
+};
+using Motion = MotionStatement; ///< J/L target speed termination [Offset,PR[m]]
+struct UFrame {                 ///< UFRAME_NUM = index
+    static constexpr StatementKind kind = StatementKind::UFrame;
+    int index = 0;
+    SourcePos indexPos;
+};
+struct UTool { ///< UTOOL_NUM = index
+    static constexpr StatementKind kind = StatementKind::UTool;
+    int index = 0;
+    SourcePos indexPos;
+};
+struct Override { ///< OVERRIDE = percent %
+    static constexpr StatementKind kind = StatementKind::Override;
+    int percent = 0;
+    SourcePos percentPos;
+};
+struct Output { ///< RO/DO[index] = ON | OFF | PULSE[,width sec]
+    static constexpr StatementKind kind = StatementKind::Output;
+    RefKind io = RefKind::RO;
+    int index = 0;
+    SourcePos indexPos;
+    std::string name; ///< comment of RO[n:name]
+    OutputValue value = OutputValue::On;
+    std::optional<double> pulseS; ///< PULSE width [s]; nullopt = default width
+};
+struct RegisterAssign { ///< R[index] = value
+    static constexpr StatementKind kind = StatementKind::RegisterAssign;
+    int index = 0;
+    SourcePos indexPos;
+    std::string name;
+    Expr value;
+};
+struct PosRegAssign { ///< PR[index] = LPOS | JPOS | P[sourceIndex] | PR[sourceIndex]
+    static constexpr StatementKind kind = StatementKind::PosRegAssign;
+    int index = 0;
+    SourcePos indexPos;
+    std::string name;
+    PosRegSource source = PosRegSource::Lpos;
+    int sourceIndex = 0;
+    SourcePos sourcePos;
+};
+struct PosRegElement { ///< PR[index, element] = value
+    static constexpr StatementKind kind = StatementKind::PosRegElement;
+    int index = 0;
+    SourcePos indexPos;
+    std::string name;
+    int element = 0;
+    Expr value;
+};
+struct If { ///< IF condition, branch
+    static constexpr StatementKind kind = StatementKind::If;
+    Expr condition;
+    Branch branch;
+};
+struct Select { ///< SELECT R[index] = value, branch
+    static constexpr StatementKind kind = StatementKind::Select;
+    int index = 0;
+    SourcePos indexPos;
+    std::string name;
+    Expr value;
+    Branch branch;
+};
+struct SelectCase { ///< = value, branch (a following case of the SELECT above)
+    static constexpr StatementKind kind = StatementKind::SelectCase;
+    Expr value;
+    Branch branch;
+};
+struct SelectElse { ///< ELSE, branch
+    static constexpr StatementKind kind = StatementKind::SelectElse;
+    Branch branch;
+};
+struct For { ///< FOR R[index] = start TO|DOWNTO end
+    static constexpr StatementKind kind = StatementKind::For;
+    int index = 0;
+    SourcePos indexPos;
+    std::string name;
+    Expr start;
+    Expr end;
+    bool downTo = false;
+};
+struct EndFor { ///< ENDFOR
+    static constexpr StatementKind kind = StatementKind::EndFor;
+};
+struct WaitTime { ///< WAIT seconds (sec)
+    static constexpr StatementKind kind = StatementKind::WaitTime;
+    double seconds = 0; ///< [s]
+};
+struct WaitCondition { ///< WAIT condition [TIMEOUT, LBL[timeout->label]]
+    static constexpr StatementKind kind = StatementKind::WaitCondition;
+    Expr condition;
+    std::optional<Branch> timeout; ///< a JMP branch
 };
 
-/// One statement; which fields mean something depends on `kind` (see StatementKind).
+} // namespace ins
+
+using Instruction =
+    std::variant<ins::Empty, ins::Invalid, ins::Comment, ins::Disabled, ins::Label, ins::Jump,
+                 ins::Call, ins::End, ins::Abort, ins::Pause, ins::Message, ins::Motion,
+                 ins::UFrame, ins::UTool, ins::Override, ins::Output, ins::RegisterAssign,
+                 ins::PosRegAssign, ins::PosRegElement, ins::If, ins::Select, ins::SelectCase,
+                 ins::SelectElse, ins::For, ins::EndFor, ins::WaitTime, ins::WaitCondition>;
+
+namespace detail {
+template <std::size_t... I>
+constexpr bool kindsInOrder(std::index_sequence<I...>) {
+    return ((std::variant_alternative_t<I, Instruction>::kind == static_cast<StatementKind>(I)) &&
+            ...);
+}
+} // namespace detail
+static_assert(detail::kindsInOrder(std::make_index_sequence<std::variant_size_v<Instruction>>()),
+              "Instruction's alternatives must follow StatementKind's order");
+
+/// One statement: where it starts and which instruction it is.
 struct Statement {
-    StatementKind kind = StatementKind::Empty;
-    SourcePos pos;            ///< first token
-    std::string text;         ///< Comment/Disabled/Message text, Call program, Label name
-    int index = 0;            ///< label, register, output, frame or override number
-    SourcePos indexPos;       ///< the index (for "index 0" and label problems)
-    std::string name;         ///< comment of R[n:name] / PR[n:name] on the left of `=`
-    RefKind io = RefKind::RO; ///< Output: RO or DO
-    OutputValue output = OutputValue::On;
-    std::optional<double> pulseS; ///< Output PULSE width [s]; nullopt = default width
-    MotionStatement motion;
-    Expr expr;           ///< value, condition, SELECT case value, FOR start
-    Expr expr2;          ///< FOR end value
-    bool downTo = false; ///< FOR … DOWNTO
-    int element = 0;     ///< PosRegElement: j of PR[i,j]
-    PosRegSource source = PosRegSource::Lpos;
-    int sourceIndex = 0; ///< PosRegAssign from P[m] / PR[m]
-    SourcePos sourcePos;
-    bool hasBranch = false; ///< WaitCondition with TIMEOUT (If/Select/cases always have one)
-    Branch branch;
-    double seconds = 0; ///< WaitTime [s]
+    SourcePos pos; ///< first token
+    Instruction instruction;
+
+    StatementKind kind() const { return static_cast<StatementKind>(instruction.index()); }
+    template <class T>
+    bool is() const {
+        return std::holds_alternative<T>(instruction);
+    }
+    /// The instruction, which must be a T (check kind() or is<T>() first).
+    template <class T>
+    const T& get() const {
+        return std::get<T>(instruction);
+    }
+    /// The instruction as T, or nullptr when it is another kind.
+    template <class T>
+    const T* as() const {
+        return std::get_if<T>(&instruction);
+    }
+    template <class T>
+    T* as() {
+        return std::get_if<T>(&instruction);
+    }
 };
+
+/// Builds an overload set from lambdas, for std::visit over an Instruction.
+template <class... F>
+struct Overloaded : F... {
+    using F::operator()...;
+};
+template <class... F>
+Overloaded(F...) -> Overloaded<F...>;
 
 /// One line of the program's body (/MN section, or the whole file for a bare list).
 struct ProgramLine {

@@ -1,0 +1,89 @@
+/// The /POS section of an LS file: `P[n:"name"]{ GP1: UF : 0, UT : 0, J1 = … deg, … };`.
+
+#include <algorithm>
+#include <string>
+
+#include "tp_line_parser.h"
+
+namespace deltalab::core::tp {
+
+bool LineParser::parsePosition(PositionEntry* p) {
+    p->pos = m_lx.peek().pos;
+    SourcePos indexPos;
+    if (!expectWord(Word::P) || !expectSymbol("[") || !parseInt(&p->index, &indexPos, "an index")) {
+        return false;
+    }
+    if (acceptSymbol(":")) {
+        const Token n = m_lx.peek();
+        if (n.kind == TokenKind::String) {
+            m_lx.next();
+            p->name = n.text;
+        } else {
+            p->name = m_lx.rawUntil(']');
+        }
+    }
+    if (!expectSymbol("]") || !expectSymbol("{") || !expectName("GP1") || !expectSymbol(":")) {
+        return false;
+    }
+    bool seen[6] = {false, false, false, false, false, false}; // J1 J2 J3 X Y Z
+    while (!isSymbol("}")) {
+        const Token key = m_lx.peek();
+        if (key.kind != TokenKind::Identifier) {
+            return failAtNext("a position field (UF, UT, J1..J3, X, Y, Z, …) or '}'");
+        }
+        m_lx.next();
+        const std::string k = upper(key.text);
+        if (!acceptSymbol(":") && !expectSymbol("=")) {
+            return false;
+        }
+        if (k == "CONFIG") {
+            const Token v = m_lx.peek();
+            if (v.kind != TokenKind::String) {
+                return failAtNext("a quoted CONFIG");
+            }
+            m_lx.next();
+            p->config = v.text;
+        } else {
+            const bool negative = acceptSymbol("-");
+            const Token v = m_lx.peek();
+            if (v.kind != TokenKind::Number) {
+                return failAtNext("a number");
+            }
+            m_lx.next();
+            const double value = negative ? -v.number : v.number;
+            static const char* const kAxes[] = {"J1", "J2", "J3", "X", "Y", "Z"};
+            bool known = false;
+            for (std::size_t i = 0; i < 6; ++i) {
+                if (k == kAxes[i]) {
+                    seen[i] = true;
+                    p->values[static_cast<Eigen::Index>(i % 3)] = value;
+                    known = true;
+                }
+            }
+            if (k == "UF" || k == "UT") {
+                // Clamped before the cast: a float outside int's range is undefined.
+                (k == "UF" ? p->userFrame : p->userTool) =
+                    static_cast<int>(std::clamp(value, -1e6, 1e6));
+            } else if (k == "W" || k == "P" || k == "R") {
+                p->orientation[k == "W" ? 0 : k == "P" ? 1 : 2] = value;
+            } else if (!known) {
+                return fail(key.pos, "unknown position field '" + key.text + "'");
+            }
+            if (isName("DEG") || isName("MM")) {
+                m_lx.next();
+            }
+        }
+        acceptSymbol(",");
+    }
+    m_lx.next(); // '}'
+    const bool joint = seen[0] && seen[1] && seen[2];
+    const bool cartesian = seen[3] && seen[4] && seen[5];
+    if (joint == cartesian) {
+        return fail(p->pos,
+                    "P[" + std::to_string(p->index) + "] needs J1, J2, J3 or X, Y, Z (not both)");
+    }
+    p->joint = joint;
+    return expectSymbol(";");
+}
+
+} // namespace deltalab::core::tp
