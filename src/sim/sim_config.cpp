@@ -119,7 +119,8 @@ public:
 void readServer(Reader& r, const QJsonObject& o, SimConfig* c) {
     r.checkKeys(o, "server",
                 {"bind", "port", "observerPort", "unit", "speed", "instant", "maxConnections",
-                 "frameTimeoutMs", "idleTimeoutMs", "wordOrder"});
+                 "frameTimeoutMs", "idleTimeoutMs", "firstRequestTimeoutMs", "unreadTimeoutMs",
+                 "wordOrder"});
     if (o.contains("bind")) {
         const QHostAddress a(o.value("bind").toString());
         if (a.isNull()) {
@@ -150,8 +151,11 @@ void readServer(Reader& r, const QJsonObject& o, SimConfig* c) {
         c->timeFactor = 0;
     }
     r.integer(o, "server", "maxConnections", &c->maxConnections, 1, 1024);
-    r.integer(o, "server", "frameTimeoutMs", &c->frameTimeoutMs, 1, 600000);
+    r.integer(o, "server", "frameTimeoutMs", &c->frameTimeoutMs, 1, kMaxStreamTimeoutMs);
     r.integer(o, "server", "idleTimeoutMs", &c->idleTimeoutMs, 0, kMaxIdleTimeoutMs);
+    r.integer(o, "server", "firstRequestTimeoutMs", &c->firstRequestTimeoutMs, 0,
+              kMaxStreamTimeoutMs);
+    r.integer(o, "server", "unreadTimeoutMs", &c->unreadTimeoutMs, 1, kMaxStreamTimeoutMs);
     if (o.contains("wordOrder")) {
         const QString w = o.value("wordOrder").toString();
         if (w == "ABCD") {

@@ -38,7 +38,9 @@ public:
         frameTimer.setSingleShot(true);
         idleTimer.setSingleShot(true);
         delayTimer.setSingleShot(true);
+        unreadTimer.setSingleShot(true);
         delayClock.start();
+        sinceRequest.start();
     }
 
     /// The protocol engine's view of this connection: observers may only read.
@@ -48,20 +50,33 @@ public:
     /// The transport faults (drop, delay, exceptions) are the students' exercise; an observer
     /// sees the robot unharmed.
     bool takesTransportFaults() const { return !readOnly; }
+    /// Replies the client has not taken yet: in Qt's write buffer or held back [bytes].
+    qint64 unsentBytes() const { return socket->bytesToWrite() + delayedBytes; }
 
     QTcpSocket* socket;
     QString peer;
     /// Came in through the observer port.
     bool readOnly;
+    /// Received bytes not answered yet: complete frames while reading is paused, then the
+    /// start of an incomplete one.
     std::vector<std::uint8_t> buffer;
     std::uint64_t requests = 0;
-    /// Closes the connection when an incomplete frame waits too long.
+    /// Reading paused by back-pressure: too many replies wait for the client.
+    bool paused = false;
+    /// Closes the connection when its current incomplete frame is frameTimeoutMs old.
     QTimer frameTimer;
-    /// Closes the connection when no request comes for idleTimeoutMs.
+    /// Closes the connection when no (first) request comes in time…
     QTimer idleTimer;
+    /// …saying this.
+    QString idleReason;
+    /// Closes a paused connection when none of its replies leaves for unreadTimeoutMs.
+    QTimer unreadTimer;
     QTimer delayTimer;
     QElapsedTimer delayClock;
+    /// Since the last complete request (or the connection, before the first one).
+    QElapsedTimer sinceRequest;
     std::deque<std::pair<qint64, QByteArray>> delayed; ///< (due [ms of delayClock], reply)
+    qint64 delayedBytes = 0;                           ///< bytes in `delayed`
 };
 
 VirtualRobotServer::VirtualRobotServer(const SimConfig& config, QObject* parent)
@@ -201,24 +216,47 @@ void VirtualRobotServer::onNewConnection(QTcpServer* server, bool readOnly) {
             m_connections.begin(), m_connections.end(),
             [readOnly](const std::unique_ptr<Connection>& c) { return c->readOnly == readOnly; });
         if (onThisPort >= m_config.maxConnections) {
-            // The cap: refuse politely (FIN) and let the socket go when the peer has gone.
-            const QString peer = peerName(socket);
-            connect(socket, &QTcpSocket::disconnected, socket, &QObject::deleteLater);
-            QTimer::singleShot(kLingerMs, socket, &QObject::deleteLater);
-            socket->disconnectFromHost();
-            emit clientDisconnected(peer, "connection limit reached");
-            continue;
+            if (Connection* idle = evictionCandidate(readOnly)) {
+                // A silent or long-idle socket gives its place to the newcomer, which is more
+                // likely a real client than the one that has said nothing.
+                closeConnection(idle,
+                                QString("made room for a new connection (idle for %1 ms)")
+                                    .arg(idle->sinceRequest.elapsed()),
+                                true);
+            } else {
+                // The cap: refuse politely (FIN) and let the socket go when the peer has gone.
+                const QString peer = peerName(socket);
+                connect(socket, &QTcpSocket::disconnected, socket, &QObject::deleteLater);
+                QTimer::singleShot(kLingerMs, socket, &QObject::deleteLater);
+                socket->disconnectFromHost();
+                emit clientDisconnected(peer, "connection limit reached");
+                continue;
+            }
+            if (!alive) {
+                socket->abort();
+                delete socket;
+                return;
+            }
         }
         socket->setSocketOption(QAbstractSocket::LowDelayOption, 1);
+        // Bounded: while reading is paused the kernel's TCP window, not our memory, holds
+        // what the client keeps sending.
+        socket->setReadBufferSize(kReadBufferBytes);
         m_connections.push_back(std::make_unique<Connection>(socket, readOnly));
         Connection* c = m_connections.back().get();
         connect(socket, &QTcpSocket::readyRead, this, [this, c] { onReadyRead(c); });
+        connect(socket, &QTcpSocket::bytesWritten, this, [this, c] { onBytesWritten(c); });
         connect(socket, &QTcpSocket::disconnected, this,
                 [this, c] { closeConnection(c, "closed by the client", false); });
         connect(&c->frameTimer, &QTimer::timeout, this,
                 [this, c] { closeConnection(c, "incomplete frame timed out", true); });
         connect(&c->idleTimer, &QTimer::timeout, this, [this, c] {
-            closeConnection(c, QString("idle for %1 ms").arg(m_config.idleTimeoutMs), false);
+            const QString reason = c->idleReason; // a copy: closing deletes `c`
+            closeConnection(c, reason, false);
+        });
+        connect(&c->unreadTimer, &QTimer::timeout, this, [this, c] {
+            closeConnection(c, QString("replies unread for %1 ms").arg(m_config.unreadTimeoutMs),
+                            true);
         });
         connect(&c->delayTimer, &QTimer::timeout, this, [this, c] { onDelayedRepliesDue(c); });
         restartIdleTimer(c);
@@ -227,6 +265,27 @@ void VirtualRobotServer::onNewConnection(QTcpServer* server, bool readOnly) {
             onReadyRead(c);
         }
     }
+}
+
+VirtualRobotServer::Connection* VirtualRobotServer::evictionCandidate(bool readOnly) const {
+    Connection* candidate = nullptr;
+    qint64 longest = -1;
+    for (const std::unique_ptr<Connection>& c : m_connections) {
+        if (c->readOnly != readOnly) {
+            continue;
+        }
+        const qint64 idleMs = c->sinceRequest.elapsed();
+        // A client that polls (the pendant, deltactl) keeps its place; one that has said
+        // nothing yet, or nothing for as long as a newcomer gets for its first request, does
+        // not.
+        const bool evictable = c->requests == 0 || (m_config.firstRequestTimeoutMs > 0 &&
+                                                    idleMs >= m_config.firstRequestTimeoutMs);
+        if (evictable && idleMs > longest) {
+            candidate = c.get();
+            longest = idleMs;
+        }
+    }
+    return candidate;
 }
 
 bool VirtualRobotServer::injectException() {
@@ -244,12 +303,20 @@ bool VirtualRobotServer::injectException() {
 }
 
 void VirtualRobotServer::onReadyRead(Connection* c) {
-    const QByteArray data = c->socket->readAll();
-    c->buffer.insert(c->buffer.end(), data.begin(), data.end());
-    const bool faulty = c->takesTransportFaults();
+    if (c->paused) {
+        return; // the bytes wait in the (bounded) socket buffer and the kernel
+    }
     const std::uint64_t requestsBefore = c->requests;
     std::size_t offset = 0;
     while (true) {
+        if (c->unsentBytes() > kMaxUnsentBytes) {
+            // Stop reading this client's requests until the event loop has handed its replies
+            // to the kernel (bytesWritten); a client that does not read them stays paused.
+            // (No flush() here: a write error there would close the connection under us.)
+            c->paused = true;
+            c->unreadTimer.start(m_config.unreadTimeoutMs);
+            break;
+        }
         const std::uint8_t* at = c->buffer.data() + offset;
         const std::size_t left = c->buffer.size() - offset;
         const modbus::FrameScan scan = modbus::scanFrame(at, left);
@@ -259,40 +326,76 @@ void VirtualRobotServer::onReadyRead(Connection* c) {
             return;
         }
         if (scan.status == modbus::FrameScan::Status::Incomplete) {
-            break;
+            if (c->socket->bytesAvailable() == 0) {
+                break;
+            }
+            // At most kReadBufferBytes: Qt buffers no more than that.
+            const QByteArray data = c->socket->readAll();
+            c->buffer.erase(c->buffer.begin(),
+                            c->buffer.begin() + static_cast<std::ptrdiff_t>(offset));
+            offset = 0;
+            c->buffer.insert(c->buffer.end(), data.begin(), data.end());
+            continue;
         }
-        ++c->requests;
-        const std::uint16_t dropAfter = m_config.transport.dropAfterRequests;
-        if (faulty && dropAfter > 0 && c->requests > dropAfter) {
-            closeConnection(
-                c, QString("dropped by fault injection after %1 requests").arg(dropAfter), true);
+        if (!answer(c, at, scan.size)) {
             return;
         }
-        std::vector<std::uint8_t> reply;
-        if (faulty && injectException()) {
-            reply = modbus::exceptionReply(
-                at, scan.size,
-                static_cast<modbus::ExceptionCode>(m_config.transport.exceptionCode));
-        } else {
-            reply = modbus::answerFrame(m_registers, m_config.unitId, at, scan.size, c->access());
-            if (m_config.timeFactor <= 0 && !m_registers.model().reached()) {
-                // Instant mode: the move completes before the next request is read, so the
-                // reply to the write still comes first and "reached" is never stale.
-                m_registers.model().jumpToTarget();
-            }
-        }
-        sendReply(c, std::move(reply));
         offset += scan.size;
     }
     c->buffer.erase(c->buffer.begin(), c->buffer.begin() + static_cast<std::ptrdiff_t>(offset));
-    if (c->requests != requestsBefore) {
+    const bool frameCompleted = c->requests != requestsBefore;
+    if (frameCompleted) {
+        c->sinceRequest.restart();
         restartIdleTimer(c);
     }
-    if (c->buffer.empty()) {
+    if (c->paused || c->buffer.empty()) {
+        // Paused, the buffer holds whole frames we have not read yet: our wait, not the
+        // client's; the unread timer watches that.
         c->frameTimer.stop();
-    } else if (!c->frameTimer.isActive()) {
+    } else if (frameCompleted || !c->frameTimer.isActive()) {
+        // The incomplete frame left over began after the last complete one: its age counts
+        // from now, whatever the frames before it took.
         c->frameTimer.start(m_config.frameTimeoutMs);
     }
+}
+
+bool VirtualRobotServer::answer(Connection* c, const std::uint8_t* frame, std::size_t size) {
+    ++c->requests;
+    const bool faulty = c->takesTransportFaults();
+    const std::uint16_t dropAfter = m_config.transport.dropAfterRequests;
+    if (faulty && dropAfter > 0 && c->requests > dropAfter) {
+        closeConnection(c, QString("dropped by fault injection after %1 requests").arg(dropAfter),
+                        true);
+        return false;
+    }
+    std::vector<std::uint8_t> reply;
+    if (faulty && injectException()) {
+        reply = modbus::exceptionReply(
+            frame, size, static_cast<modbus::ExceptionCode>(m_config.transport.exceptionCode));
+    } else {
+        reply = modbus::answerFrame(m_registers, m_config.unitId, frame, size, c->access());
+        if (m_config.timeFactor <= 0 && !m_registers.model().reached()) {
+            // Instant mode: the move completes before the next request is read, so the
+            // reply to the write still comes first and "reached" is never stale.
+            m_registers.model().jumpToTarget();
+        }
+    }
+    sendReply(c, std::move(reply));
+    return true;
+}
+
+void VirtualRobotServer::onBytesWritten(Connection* c) {
+    if (!c->paused) {
+        return;
+    }
+    if (c->unsentBytes() > kResumeUnsentBytes) {
+        // Slow, but reading: not stuck.
+        c->unreadTimer.start(m_config.unreadTimeoutMs);
+        return;
+    }
+    c->paused = false;
+    c->unreadTimer.stop();
+    onReadyRead(c); // the frames read before the pause, then what the socket holds
 }
 
 void VirtualRobotServer::sendReply(Connection* c, std::vector<std::uint8_t> reply) {
@@ -304,6 +407,7 @@ void VirtualRobotServer::sendReply(Connection* c, std::vector<std::uint8_t> repl
         return;
     }
     // Delayed replies keep their order: one queue per connection, one timer for its head.
+    c->delayedBytes += bytes.size();
     c->delayed.emplace_back(c->delayClock.elapsed() + delay, std::move(bytes));
     if (!c->delayTimer.isActive()) {
         c->delayTimer.start(delay);
@@ -313,6 +417,7 @@ void VirtualRobotServer::sendReply(Connection* c, std::vector<std::uint8_t> repl
 void VirtualRobotServer::onDelayedRepliesDue(Connection* c) {
     const qint64 now = c->delayClock.elapsed();
     while (!c->delayed.empty() && c->delayed.front().first <= now) {
+        c->delayedBytes -= c->delayed.front().second.size();
         c->socket->write(c->delayed.front().second);
         c->delayed.pop_front();
     }
@@ -324,8 +429,15 @@ void VirtualRobotServer::onDelayedRepliesDue(Connection* c) {
 }
 
 void VirtualRobotServer::restartIdleTimer(Connection* c) {
-    if (m_config.idleTimeoutMs > 0) {
-        c->idleTimer.start(m_config.idleTimeoutMs);
+    const int idleMs = m_config.idleTimeoutMs;
+    const int firstMs = m_config.firstRequestTimeoutMs;
+    // Before the first request, the shorter of the two applies.
+    if (c->requests == 0 && firstMs > 0 && (idleMs == 0 || firstMs < idleMs)) {
+        c->idleReason = QString("no request within %1 ms").arg(firstMs);
+        c->idleTimer.start(firstMs);
+    } else if (idleMs > 0) {
+        c->idleReason = QString("idle for %1 ms").arg(idleMs);
+        c->idleTimer.start(idleMs);
     }
 }
 

@@ -22,6 +22,7 @@ add_executable(deltalab_sim_server_tests
     test_sim_config.cpp
     test_sim_server.cpp
     test_sim_peers.cpp
+    test_sim_memory.cpp
     test_deltasim_program.cpp)
 target_link_libraries(deltalab_sim_server_tests
     PRIVATE deltalab::sim deltalab::sim_app deltalab::test_support deltalab::warnings Qt6::Test
@@ -42,7 +43,8 @@ gtest_discover_tests(deltalab_sim_server_tests DISCOVERY_TIMEOUT 60
 if(TARGET deltactl)
     add_executable(deltalab_sim_soak_tests sim_test_main.cpp test_soak.cpp)
     target_link_libraries(deltalab_sim_soak_tests
-        PRIVATE deltalab::core deltalab::warnings Qt6::Core PkgConfig::LIBMODBUS GTest::gtest)
+        PRIVATE deltalab::core deltalab::test_support deltalab::warnings Qt6::Core
+                PkgConfig::LIBMODBUS GTest::gtest)
     target_compile_definitions(deltalab_sim_soak_tests PRIVATE
         DELTALAB_DELTASIM_PATH="$<TARGET_FILE:deltasim>"
         DELTALAB_DELTACTL_PATH="$<TARGET_FILE:deltactl>")

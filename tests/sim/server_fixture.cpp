@@ -108,4 +108,41 @@ bool closedByPeer(int fd, int timeoutMs) {
     }
 }
 
+std::vector<std::uint8_t> rawReceive(int fd, std::size_t size, int timeoutMs) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeoutMs);
+    std::vector<std::uint8_t> got(size);
+    std::size_t have = 0;
+    while (have < size) {
+        const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+                              deadline - std::chrono::steady_clock::now())
+                              .count();
+        if (left <= 0) {
+            break;
+        }
+        pollfd p{fd, POLLIN, 0};
+        if (::poll(&p, 1, static_cast<int>(left)) <= 0) {
+            continue;
+        }
+        const ssize_t n = ::recv(fd, got.data() + have, size - have, 0);
+        if (n <= 0) {
+            break;
+        }
+        have += static_cast<std::size_t>(n);
+    }
+    got.resize(have);
+    return got;
+}
+
+std::vector<std::uint8_t> readInputsFrame(std::uint16_t transaction, std::uint16_t address,
+                                          std::uint16_t count) {
+    auto hi = [](unsigned v) {
+        return static_cast<std::uint8_t>((v >> 8) & 0xFFu);
+    };
+    auto lo = [](unsigned v) {
+        return static_cast<std::uint8_t>(v & 0xFFu);
+    };
+    return {hi(transaction), lo(transaction), 0,         0,        0, 6, 1, 0x04,
+            hi(address),     lo(address),     hi(count), lo(count)};
+}
+
 } // namespace deltalab::test

@@ -55,6 +55,11 @@ int rawConnect(std::uint16_t port);
 bool rawSend(int fd, const std::vector<std::uint8_t>& bytes);
 /// True when the peer closes (EOF or reset) within `timeoutMs`; data read meanwhile is dropped.
 bool closedByPeer(int fd, int timeoutMs);
+/// Reads exactly `size` bytes within `timeoutMs`; fewer when the peer closes or time runs out.
+std::vector<std::uint8_t> rawReceive(int fd, std::size_t size, int timeoutMs);
+/// An FC04 request (MBAP + PDU, unit 1) for `count` input registers from `address`.
+std::vector<std::uint8_t> readInputsFrame(std::uint16_t transaction, std::uint16_t address,
+                                          std::uint16_t count);
 
 /// Floats in two registers, high word first (ABCD), with the project's codec. (libmodbus
 /// 3.1.6's modbus_set_float_abcd swaps the bytes inside each word, so it is not used.)

@@ -95,7 +95,11 @@ INSTANTIATE_TEST_SUITE_P(
         BadConfig{"ObserverPortNull", R"({"server": {"observerPort": null}})",
                   "server.observerPort: expected a number"},
         BadConfig{"ObserverKeyTypo", R"({"server": {"observer": 1600}})",
-                  "server.observer: unknown key"}),
+                  "server.observer: unknown key"},
+        BadConfig{"UnreadTimeoutZero", R"({"server": {"unreadTimeoutMs": 0}})",
+                  "server.unreadTimeoutMs: expected a whole number from 1 to 600000"},
+        BadConfig{"FirstRequestTimeoutTooLong", R"({"server": {"firstRequestTimeoutMs": 600001}})",
+                  "server.firstRequestTimeoutMs: expected a whole number from 0 to 600000"}),
     [](const ::testing::TestParamInfo<BadConfig>& p) { return p.param.name; });
 
 TEST(SimOptions, DefaultsAreLoopbackPort1502RealTime) {
@@ -110,6 +114,23 @@ TEST(SimOptions, DefaultsAreLoopbackPort1502RealTime) {
     EXPECT_FALSE(o.config.observerPort.has_value()) << "no observer port unless asked";
     EXPECT_EQ(o.config.idleTimeoutMs, 300000) << "5 min";
     EXPECT_EQ(o.config.frameTimeoutMs, 2000);
+    EXPECT_EQ(o.config.firstRequestTimeoutMs, 5000);
+    EXPECT_EQ(o.config.unreadTimeoutMs, 10000);
+}
+
+TEST(SimOptions, StreamTimeoutsFromTheFileAndTheFlags) {
+    const auto parsed = parseSimConfig(
+        R"({"server": {"firstRequestTimeoutMs": 0, "unreadTimeoutMs": 750}})", "lab.json");
+    ASSERT_TRUE(parsed.ok()) << parsed.error.toStdString();
+    EXPECT_EQ(parsed.config.firstRequestTimeoutMs, 0) << "0 = never";
+    EXPECT_EQ(parsed.config.unreadTimeoutMs, 750);
+    const auto o =
+        parseSimOptions({"--first-request-timeout-ms", "1200", "--unread-timeout-ms=3000"});
+    ASSERT_TRUE(o.ok()) << o.error.toStdString();
+    EXPECT_EQ(o.config.firstRequestTimeoutMs, 1200);
+    EXPECT_EQ(o.config.unreadTimeoutMs, 3000);
+    const auto bad = parseSimOptions({"--unread-timeout-ms", "0"});
+    EXPECT_EQ(bad.error, QString("--unread-timeout-ms 0: expected 1 to 600000 ms"));
 }
 
 TEST(SimOptions, ObserverPortAndIdleTimeout) {

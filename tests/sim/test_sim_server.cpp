@@ -1,12 +1,18 @@
 // VirtualRobotServer over real sockets on 127.0.0.1, with libmodbus as the client: embedding
 // in a thread, many clients, malformed frames, the connection cap, the idle timeout, the
-// read-only observer port and injected faults.
+// read-only observer port, injected faults, and the stream limits (frame age, silent sockets,
+// back-pressure on a client that does not read).
 
 #include <atomic>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <fcntl.h>
 #include <functional>
+#include <poll.h>
+#include <sys/socket.h>
 #include <thread>
+#include <unistd.h>
 
 #include <QElapsedTimer>
 #include <QSignalSpy>
@@ -502,6 +508,208 @@ TEST(SimServerObserver, StopClosesTheObserverPortToo) {
     server.stop();
     EXPECT_FALSE(server.isObserving());
     EXPECT_FALSE(server.isListening());
+}
+
+} // namespace
+
+namespace {
+
+// ---- the stream limits: frame age, silent sockets, back-pressure ----
+
+/// How many of `replies` are FC04 answers to 22 registers with transaction ids 0, 1, 2, …
+int countInOrderReplies(const std::vector<std::uint8_t>& replies) {
+    constexpr std::size_t kReplySize = 7 + 2 + 2 * 22;
+    int good = 0;
+    for (std::size_t at = 0; at + kReplySize <= replies.size(); at += kReplySize) {
+        const unsigned tid = (unsigned{replies[at]} << 8) | replies[at + 1];
+        if (tid != static_cast<unsigned>(good) || replies[at + 7] != 0x04 ||
+            replies[at + 8] != 44) {
+            break;
+        }
+        ++good;
+    }
+    return good;
+}
+
+TEST(SimServerLimits, FrameTimeoutMeasuresTheCurrentFrameNotTheWholeStream) {
+    SimConfig config = testConfig();
+    config.frameTimeoutMs = 1500;
+    ServerThread server(config);
+    const int fd = rawConnect(server.port());
+    ASSERT_GE(fd, 0);
+    // Every write ends half-way through a frame: the rest of frame i, then the first half of
+    // frame i + 1. Each incomplete frame is one gap old when it completes, but the stream is
+    // never empty for ~2.5 s, well past the timeout.
+    constexpr int kFrames = 125;
+    constexpr auto kGap = std::chrono::milliseconds(20);
+    std::vector<std::uint8_t> stream;
+    for (int i = 0; i < kFrames; ++i) {
+        const auto frame = readInputsFrame(static_cast<std::uint16_t>(i), 0, 22);
+        stream.insert(stream.end(), frame.begin(), frame.end());
+    }
+    constexpr std::ptrdiff_t kFrameSize = 12;
+    ASSERT_TRUE(rawSend(fd, {stream.begin(), stream.begin() + kFrameSize / 2}));
+    bool sent = true;
+    for (int i = 0; i < kFrames && sent; ++i) {
+        std::this_thread::sleep_for(kGap);
+        const auto from = stream.begin() + i * kFrameSize + kFrameSize / 2;
+        const auto to = i + 1 < kFrames ? from + kFrameSize : stream.end();
+        sent = rawSend(fd, {from, to});
+    }
+    const auto replies = rawReceive(fd, kFrames * std::size_t{53}, 5000);
+    ::close(fd);
+    EXPECT_TRUE(sent) << "the server closed the stream";
+    EXPECT_EQ(countInOrderReplies(replies), kFrames) << "every frame answered, in order";
+}
+
+TEST(SimServerLimits, ClosesASocketThatSendsNoRequestInTimeButNotAPollingClient) {
+    SimConfig config = testConfig();
+    config.firstRequestTimeoutMs = 300;
+    VirtualRobotServer server(config); // in this thread, so that the spy sees the reason
+    ASSERT_TRUE(server.listen(QHostAddress(QHostAddress::LocalHost), 0));
+    QSignalSpy closed(&server, &VirtualRobotServer::clientDisconnected);
+    const int silent = rawConnect(server.serverPort());
+    ASSERT_GE(silent, 0);
+    Poller poller(server.serverPort());
+
+    ASSERT_EVENTUALLY(closed.count() >= 1, 5000);
+    EXPECT_EQ(closed.at(0).at(1).toString(), QString("no request within 300 ms"));
+    EXPECT_TRUE(closedByPeer(silent, 1000)) << "the silent socket sees the close";
+    ::close(silent);
+    // Three more timeouts' worth of polling: it sent its first request long ago.
+    QElapsedTimer polling;
+    polling.start();
+    ASSERT_EVENTUALLY(polling.elapsed() >= 900, 3000);
+    EXPECT_EQ(closed.count(), 1) << closed.at(closed.count() - 1).at(1).toString().toStdString();
+    EXPECT_EQ(server.connectionCount(), 1);
+    EXPECT_EQ(poller.bad(), 0);
+    EXPECT_GT(poller.good(), 10);
+}
+
+TEST(SimServerLimits, SixteenSilentSocketsDoNotLockAClientOut) {
+    SimConfig config = testConfig();
+    ASSERT_EQ(config.maxConnections, 16) << "the default cap";
+    ServerThread server(config);
+    std::vector<int> silent;
+    for (int i = 0; i < config.maxConnections; ++i) {
+        silent.push_back(rawConnect(server.port()));
+        ASSERT_GE(silent.back(), 0);
+    }
+    int open = 0;
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+    while (open < config.maxConnections && std::chrono::steady_clock::now() < deadline) {
+        server.inServerThread([&](VirtualRobotServer& s) { open = s.connectionCount(); });
+    }
+    ASSERT_EQ(open, config.maxConnections) << "the cap is full of silent sockets";
+
+    auto pendant = connectClient(server.port());
+    ASSERT_TRUE(pendant);
+    EXPECT_EQ(readInput(pendant.get(), regs::kInputMapVersion), regs::kMapVersion)
+        << "a silent socket made room";
+    int closedSilent = 0;
+    for (const int fd : silent) {
+        closedSilent += closedByPeer(fd, 50) ? 1 : 0;
+        ::close(fd);
+    }
+    EXPECT_EQ(closedSilent, 1) << "exactly one made room";
+}
+
+TEST(SimServerLimits, AClientThatKeepsPollingKeepsItsPlaceAtTheCap) {
+    SimConfig config = testConfig();
+    config.maxConnections = 1;
+    ServerThread server(config);
+    auto pendant = connectClient(server.port());
+    ASSERT_TRUE(pendant);
+    ASSERT_EQ(readInput(pendant.get(), regs::kInputMapVersion), regs::kMapVersion);
+    const int newcomer = rawConnect(server.port());
+    ASSERT_GE(newcomer, 0);
+    EXPECT_TRUE(closedByPeer(newcomer, 3000)) << "the newcomer is refused";
+    ::close(newcomer);
+    EXPECT_EQ(readInput(pendant.get(), regs::kInputMapVersion), regs::kMapVersion);
+}
+
+/// Sends FC04 requests back to back from a non-blocking socket, never reading, until the
+/// socket has refused more for `stuckMs` in a row or `limit` has passed; the bytes sent.
+std::size_t floodWithoutReading(int fd, std::chrono::milliseconds stuckMs,
+                                std::chrono::milliseconds limit) {
+    ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) | O_NONBLOCK);
+    std::vector<std::uint8_t> batch;
+    for (int i = 0; i < 256; ++i) {
+        const auto frame = readInputsFrame(static_cast<std::uint16_t>(i), 0, 22);
+        batch.insert(batch.end(), frame.begin(), frame.end());
+    }
+    const auto end = std::chrono::steady_clock::now() + limit;
+    auto lastProgress = std::chrono::steady_clock::now();
+    std::size_t sent = 0;
+    std::size_t at = 0; // into the batch, so that frames stay whole on the wire
+    while (std::chrono::steady_clock::now() < end &&
+           std::chrono::steady_clock::now() - lastProgress < stuckMs) {
+        const ssize_t n = ::send(fd, batch.data() + at, batch.size() - at, MSG_NOSIGNAL);
+        if (n > 0) {
+            sent += static_cast<std::size_t>(n);
+            at = (at + static_cast<std::size_t>(n)) % batch.size();
+            lastProgress = std::chrono::steady_clock::now();
+        } else if (n < 0 && errno != EAGAIN && errno != EWOULDBLOCK) {
+            break; // closed by the server
+        } else {
+            pollfd p{fd, POLLOUT, 0};
+            ::poll(&p, 1, 20);
+        }
+    }
+    return sent;
+}
+
+/// True when the peer resets or closes `fd` within `timeoutMs`, without reading from it.
+bool resetWithoutReading(int fd, int timeoutMs) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeoutMs);
+    while (std::chrono::steady_clock::now() < deadline) {
+        pollfd p{fd, POLLRDHUP, 0};
+        if (::poll(&p, 1, 20) > 0 && (p.revents & (POLLERR | POLLHUP | POLLRDHUP)) != 0) {
+            return true;
+        }
+    }
+    return false;
+}
+
+TEST(SimServerLimits, StopsReadingAClientThatDoesNotReadItsRepliesThenClosesIt) {
+    SimConfig config = testConfig();
+    config.unreadTimeoutMs = 500;
+    config.frameTimeoutMs = 600000; // the flood may stop mid-frame: not what is tested here
+    ServerThread server(config);
+    auto bystander = connectClient(server.port());
+    ASSERT_TRUE(bystander);
+    ASSERT_EQ(readInput(bystander.get(), regs::kInputMapVersion), regs::kMapVersion);
+    const int fd = rawConnect(server.port());
+    ASSERT_GE(fd, 0);
+    // The sender stalls once the kernel's buffers on both sides are full: the server stopped
+    // reading. (Without back-pressure it reads everything and the sender never stalls.)
+    const std::size_t sent =
+        floodWithoutReading(fd, std::chrono::milliseconds(300), std::chrono::seconds(10));
+    EXPECT_GT(sent, 0u);
+    // Still not reading (reading would unstick it): wait for the reset alone.
+    EXPECT_TRUE(resetWithoutReading(fd, 10000)) << "closed once stuck for the unread timeout";
+    ::close(fd);
+    EXPECT_EQ(readInput(bystander.get(), regs::kInputMapVersion), regs::kMapVersion)
+        << "the other client was served all along";
+}
+
+TEST(SimServerLimits, APipeliningClientThatReadsGetsEveryReplyInOrder) {
+    ServerThread server;
+    const int fd = rawConnect(server.port());
+    ASSERT_GE(fd, 0);
+    // Far more replies than the unsent bound, all at once: reading pauses and resumes as the
+    // client takes them, and none is lost.
+    constexpr int kFrames = 4000;
+    std::vector<std::uint8_t> stream;
+    for (int i = 0; i < kFrames; ++i) {
+        const auto frame = readInputsFrame(static_cast<std::uint16_t>(i), 0, 22);
+        stream.insert(stream.end(), frame.begin(), frame.end());
+    }
+    std::thread writer([&] { rawSend(fd, stream); });
+    const auto replies = rawReceive(fd, kFrames * std::size_t{53}, 20000);
+    writer.join();
+    ::close(fd);
+    EXPECT_EQ(countInOrderReplies(replies), kFrames);
 }
 
 } // namespace

@@ -42,6 +42,8 @@
 #include <deltalab/core/delta_kinematics.h>
 #include <deltalab/core/register_map.h>
 
+#include "peer_process.h"
+
 namespace {
 
 namespace regs = deltalab::core::regs;
@@ -57,21 +59,6 @@ int envInt(const char* name, int fallback) {
     char* end = nullptr;
     const long v = std::strtol(text, &end, 10);
     return (*end == '\0' && v > 0 && v <= 100000) ? static_cast<int>(v) : fallback;
-}
-
-/// Resident set size of a process [KiB] (VmRSS in /proc/PID/status); nullopt once it is gone.
-std::optional<long> rssKiB(qint64 pid) {
-    QFile status(QStringLiteral("/proc/%1/status").arg(pid));
-    if (!status.open(QIODevice::ReadOnly)) {
-        return std::nullopt;
-    }
-    static const QRegularExpression kVmRss(QStringLiteral("^VmRSS:\\s+(\\d+) kB"),
-                                           QRegularExpression::MultilineOption);
-    const auto match = kVmRss.match(QString::fromLatin1(status.readAll()));
-    if (!match.hasMatch()) {
-        return std::nullopt;
-    }
-    return match.captured(1).toLong();
 }
 
 struct ModbusFree {
@@ -362,7 +349,7 @@ TEST(SimSoak, ThirtyClientsAt100HzWhileReplayingNoMissedReplyAndFlatMemory) {
     Clock::time_point nextSample = warmedUp;
     const auto sampleIfDue = [&] {
         if (Clock::now() >= nextSample) {
-            if (const std::optional<long> kib = rssKiB(pid)) {
+            if (const std::optional<long> kib = deltalab::test::residentKiB(pid)) {
                 rss.emplace_back(std::chrono::duration<double>(Clock::now() - start).count(), *kib);
                 baseline = baseline ? baseline : kib;
             }
@@ -415,7 +402,7 @@ TEST(SimSoak, ThirtyClientsAt100HzWhileReplayingNoMissedReplyAndFlatMemory) {
     }
     // The last sample with every poller done but still connected, as at the first one.
     gate.waitAllFinished();
-    const std::optional<long> endRss = rssKiB(pid);
+    const std::optional<long> endRss = deltalab::test::residentKiB(pid);
     if (endRss) {
         rss.emplace_back(std::chrono::duration<double>(Clock::now() - start).count(), *endRss);
     }

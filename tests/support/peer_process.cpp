@@ -1,6 +1,7 @@
 #include "peer_process.h"
 
 #include <QEventLoop>
+#include <QFile>
 #include <QRegularExpression>
 #include <QTcpServer>
 #include <QTimer>
@@ -61,6 +62,20 @@ bool PeerProcess::running() const {
 QString PeerProcess::log() {
     m_output += QString::fromLocal8Bit(m_process.readAll());
     return m_output;
+}
+
+std::optional<long> residentKiB(qint64 pid) {
+    QFile status(QStringLiteral("/proc/%1/status").arg(pid));
+    if (!status.open(QIODevice::ReadOnly)) {
+        return std::nullopt;
+    }
+    static const QRegularExpression kVmRss(QStringLiteral("^VmRSS:\\s+(\\d+) kB"),
+                                           QRegularExpression::MultilineOption);
+    const auto match = kVmRss.match(QString::fromLatin1(status.readAll()));
+    if (!match.hasMatch()) {
+        return std::nullopt;
+    }
+    return match.captured(1).toLong();
 }
 
 QString robotPeerScript() {

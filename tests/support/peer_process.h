@@ -5,6 +5,7 @@
 /// without sleeping. Children are killed when the helper goes out of scope.
 
 #include <chrono>
+#include <optional>
 
 #include <QProcess>
 #include <QString>
@@ -31,6 +32,8 @@ public:
     /// SIGKILL and reap.
     void kill();
     bool running() const;
+    /// The child's process id (0 when it is not running).
+    qint64 processId() const { return m_process.processId(); }
     /// Everything the child printed so far (stdout and stderr).
     QString log();
 
@@ -39,6 +42,9 @@ private:
     QString m_output;
     quint16 m_port = 0;
 };
+
+/// Resident set size of a process [KiB] (VmRSS in /proc/PID/status); nullopt once it is gone.
+std::optional<long> residentKiB(qint64 pid);
 
 /// Absolute path of the pymodbus robot peer script.
 QString robotPeerScript();

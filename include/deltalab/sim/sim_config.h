@@ -20,6 +20,8 @@ namespace deltalab::sim {
 
 /// The longest idle timeout a config or flag may ask for [ms] (one day).
 constexpr int kMaxIdleTimeoutMs = 86400000;
+/// The longest frame, first-request and unread timeouts a config or flag may ask for [ms].
+constexpr int kMaxStreamTimeoutMs = 600000;
 
 struct SimConfig {
     RobotParameters robot;
@@ -35,11 +37,22 @@ struct SimConfig {
     /// Clients per port: the main port and the observer port have a cap each, so watchers
     /// cannot lock the students out nor the other way round.
     int maxConnections = 16;
-    /// A connection holding an incomplete frame this long is closed [ms].
+    /// A connection whose current incomplete frame is this old is closed [ms]: the age of the
+    /// frame being received, not of the connection, so a client whose writes end mid-frame is
+    /// never closed while its frames keep completing.
     int frameTimeoutMs = 2000;
     /// A connection that sends no request this long is closed [ms]; 0 = never. The pendant
     /// polls continuously, so only forgotten or stuck clients are idle this long.
     int idleTimeoutMs = 300000;
+    /// A connection that has not sent one complete request this long after connecting is
+    /// closed [ms]; 0 = never. At the connection cap a newcomer takes the place of the
+    /// longest-idle connection that has sent no request yet or none for this long, so silent
+    /// sockets cannot lock a real client out.
+    int firstRequestTimeoutMs = 5000;
+    /// A connection that does not read its replies is no longer read from once more than
+    /// VirtualRobotServer::kMaxUnsentBytes wait for it; if none of them leaves for this long,
+    /// it is closed [ms].
+    int unreadTimeoutMs = 10000;
     core::regs::WordOrder wordOrder = core::regs::WordOrder::ABCD;
 
     /// deltasim's defaults: the lab robot with one part on its table.

@@ -9,9 +9,17 @@
 /// is event-driven: no waits, sleeps or nested event loops.
 ///
 /// Security of a lab server: it binds 127.0.0.1 unless told otherwise, caps the clients per
-/// port, closes a connection whose incomplete frame waits too long (frameTimeoutMs) or that
-/// sends no request for idleTimeoutMs, and can open a second, read-only observer port on the
-/// same robot for an instructor to watch a student's robot without being able to move it.
+/// port, closes a connection whose current incomplete frame is too old (frameTimeoutMs), that
+/// sends no request within firstRequestTimeoutMs of connecting or for idleTimeoutMs later,
+/// and can open a second, read-only observer port on the same robot for an instructor to
+/// watch a student's robot without being able to move it. At the cap, a newcomer takes the
+/// place of the longest-idle connection that has sent no request yet (or none for
+/// firstRequestTimeoutMs), so a handful of silent sockets cannot lock the students out.
+///
+/// Back-pressure: a client that sends requests and does not read the replies is no longer
+/// read from once more than kMaxUnsentBytes of replies wait for it (Qt's read buffer is
+/// bounded too, so the kernel's TCP window stops the sender), and is closed if none of them
+/// leaves for unreadTimeoutMs. Memory per connection stays bounded whatever the peer does.
 ///
 /// Why our own server and not QModbusTcpServer (DESIGN.md §9): QModbusTcpServer cannot delay a
 /// reply (fault injection), silently drops requests for other unit ids (the client only times
@@ -46,6 +54,15 @@ class VirtualRobotServer : public QObject {
     Q_OBJECT
 
 public:
+    /// Replies waiting to be sent (in Qt's write buffer or held back by the delay fault)
+    /// above which a connection's requests are no longer read [bytes].
+    static constexpr qint64 kMaxUnsentBytes = 16 * 1024;
+    /// Reading resumes once the replies waiting are down to this [bytes].
+    static constexpr qint64 kResumeUnsentBytes = kMaxUnsentBytes / 2;
+    /// At most this many received bytes are buffered per connection by Qt [bytes]; beyond it
+    /// the kernel's receive window holds the rest.
+    static constexpr qint64 kReadBufferBytes = 4 * 1024;
+
     explicit VirtualRobotServer(const SimConfig& config = SimConfig::labDefaults(),
                                 QObject* parent = nullptr);
     ~VirtualRobotServer() override;
@@ -88,7 +105,8 @@ signals:
     void errorOccurred(const QString& message);
     void clientConnected(const QString& peer);
     /// `reason` says why when the server closed it ("bad frame: …", "dropped by fault …",
-    /// "idle for N ms"). An observer's `peer` ends in " (observer)".
+    /// "idle for N ms", "no request within N ms", "replies unread for N ms", "made room for
+    /// a new connection"). An observer's `peer` ends in " (observer)".
     void clientDisconnected(const QString& peer, const QString& reason);
 
 private:
@@ -98,6 +116,12 @@ private:
     void onNewConnection(QTcpServer* server, bool readOnly);
     void onClockTick();
     void onReadyRead(Connection* connection);
+    void onBytesWritten(Connection* connection);
+    /// Answers one complete frame at the start of `frame`; false when that closed the
+    /// connection (which is then gone).
+    bool answer(Connection* connection, const std::uint8_t* frame, std::size_t size);
+    /// The connection on `server`'s port that may make room for a newcomer, or null.
+    Connection* evictionCandidate(bool readOnly) const;
     void closeConnection(Connection* connection, const QString& reason, bool abort);
     void removeConnection(Connection* connection);
     void sendReply(Connection* connection, std::vector<std::uint8_t> reply);

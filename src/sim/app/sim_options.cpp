@@ -34,7 +34,7 @@ QString simUsage() {
     return QStringLiteral(
         "usage: deltasim [--bind ADDR] [--port P|0] [--observer-port P|0] [--unit U]\n"
         "                [--speed F | --instant] [--config FILE.json] [--robots N]\n"
-        "                [--max-connections N] [--idle-timeout-ms N] [fault flags]\n"
+        "                [--max-connections N] [--idle-timeout-ms N] [timeouts] [fault flags]\n"
         "\n"
         "A virtual delta robot serving the DeltaLab register map over Modbus TCP.\n"
         "Prints \"deltasim listening on ADDR:PORT\" (one line per robot) once it accepts\n"
@@ -52,10 +52,17 @@ QString simUsage() {
         "  --config FILE.json     robot, server and fault settings (docs/register-map.md)\n"
         "  --robots N             N independent robots on ports P, P+1, ... (default 1)\n"
         "  --max-connections N    clients per robot and port (default 16); more are refused\n"
-        "  --frame-timeout-ms N   close a client whose incomplete frame waits this long\n"
-        "                         (default 2000)\n"
+        "  --frame-timeout-ms N   close a client whose current incomplete frame is N ms\n"
+        "                         old (default 2000)\n"
         "  --idle-timeout-ms N    close a client that sends no request for N ms\n"
         "                         (default 300000 = 5 min; 0 = never)\n"
+        "  --first-request-timeout-ms N\n"
+        "                         close a client that sends no complete request within N ms\n"
+        "                         of connecting (default 5000; 0 = never); at the cap a\n"
+        "                         newcomer replaces the longest-idle such client\n"
+        "  --unread-timeout-ms N  stop reading from a client with more than 16 KiB of\n"
+        "                         unread replies; close it if none leaves for N ms\n"
+        "                         (default 10000)\n"
         "  --word-order ORDER     float word order: ABCD (default), CDAB, BADC, DCBA\n"
         "  --verbose              log connections to stderr\n"
         "fault injection (also in the config's \"faults\"; readable at holding 190-201;\n"
@@ -84,6 +91,8 @@ SimOptions parseSimOptions(const QStringList& arguments) {
                                 "--max-connections",
                                 "--frame-timeout-ms",
                                 "--idle-timeout-ms",
+                                "--first-request-timeout-ms",
+                                "--unread-timeout-ms",
                                 "--word-order",
                                 "--drop-after",
                                 "--delay-ms",
@@ -194,11 +203,23 @@ SimOptions parseSimOptions(const QStringList& arguments) {
             }
             c.maxConnections = static_cast<int>(n);
         } else if (name == "--frame-timeout-ms") {
-            if (!toInteger(value, 1, 600000, &n)) {
-                bad("expected 1 to 600000 ms");
+            if (!toInteger(value, 1, kMaxStreamTimeoutMs, &n)) {
+                bad(QString("expected 1 to %1 ms").arg(kMaxStreamTimeoutMs));
                 return o;
             }
             c.frameTimeoutMs = static_cast<int>(n);
+        } else if (name == "--first-request-timeout-ms") {
+            if (!toInteger(value, 0, kMaxStreamTimeoutMs, &n)) {
+                bad(QString("expected 0 (never) to %1 ms").arg(kMaxStreamTimeoutMs));
+                return o;
+            }
+            c.firstRequestTimeoutMs = static_cast<int>(n);
+        } else if (name == "--unread-timeout-ms") {
+            if (!toInteger(value, 1, kMaxStreamTimeoutMs, &n)) {
+                bad(QString("expected 1 to %1 ms").arg(kMaxStreamTimeoutMs));
+                return o;
+            }
+            c.unreadTimeoutMs = static_cast<int>(n);
         } else if (name == "--idle-timeout-ms") {
             if (!toInteger(value, 0, kMaxIdleTimeoutMs, &n)) {
                 bad(QString("expected 0 (never) to %1 ms").arg(kMaxIdleTimeoutMs));
