@@ -34,6 +34,7 @@ constexpr int kRegisterRefreshMs = 200; ///< register table refresh while runnin
 const QColor kRunningLineColor(0xd7, 0xf0, 0xd8);
 const QColor kErrorLineColor(0xfb, 0xdc, 0xdc);
 const QColor kProblemColor(0xd3, 0x2f, 0x2f);
+const QColor kNoteColor(0x6a, 0x73, 0x7d);
 
 std::optional<std::filesystem::path> programFile(const QString& folder, const std::string& name) {
     const QDir dir(folder);
@@ -239,19 +240,31 @@ void ProgrammingWindow::checkNow() {
     };
     m_problems = core::tp::TpChecker::check(parsed, options);
     m_ui->problemList->clear();
-    for (const core::tp::Problem& p : m_problems) {
-        auto* item = new QListWidgetItem(QStringLiteral("%1:%2  %3")
+    // The problems (which stop Run), then the notes on options read and ignored (which do not),
+    // with the messages of `deltactl check`.
+    const auto addItem = [this](const core::tp::Problem& p, const QString& prefix,
+                                const QColor& color) {
+        auto* item = new QListWidgetItem(QStringLiteral("%1:%2  %3%4")
                                              .arg(p.pos.line)
                                              .arg(p.pos.column)
-                                             .arg(QString::fromStdString(p.message)),
+                                             .arg(prefix, QString::fromStdString(p.message)),
                                          m_ui->problemList);
         item->setData(Qt::UserRole, static_cast<int>(p.pos.line));
         item->setData(Qt::UserRole + 1, static_cast<int>(p.pos.column));
-        item->setForeground(kProblemColor);
+        item->setForeground(color);
+    };
+    for (const core::tp::Problem& p : m_problems) {
+        addItem(p, {}, kProblemColor);
     }
-    m_ui->problemsTitle->setText(m_problems.empty()
-                                     ? tr("<b>Problems</b> — none")
-                                     : tr("<b>Problems</b> (%1)").arg(m_problems.size()));
+    for (const core::tp::Problem& n : parsed.notes) {
+        addItem(n, tr("note: "), kNoteColor);
+    }
+    QString title = m_problems.empty() ? tr("<b>Problems</b> — none")
+                                       : tr("<b>Problems</b> (%1)").arg(m_problems.size());
+    if (!parsed.notes.empty()) {
+        title += tr(" · %n note(s)", "", static_cast<int>(parsed.notes.size()));
+    }
+    m_ui->problemsTitle->setText(title);
     updateSelections();
     updateButtons();
 }

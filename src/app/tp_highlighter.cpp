@@ -21,8 +21,8 @@ QRegularExpression pattern(const QString& re) {
     return QRegularExpression(re, QRegularExpression::CaseInsensitiveOption);
 }
 
-/// `A|B|…` of the language's words with one of `roles` (core/tp_language.h); CNT takes its
-/// digits (CNT100).
+/// `A|B|…` of the language's words with one of `roles` (core/tp_language.h), with the digits
+/// of those written with their number (CNT100).
 QString words(std::initializer_list<core::tp::WordRole> roles) {
     QStringList alternatives;
     for (const core::tp::WordInfo& w : core::tp::kWords) {
@@ -30,7 +30,7 @@ QString words(std::initializer_list<core::tp::WordRole> roles) {
             continue;
         }
         QString text = QString::fromLatin1(w.text.data(), static_cast<qsizetype>(w.text.size()));
-        if (w.word == core::tp::Word::CNT) {
+        if (w.takesDigits) {
             text += QStringLiteral(R"(\d*)");
         }
         alternatives << text;
@@ -49,8 +49,8 @@ TpHighlighter::TpHighlighter(QTextDocument* document)
         {pattern(QStringLiteral(R"(\b\d+(\.\d+)?\b)")), makeFormat(QColor(0x09, 0x86, 0x58))});
     using core::tp::WordRole;
     m_rules.push_back({pattern(QStringLiteral(R"(\b(%1)\b)")
-                                   .arg(words({WordRole::Command, WordRole::Clause, WordRole::Value,
-                                               WordRole::Operator}))),
+                                   .arg(words({WordRole::Command, WordRole::Clause,
+                                               WordRole::Value, WordRole::Operator}))),
                        makeFormat(QColor(0x00, 0x4f, 0xb5), true)});
     m_rules.push_back({pattern(QStringLiteral(R"(\b(mm/sec|cm/min|sec)\b|%)")),
                        makeFormat(QColor(0x09, 0x86, 0x58))});

@@ -1,9 +1,11 @@
 /// deltactl check: the static check of a TP program (DESIGN.md §7, §8), and deltactl run: the
 /// same check, then the program on the robot through link::ProgramDriver.
 
+#include <algorithm>
 #include <cctype>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <map>
 #include <memory>
 #include <optional>
@@ -32,7 +34,8 @@ namespace deltalab::cli {
 
 namespace {
 
-constexpr const char* kCheckUsage = "deltactl check PROGRAM.ls [--points FILE.csv]";
+constexpr const char* kCheckUsage =
+    "deltactl check PROGRAM.ls... [--points FILE.csv] [--lenient-calls] [--summary]";
 constexpr const char* kRunUsage =
     "deltactl run PROGRAM.ls [--points FILE.csv] --host H --port P [--unit U] [--timeout S] "
     "[--geometry f,e,rf,re] [--limits MIN,MAX]";
@@ -81,6 +84,37 @@ struct CheckedProgram {
     core::PointList points;
 };
 
+/// One file's check: its parse, its problems (refused features only, when it has any) and
+/// notes; false when it cannot be read (the message is in `problems`).
+struct FileCheck {
+    bool read = false;
+    core::tp::ParseResult parsed;
+    std::vector<core::tp::Problem> problems;
+    std::filesystem::path folder;
+};
+
+FileCheck checkFile(const std::string& path, const core::PointList& points, bool lenientCalls) {
+    FileCheck result;
+    const std::optional<std::string> text = readFile(path);
+    if (!text) {
+        return result;
+    }
+    result.read = true;
+    result.folder = std::filesystem::path(path).parent_path().empty()
+                        ? std::filesystem::path(".")
+                        : std::filesystem::path(path).parent_path();
+    core::tp::CheckOptions options;
+    options.points = &points;
+    options.lenientCalls = lenientCalls;
+    const std::filesystem::path folder = result.folder;
+    options.programExists = [folder](const std::string& name) {
+        return findProgram(folder, name).has_value();
+    };
+    result.parsed = core::tp::TpParser::parse(*text);
+    result.problems = core::tp::TpChecker::check(result.parsed, options);
+    return result;
+}
+
 /// Reads the options, points and program shared by check and run; false with the messages
 /// written to `err` and `*code` set when anything is wrong (problems as FILE:LINE:COL).
 bool loadAndCheck(const CliArgs& args, std::ostream& err, const core::DeltaKinematics& kinematics,
@@ -95,32 +129,79 @@ bool loadAndCheck(const CliArgs& args, std::ostream& err, const core::DeltaKinem
         out->points = read.points;
     }
     const std::string& path = args.positionals()[0];
-    const std::optional<std::string> text = readFile(path);
-    if (!text) {
+    FileCheck checked = checkFile(path, out->points, false);
+    if (!checked.read) {
         err << "error: cannot read '" << path << "'\n";
         return false;
     }
-    out->folder = std::filesystem::path(path).parent_path().empty()
-                      ? std::filesystem::path(".")
-                      : std::filesystem::path(path).parent_path();
-    core::tp::CheckOptions options;
-    options.points = &out->points;
-    const std::filesystem::path folder = out->folder;
-    options.programExists = [folder](const std::string& name) {
-        return findProgram(folder, name).has_value();
-    };
-    out->parsed = core::tp::TpParser::parse(*text);
-    const std::vector<core::tp::Problem> problems =
-        core::tp::TpChecker::check(out->parsed, options);
-    for (const core::tp::Problem& p : problems) {
+    out->folder = checked.folder;
+    out->parsed = std::move(checked.parsed);
+    for (const core::tp::Problem& p : checked.problems) {
         err << path << ":" << p.toString() << "\n";
     }
-    if (!problems.empty()) {
+    if (!checked.problems.empty()) {
         return false;
     }
     *code = kExitOk;
     return true;
 }
+
+/// What `check --summary` counts over the files.
+struct CheckSummary {
+    std::size_t files = 0, accepted = 0, refused = 0, failed = 0, unreadable = 0;
+    std::map<std::string, std::size_t> refusedFeatures; ///< feature → files using it
+    std::map<std::string, std::size_t> ignoredOptions;  ///< option → files using it
+
+    void add(const FileCheck& c) {
+        ++files;
+        if (!c.read) {
+            ++unreadable;
+            return;
+        }
+        for (const core::tp::Problem& n : c.parsed.notes) {
+            ++ignoredOptions[n.feature];
+        }
+        if (c.problems.empty()) {
+            ++accepted;
+            return;
+        }
+        const bool onlyRefused =
+            std::all_of(c.problems.begin(), c.problems.end(), [](const core::tp::Problem& p) {
+                return p.severity == core::tp::Severity::Unsupported;
+            });
+        ++(onlyRefused ? refused : failed);
+        for (const core::tp::Problem& p : c.problems) {
+            if (p.severity == core::tp::Severity::Unsupported) {
+                ++refusedFeatures[p.feature];
+            }
+        }
+    }
+
+    void print(std::ostream& out) const {
+        out << "summary: " << files << (files == 1 ? " file: " : " files: ") << accepted
+            << " accepted, " << refused << " refused for features DeltaLab does not support, "
+            << failed << " with errors";
+        if (unreadable > 0) {
+            out << ", " << unreadable << " unreadable";
+        }
+        out << "\n";
+        const auto table = [&out](const char* title,
+                                  const std::map<std::string, std::size_t>& counts) {
+            if (counts.empty()) {
+                return;
+            }
+            std::vector<std::pair<std::string, std::size_t>> rows(counts.begin(), counts.end());
+            std::stable_sort(rows.begin(), rows.end(),
+                             [](const auto& a, const auto& b) { return a.second > b.second; });
+            out << title << " (files using it):\n";
+            for (const auto& [name, n] : rows) {
+                out << "  " << std::left << std::setw(32) << name << " " << n << "\n";
+            }
+        };
+        table("not supported", refusedFeatures);
+        table("ignored", ignoredOptions);
+    }
+};
 
 /// Whether `deltactl run` prints a line when the statement starts.
 bool printed(core::tp::StatementKind kind) {
@@ -135,13 +216,13 @@ bool printed(core::tp::StatementKind kind) {
 int runCheck(const Tokens& tokens, std::ostream& out, std::ostream& err) {
     std::set<std::string> valueOptions = robotValueOptions();
     valueOptions.insert("points");
-    const CliArgs args(tokens, valueOptions, {});
+    const CliArgs args(tokens, valueOptions, {"lenient-calls", "summary"});
     if (!args.error().empty()) {
         err << "error: " << args.error() << "\nusage: " << kCheckUsage << "\n";
         return kExitBadInput;
     }
-    if (args.positionals().size() != 1) {
-        err << "error: expected one program file\nusage: " << kCheckUsage << "\n";
+    if (args.positionals().empty()) {
+        err << "error: expected a program file\nusage: " << kCheckUsage << "\n";
         return kExitBadInput;
     }
     std::string error;
@@ -151,13 +232,40 @@ int runCheck(const Tokens& tokens, std::ostream& out, std::ostream& err) {
         return kExitBadInput;
     }
     const core::DeltaKinematics kinematics(*geometry);
-    CheckedProgram program;
-    int code = kExitOk;
-    if (!loadAndCheck(args, err, kinematics, &program, &code)) {
-        return code;
+    core::PointList points;
+    if (const auto csv = args.value("points")) {
+        const core::PointCsvReadResult read = core::PointCsv::read(*csv, kinematics);
+        if (!read.ok) {
+            err << read.error.toString() << "\n";
+            return kExitBadInput;
+        }
+        points = read.points;
     }
-    out << args.positionals()[0] << ": ok\n";
-    return kExitOk;
+    CheckSummary summary;
+    bool allOk = true;
+    for (const std::string& path : args.positionals()) {
+        const FileCheck checked = checkFile(path, points, args.flag("lenient-calls"));
+        summary.add(checked);
+        if (!checked.read) {
+            err << "error: cannot read '" << path << "'\n";
+            allOk = false;
+            continue;
+        }
+        for (const core::tp::Problem& n : checked.parsed.notes) {
+            out << path << ":" << n.toString() << "\n";
+        }
+        for (const core::tp::Problem& p : checked.problems) {
+            err << path << ":" << p.toString() << "\n";
+        }
+        if (checked.problems.empty()) {
+            out << path << ": ok\n";
+        }
+        allOk = allOk && checked.problems.empty();
+    }
+    if (args.flag("summary")) {
+        summary.print(out);
+    }
+    return allOk ? kExitOk : kExitBadInput;
 }
 
 int runRun(const Tokens& tokens, std::ostream& out, std::ostream& err) {

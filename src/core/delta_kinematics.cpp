@@ -215,9 +215,8 @@ KinematicsStatus DeltaKinematics::robotPoints(const JointAngles& anglesDeg,
         return KinematicsStatus::InvalidInput;
     }
     Position p;
-    const KinematicsStatus s =
-        detail::forwardKernel(dims(), anglesDeg[0] * kDegToRad,
-                              anglesDeg[1] * kDegToRad, anglesDeg[2] * kDegToRad, &p);
+    const KinematicsStatus s = detail::forwardKernel(
+        dims(), anglesDeg[0] * kDegToRad, anglesDeg[1] * kDegToRad, anglesDeg[2] * kDegToRad, &p);
     if (s != KinematicsStatus::Ok && s != KinematicsStatus::AboveBase) {
         return s;
     }

@@ -27,13 +27,24 @@ IoSignal signalOf(RefKind kind) {
     case RefKind::RI:
         return IoSignal::RI;
     case RefKind::DI:
+    case RefKind::GI:
         return IoSignal::DI;
     case RefKind::DO:
+    case RefKind::GO:
         return IoSignal::DO;
-    default:
+    case RefKind::RO:
+    case RefKind::R:
+    case RefKind::PR:
+    case RefKind::F:
+    case RefKind::AR:
+    case RefKind::TIMER:
         return IoSignal::RO;
     }
+    return IoSignal::RO;
 }
+
+/// Signals in one group: GI[n]/GO[n] are DI/DO[8(n−1)+1 … 8n] (docs/program-language.md).
+constexpr int kGroupBits = 8;
 
 std::string mm3(const Position& p) {
     return "(" + TpPrinter::number(std::round(p.x() * 1000) / 1000) + ", " +
@@ -96,8 +107,19 @@ void ProgramRunner::setOverride(int percent) {
 void ProgramRunner::Loaded::index() {
     std::vector<std::size_t> open;
     match.assign(program.lines.size(), kNone);
+    blockMatch.assign(program.lines.size(), kNone);
+    std::vector<std::size_t> blocks; // open IF … THEN, or its ELSE
     for (std::size_t i = 0; i < program.lines.size(); ++i) {
         const Statement& s = program.lines[i].statement;
+        if (s.is<ins::IfThen>()) {
+            blocks.push_back(i);
+        } else if (s.is<ins::Else>() && !blocks.empty()) {
+            blockMatch[blocks.back()] = i;
+            blocks.back() = i;
+        } else if (s.is<ins::EndIf>() && !blocks.empty()) {
+            blockMatch[blocks.back()] = i;
+            blocks.pop_back();
+        }
         if (const ins::Label* l = s.as<ins::Label>()) {
             labels.emplace(l->index, i);
         } else if (s.is<ins::For>()) {
@@ -122,6 +144,8 @@ RunResult ProgramRunner::start(const Program& program, const PointList& points,
     m_stack.clear();
     m_forEnd.clear();
     m_pulses.clear();
+    m_timers.clear();
+    m_skipCondition.reset();
     m_wait = Wait{};
     m_points = points;
     m_loader = std::move(loader);
@@ -133,7 +157,7 @@ RunResult ProgramRunner::start(const Program& program, const PointList& points,
     main.program = program;
     m_programs.push_back(std::move(main));
     m_programs.back().index();
-    m_stack.push_back({0, 0});
+    m_stack.push_back({0, 0, {}});
     m_currentProgram = 0;
     m_current = program.lines.empty() ? SourcePos{} : program.lines[0].statement.pos;
     m_state = startPaused ? RunState::Paused : RunState::Running;
@@ -334,10 +358,19 @@ bool ProgramRunner::jumpTo(int label) {
     return true;
 }
 
-bool ProgramRunner::call(const std::string& name, std::size_t returnLine) {
+bool ProgramRunner::call(const std::string& name, std::size_t returnLine,
+                         const std::vector<Expr>& args) {
     if (m_stack.size() >= m_options.maxCallDepth) {
         fail("CALL " + name + ": call stack deeper than " + std::to_string(m_options.maxCallDepth));
         return false;
+    }
+    std::vector<double> values; // evaluated in the caller, before its frame changes
+    for (const Expr& a : args) {
+        const auto v = eval(a);
+        if (!v) {
+            return false;
+        }
+        values.push_back(*v);
     }
     std::size_t found = kNone;
     for (std::size_t i = 0; i < m_programs.size(); ++i) {
@@ -361,13 +394,91 @@ bool ProgramRunner::call(const std::string& name, std::size_t returnLine) {
         found = m_programs.size() - 1;
     }
     m_stack.back().pc = returnLine;
-    m_stack.push_back({found, 0});
+    m_stack.push_back({found, 0, std::move(values)});
     return true;
+}
+
+std::optional<double> ProgramRunner::argument(int index) {
+    const std::vector<double>& args = m_stack.back().args;
+    if (index < 1 || static_cast<std::size_t>(index) > args.size()) {
+        fail("AR[" + std::to_string(index) + "] was not passed: the CALL gave " +
+             std::to_string(args.size()) + (args.size() == 1 ? " argument" : " arguments"));
+        return std::nullopt;
+    }
+    return args[static_cast<std::size_t>(index - 1)];
+}
+
+std::optional<double> ProgramRunner::groupValue(RefKind kind, int index) {
+    double value = 0;
+    for (int bit = 0; bit < kGroupBits; ++bit) {
+        if (m_port.readSignal(signalOf(kind), (index - 1) * kGroupBits + bit + 1)) {
+            value += std::ldexp(1.0, bit);
+        }
+    }
+    return value;
+}
+
+void ProgramRunner::setOutputs(const ins::Output& o) {
+    if (o.value == OutputValue::Expression) {
+        const auto v = eval(o.expr);
+        if (!v) {
+            return;
+        }
+        if (o.io == RefKind::GO) {
+            if (*v < 0 || *v > 255 || *v != std::floor(*v)) {
+                fail("GO[" + std::to_string(o.index) + "]=" + TpPrinter::number(*v) +
+                     ": a group output takes a whole number 0..255");
+                return;
+            }
+            const auto bits = static_cast<unsigned>(*v);
+            for (int bit = 0; bit < kGroupBits; ++bit) {
+                m_port.setOutput(IoSignal::DO, (o.index - 1) * kGroupBits + bit + 1,
+                                 ((bits >> bit) & 1u) != 0);
+            }
+        } else if (o.io == RefKind::F) {
+            m_flags[o.index] = *v != 0;
+        } else {
+            m_port.setOutput(signalOf(o.io), o.index, *v != 0);
+        }
+        notify(RunEventType::OutputSet, TpPrinter::statement(Statement{{}, o}));
+        return;
+    }
+    const bool on = o.value != OutputValue::Off;
+    if (o.io == RefKind::F) {
+        m_flags[o.index] = on;
+        return;
+    }
+    const IoSignal signal = signalOf(o.io);
+    m_port.setOutput(signal, o.index, on);
+    if (o.value == OutputValue::Pulse) {
+        m_pulses.push_back({signal, o.index, m_now + o.pulseS.value_or(m_options.defaultPulseS)});
+    }
+    notify(RunEventType::OutputSet, TpPrinter::statement(Statement{{}, o}));
+}
+
+void ProgramRunner::executeTimer(const ins::Timer& t) {
+    Timer& timer = m_timers[t.index];
+    switch (t.op) {
+    case TimerOp::Start:
+        if (!timer.sinceS) {
+            timer.sinceS = m_now;
+        }
+        break;
+    case TimerOp::Stop:
+        if (timer.sinceS) {
+            timer.accumulatedS += m_now - *timer.sinceS;
+            timer.sinceS.reset();
+        }
+        break;
+    case TimerOp::Reset:
+        timer = Timer{};
+        break;
+    }
 }
 
 void ProgramRunner::takeBranch(const Branch& b, std::size_t returnLine) {
     if (b.call) {
-        call(b.program, returnLine);
+        call(b.program, returnLine, b.args);
     } else {
         jumpTo(b.label);
     }
@@ -389,9 +500,29 @@ std::optional<double> ProgramRunner::eval(const Expr& e) {
             }
             return positionRegister(e.index).values[static_cast<std::size_t>(e.element - 1)];
         }
-        default:
+        case RefKind::F: {
+            const auto it = m_flags.find(e.index);
+            return it != m_flags.end() && it->second ? 1.0 : 0.0;
+        }
+        case RefKind::GI:
+        case RefKind::GO:
+            return groupValue(e.ref, e.index);
+        case RefKind::AR:
+            return argument(e.index);
+        case RefKind::TIMER: {
+            const auto it = m_timers.find(e.index);
+            if (it == m_timers.end()) {
+                return 0.0;
+            }
+            return it->second.accumulatedS + (it->second.sinceS ? m_now - *it->second.sinceS : 0);
+        }
+        case RefKind::RI:
+        case RefKind::DI:
+        case RefKind::RO:
+        case RefKind::DO:
             return m_port.readSignal(signalOf(e.ref), e.index) ? 1.0 : 0.0;
         }
+        return std::nullopt;
     case ExprKind::Paren:
         return eval(e.operands[0]);
     case ExprKind::Negate: {
@@ -522,10 +653,17 @@ bool ProgramRunner::resolveTarget(const MotionStatement& m, JointAngles* angles)
             *angles = ik.angles;
         }
     }
-    if (m.offsetPr) {
-        const PositionRegister offset = positionRegister(*m.offsetPr);
+    // Tool_Offset is in the tool frame, which on the delta's effector has the base frame's
+    // axes (UTOOL is recorded, not applied): both offsets add x, y, z.
+    for (const auto& [pr, what] :
+         {std::pair{m.offsetPr, "Offset"}, std::pair{m.toolOffsetPr, "Tool_Offset"}}) {
+        if (!pr) {
+            continue;
+        }
+        const PositionRegister offset = positionRegister(*pr);
         if (offset.joint) {
-            fail("Offset,PR[" + std::to_string(*m.offsetPr) + "] holds joint angles, not x, y, z");
+            fail(std::string(what) + ",PR[" + std::to_string(*pr) +
+                 "] holds joint angles, not x, y, z");
             return false;
         }
         const Position p = m_kin.forward(*angles).position +
@@ -548,15 +686,32 @@ bool ProgramRunner::startMotion(const MotionStatement& m) {
     // Moves start where the robot is (after a CNT move, part-way along it), not at the last
     // target: joint speeds are synchronised over the real distances.
     const JointAngles start = m_port.currentAngles();
+    double speed = m.speed;
+    if (m.speedRegister) {
+        speed = registerValue(*m.speedRegister);
+        const std::string r = "R[" + std::to_string(*m.speedRegister) + "]";
+        if (!(speed > 0)) {
+            fail("the speed " + r + " = " + TpPrinter::number(speed) + " must be greater than 0");
+            return false;
+        }
+        if (m.type == MotionType::Joint && speed > 100) {
+            fail("the J speed " + r + " = " + TpPrinter::number(speed) + "% is above 100%");
+            return false;
+        }
+    }
+    if (m.skipLabel && !m_skipCondition) {
+        fail("Skip,LBL[" + std::to_string(*m.skipLabel) + "] without a SKIP CONDITION before it");
+        return false;
+    }
     Wait w;
     w.kind = WaitKind::Motion;
+    w.skipLabel = m.skipLabel;
     w.fine = m.fine;
     w.cnt = m.cnt;
     w.startS = m_now;
     if (m.type == MotionType::Joint) {
         JointMoveLimits limits;
-        limits.speedDegPerS =
-            m_options.maxJointSpeedDegPerS * (m.speed / 100.0) * m_override / 100.0;
+        limits.speedDegPerS = m_options.maxJointSpeedDegPerS * (speed / 100.0) * m_override / 100.0;
         limits.accelDegPerS2 = m_options.jointAccelDegPerS2;
         const Eigen::Vector3d delta = (target - start).cwiseAbs();
         // Synchronised: the slowest joint at its limit, the others slower so all arrive together.
@@ -578,7 +733,7 @@ bool ProgramRunner::startMotion(const MotionStatement& m) {
         w.segments.push_back(seg);
     } else {
         const double mmPerS =
-            (m.unit == SpeedUnit::CmPerMin ? m.speed * 10.0 / 60.0 : m.speed) * m_override / 100.0;
+            (m.unit == SpeedUnit::CmPerMin ? speed * 10.0 / 60.0 : speed) * m_override / 100.0;
         const FkResult from = m_kin.forward(start);
         if (!from.ok()) {
             fail("the robot's pose is not a valid start for a linear move: " +
@@ -638,6 +793,29 @@ void ProgramRunner::sendSegment() {
 bool ProgramRunner::pollMotion() {
     if (m_wait.segments.empty()) {
         return true;
+    }
+    if (m_wait.skipLabel) {
+        // Skip,LBL[n]: the move ends where the robot is once the condition holds (the next
+        // line runs); a move that ends without it jumps to LBL[n].
+        const auto v = eval(*m_skipCondition);
+        if (!v) {
+            return false;
+        }
+        if (*v != 0) {
+            const JointAngles here = m_port.currentAngles();
+            m_wait.segments.resize(m_wait.next);
+            m_pose = here;
+            m_wait.sequence = takeSequence();
+            notify(RunEventType::TargetSent, {}, m_wait.sequence);
+            m_port.sendJointTarget(here, m_options.maxJointSpeedDegPerS, m_wait.sequence);
+            return true;
+        }
+        if (m_wait.next == m_wait.segments.size() && m_wait.reached) {
+            const int label = *m_wait.skipLabel;
+            m_wait.skipLabel.reset();
+            jumpTo(label);
+            return true;
+        }
     }
     const Segment& seg = m_wait.segments[m_wait.next - 1];
     const bool last = m_wait.next == m_wait.segments.size();
@@ -703,7 +881,7 @@ void ProgramRunner::execute(const Statement& s) {
         jumpTo(s.get<ins::Jump>().label);
         break;
     case StatementKind::Call:
-        call(s.get<ins::Call>().program, here + 1);
+        call(s.get<ins::Call>().program, here + 1, s.get<ins::Call>().args);
         break;
     case StatementKind::End:
         m_stack.pop_back();
@@ -733,18 +911,9 @@ void ProgramRunner::execute(const Statement& s) {
     case StatementKind::Override:
         setOverride(s.get<ins::Override>().percent);
         break;
-    case StatementKind::Output: {
-        const ins::Output& o = s.get<ins::Output>();
-        const IoSignal signal = signalOf(o.io);
-        const bool on = o.value != OutputValue::Off;
-        m_port.setOutput(signal, o.index, on);
-        if (o.value == OutputValue::Pulse) {
-            m_pulses.push_back(
-                {signal, o.index, m_now + o.pulseS.value_or(m_options.defaultPulseS)});
-        }
-        notify(RunEventType::OutputSet, TpPrinter::statement(s));
+    case StatementKind::Output:
+        setOutputs(s.get<ins::Output>());
         break;
-    }
     case StatementKind::RegisterAssign: {
         const ins::RegisterAssign& r = s.get<ins::RegisterAssign>();
         if (const auto v = eval(r.value)) {
@@ -886,6 +1055,42 @@ void ProgramRunner::execute(const Statement& s) {
         }
         break;
     }
+    case StatementKind::IfThen: {
+        const std::size_t other = loaded.blockMatch[here];
+        if (other == kNone) {
+            fail("IF … THEN without ENDIF");
+            return;
+        }
+        const auto v = eval(s.get<ins::IfThen>().condition);
+        if (v && *v == 0) {
+            frame.pc = other + 1; // past the ELSE (its block runs) or the ENDIF
+        }
+        break;
+    }
+    case StatementKind::Else: {
+        // Reached at the end of the THEN block: skip the ELSE block.
+        const std::size_t endIf = loaded.blockMatch[here];
+        if (endIf == kNone) {
+            fail("ELSE without ENDIF");
+            return;
+        }
+        frame.pc = endIf + 1;
+        break;
+    }
+    case StatementKind::EndIf:
+        break;
+    case StatementKind::Payload:
+        m_payload = s.get<ins::Payload>().index;
+        break;
+    case StatementKind::UserAlarm:
+        fail("UALM[" + std::to_string(s.get<ins::UserAlarm>().index) + "]: user alarm");
+        break;
+    case StatementKind::Timer:
+        executeTimer(s.get<ins::Timer>());
+        break;
+    case StatementKind::SkipCondition:
+        m_skipCondition = s.get<ins::SkipCondition>().condition;
+        break;
     case StatementKind::WaitTime:
         m_wait = Wait{};
         m_wait.kind = WaitKind::Time;

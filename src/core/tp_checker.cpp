@@ -17,6 +17,9 @@ bool sameName(const std::string& a, const std::string& b) {
            });
 }
 
+/// GI[1]/GO[1] are DI/DO[1..8], GI[2]/GO[2] DI/DO[9..16] (docs/program-language.md).
+constexpr int kGroupCount = 2;
+
 /// How many of each I/O kind the robot's register map has (docs/register-map.md); 0 for the
 /// registers, which have no upper bound.
 int ioCount(RefKind kind) {
@@ -29,8 +32,14 @@ int ioCount(RefKind kind) {
         return regs::kRobotOutputCount;
     case RefKind::DO:
         return regs::kDigitalOutputCount;
+    case RefKind::GI:
+    case RefKind::GO:
+        return kGroupCount;
     case RefKind::R:
     case RefKind::PR:
+    case RefKind::F:
+    case RefKind::AR:
+    case RefKind::TIMER:
         return 0;
     }
     return 0;
@@ -56,6 +65,9 @@ public:
         for (const SourcePos& pos : m_forStack) {
             report(pos, "FOR without ENDFOR");
         }
+        for (const Block& b : m_ifStack) {
+            report(b.pos, "IF … THEN without ENDIF");
+        }
         return std::move(m_problems);
     }
 
@@ -66,7 +78,12 @@ public:
     void operator()(const ins::Disabled&) {}
     void operator()(const ins::Label& l) { checkIndex("LBL", l.index, l.indexPos); }
     void operator()(const ins::Jump& j) { checkLabel(j.label, j.labelPos); }
-    void operator()(const ins::Call& c) { checkCall(c.program, c.programPos); }
+    void operator()(const ins::Call& c) {
+        checkCall(c.program, c.programPos);
+        for (const Expr& a : c.args) {
+            checkExpr(a);
+        }
+    }
     void operator()(const ins::End&) {}
     void operator()(const ins::Abort&) {}
     void operator()(const ins::Pause&) {}
@@ -79,7 +96,12 @@ public:
             report(o.percentPos, "OVERRIDE must be 1..100%");
         }
     }
-    void operator()(const ins::Output& o) { checkIo(o.io, o.index, o.indexPos); }
+    void operator()(const ins::Output& o) {
+        checkIo(o.io, o.index, o.indexPos);
+        if (o.value == OutputValue::Expression) {
+            checkExpr(o.expr);
+        }
+    }
     void operator()(const ins::RegisterAssign& r) {
         checkIndex("R", r.index, r.indexPos);
         checkExpr(r.value);
@@ -130,6 +152,30 @@ public:
             m_forStack.pop_back();
         }
     }
+    void operator()(const ins::IfThen& i) {
+        checkExpr(i.condition);
+        m_ifStack.push_back({m_statement->pos, false});
+    }
+    void operator()(const ins::Else&) {
+        if (m_ifStack.empty()) {
+            report(m_statement->pos, "ELSE without IF … THEN");
+        } else if (m_ifStack.back().sawElse) {
+            report(m_statement->pos, "a second ELSE for one IF … THEN");
+        } else {
+            m_ifStack.back().sawElse = true;
+        }
+    }
+    void operator()(const ins::EndIf&) {
+        if (m_ifStack.empty()) {
+            report(m_statement->pos, "ENDIF without IF … THEN");
+        } else {
+            m_ifStack.pop_back();
+        }
+    }
+    void operator()(const ins::Payload& p) { checkIndex("PAYLOAD", p.index, p.indexPos); }
+    void operator()(const ins::UserAlarm& u) { checkIndex("UALM", u.index, u.indexPos); }
+    void operator()(const ins::Timer& t) { checkIndex("TIMER", t.index, t.indexPos); }
+    void operator()(const ins::SkipCondition& k) { checkExpr(k.condition); }
     void operator()(const ins::WaitTime&) {}
     void operator()(const ins::WaitCondition& w) {
         checkExpr(w.condition);
@@ -231,6 +277,9 @@ private:
         if (sameName(name, m_program.name)) {
             return;
         }
+        if (m_options.lenientCalls) {
+            return; // an external program of the backup this file comes from
+        }
         if (!m_options.programExists || !m_options.programExists(name)) {
             report(pos, "unknown program '" + name + "'");
         }
@@ -239,6 +288,9 @@ private:
     void checkBranch(const Branch& b) {
         if (b.call) {
             checkCall(b.program, b.pos);
+            for (const Expr& a : b.args) {
+                checkExpr(a);
+            }
         } else {
             checkLabel(b.label, b.pos);
         }
@@ -250,7 +302,7 @@ private:
         }
         const std::string p = "P[" + std::to_string(index) + "]";
         if (!m_program.positions.empty()) {
-            if (!m_program.position(index)) {
+            if (!m_program.position(index)) { // a refused entry was reported where it is
                 report(pos, p + " is not taught (not in the program's /POS section)");
             }
             return;
@@ -283,10 +335,14 @@ private:
             checkTaught(m.target.index, m.target.pos);
         }
         const bool percent = m.unit == SpeedUnit::Percent;
+        if (m.speedRegister) {
+            checkIndex("R", *m.speedRegister, m.speedPos); // its value is checked when it runs
+        }
         if (m.type == MotionType::Joint && !percent) {
             report(m.speedPos, std::string("J speed must be in %, not ") + toString(m.unit));
         } else if (m.type == MotionType::Linear && percent) {
             report(m.speedPos, "L speed must be in mm/sec or cm/min, not %");
+        } else if (m.speedRegister) {
         } else if (!(m.speed > 0)) {
             report(m.speedPos, "speed must be greater than 0");
         } else if (percent && m.speed > 100) {
@@ -297,6 +353,12 @@ private:
         }
         if (m.offsetPr) {
             checkIndex("PR", *m.offsetPr, m.offsetPos);
+        }
+        if (m.toolOffsetPr) {
+            checkIndex("PR", *m.toolOffsetPr, m.toolOffsetPos);
+        }
+        if (m.skipLabel) {
+            checkLabel(*m.skipLabel, m.skipPos);
         }
     }
 
@@ -319,6 +381,11 @@ private:
     const Statement* m_statement = nullptr; ///< … its statement
     const Statement* m_previous = nullptr;  ///< the last non-empty statement before it
     std::vector<SourcePos> m_forStack;      ///< the FORs open at this line
+    struct Block {
+        SourcePos pos; ///< the IF … THEN
+        bool sawElse;
+    };
+    std::vector<Block> m_ifStack; ///< the block IFs open at this line
     std::vector<Problem> m_problems;
 };
 
@@ -337,6 +404,18 @@ std::vector<Problem> TpChecker::check(const Program& program, const CheckOptions
 }
 
 std::vector<Problem> TpChecker::check(const ParseResult& parsed, const CheckOptions& options) {
+    // A program that uses a refused feature is reported by those features only: what DeltaLab
+    // would say about the rest follows from them (a label on a refused line, a move to a
+    // refused position, …), so the student sees the causes, not a cascade.
+    std::vector<Problem> refused;
+    for (const Problem& p : parsed.problems) {
+        if (p.severity == Severity::Unsupported) {
+            refused.push_back(p);
+        }
+    }
+    if (!refused.empty()) {
+        return refused;
+    }
     std::vector<Problem> problems = parsed.problems;
     std::vector<Problem> semantic = Checker(parsed.program, options).run();
     problems.insert(problems.end(), semantic.begin(), semantic.end());

@@ -90,6 +90,27 @@ std::string TpLexer::rawUntil(char delimiter) {
     return trim(m_text.substr(start, m_offset - start));
 }
 
+std::string TpLexer::rawUntilLast(char delimiter, char stop) {
+    if (m_havePeek) {
+        m_offset = m_lineStart + m_peek.pos.column - 1;
+        m_havePeek = false;
+    }
+    const std::size_t start = m_offset;
+    std::size_t end = m_text.find('\n', start);
+    if (end == std::string_view::npos) {
+        end = m_text.size();
+    }
+    const std::string_view line = m_text.substr(start, end - start);
+    const std::size_t stopAt = line.rfind(stop);
+    const std::size_t last =
+        line.substr(0, stopAt == std::string_view::npos ? line.size() : stopAt).rfind(delimiter);
+    if (last == std::string_view::npos) {
+        return rawUntil(delimiter);
+    }
+    m_offset = start + last;
+    return trim(line.substr(0, last));
+}
+
 Token TpLexer::scan() {
     skipSpaces(true);
     Token t;
@@ -99,6 +120,19 @@ Token TpLexer::scan() {
         return t;
     }
     const char c = m_text[m_offset];
+    if (c == '$') {
+        // A FANUC system variable ($SPEED, $SCR.$RUNOVLIM): one identifier, refused by the
+        // parser by name rather than as an unexpected character.
+        const std::size_t start = m_offset++;
+        while (m_offset < m_text.size() &&
+               (isLetter(m_text[m_offset]) || isDigit(m_text[m_offset]) ||
+                m_text[m_offset] == '.' || m_text[m_offset] == '$')) {
+            ++m_offset;
+        }
+        t.kind = TokenKind::Identifier;
+        t.text = std::string(m_text.substr(start, m_offset - start));
+        return t;
+    }
     if (isLetter(c)) {
         const std::size_t start = m_offset;
         while (m_offset < m_text.size() &&

@@ -22,9 +22,15 @@ std::optional<RefKind> refKindOf(const std::optional<Word>& word);
 
 class LineParser {
 public:
-    LineParser(TpLexer& lexer, std::vector<Problem>& problems)
+    /// Problems (errors and refused features) go to `problems`, notes (ignored options) to
+    /// `notes`. `lsFile`: the line is in the /MN of an LS file, where an unknown word is a macro
+    /// or an option instruction of the controller that wrote it.
+    LineParser(TpLexer& lexer, std::vector<Problem>& problems, std::vector<Problem>& notes,
+               bool lsFile)
         : m_lx(lexer)
-        , m_problems(problems) {}
+        , m_problems(problems)
+        , m_notes(notes)
+        , m_lsFile(lsFile) {}
 
     /// `[N:] statement ; [(note)]…`
     void parseLine(ProgramLine* line);
@@ -34,6 +40,16 @@ public:
 private:
     // ---- tokens (tp_parser.cpp) ----
     bool fail(SourcePos pos, std::string message);
+    /// Records "`shown` is not supported by DeltaLab (`why`)" as the line's problem, counted
+    /// under `feature`; returns false like fail().
+    bool unsupported(SourcePos pos, const std::string& shown, const std::string& feature,
+                     const std::string& why);
+    /// `word[…]` as written (the bracket's raw text, when '[' is next), for a refusal.
+    std::string shownWithBracket(const std::string& word);
+    /// Refuses the identifier `t` when a table of tp_unsupported.h names it; false either way
+    /// when it did (the line failed), true when it is not a refused word.
+    bool refuseKnown(const Token& t, const char* (*table)(std::string_view));
+    void note(SourcePos pos, const std::string& feature, std::string message);
     bool failAtNext(const std::string& expected);
     bool isSymbol(const char* s);
     bool isWord(Word w);
@@ -87,15 +103,25 @@ private:
     bool parseOutput(Statement* s, RefKind io);
     bool parseRegisterAssign(Statement* s);
     bool parsePosRegAssign(Statement* s);
-    bool parseIf(Statement* s);
     bool parseSelect(Statement* s);
     bool parseSelectCase(Statement* s);
     bool parseElse(Statement* s);
     bool parseFor(Statement* s);
     bool parseWait(Statement* s);
+    bool parseCallArgs(std::vector<Expr>* args);
+    bool parseIfAction(Statement* s);
+    bool parseMotionOptions(MotionStatement* m);
+    bool parseIgnoredOption(MotionStatement* m, const Token& t);
+    bool parseTimer(Statement* s);
+    bool parseFlagOrGroup(Statement* s, RefKind ref);
+    bool parseSkip(Statement* s);
+    bool parseIndexStatement(Statement* s, Word which);
+    bool parseUnknownWord(const Token& t);
 
     TpLexer& m_lx;
     std::vector<Problem>& m_problems;
+    std::vector<Problem>& m_notes;
+    bool m_lsFile = false;
     bool m_failed = false;
     int m_nesting = 0;   ///< open parentheses and unary operators of the expression being parsed
     int m_operators = 0; ///< binary operators parsed so far on this line

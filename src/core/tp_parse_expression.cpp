@@ -1,6 +1,7 @@
 /// Expressions of a TP line: precedence climbing with the nesting and length bounds.
 
 #include "tp_line_parser.h"
+#include "tp_unsupported.h"
 
 namespace deltalab::core::tp {
 
@@ -18,8 +19,10 @@ constexpr int kMaxExprOperators = 256;
 
 std::optional<RefKind> refKindOf(const std::optional<Word>& word) {
     static const std::pair<Word, RefKind> kRefs[] = {
-        {Word::R, RefKind::R},   {Word::PR, RefKind::PR}, {Word::RI, RefKind::RI},
-        {Word::DI, RefKind::DI}, {Word::RO, RefKind::RO}, {Word::DO, RefKind::DO}};
+        {Word::R, RefKind::R},   {Word::PR, RefKind::PR},      {Word::RI, RefKind::RI},
+        {Word::DI, RefKind::DI}, {Word::RO, RefKind::RO},      {Word::DO, RefKind::DO},
+        {Word::F, RefKind::F},   {Word::GI, RefKind::GI},      {Word::GO, RefKind::GO},
+        {Word::AR, RefKind::AR}, {Word::TIMER, RefKind::TIMER}};
     for (const auto& [w, kind] : kRefs) {
         if (word == w) {
             return kind;
@@ -144,12 +147,14 @@ bool LineParser::parseMul(Expr* e) {
 bool LineParser::parseUnary(Expr* e) {
     const SourcePos pos = m_lx.position();
     const bool negate = isSymbol("-");
-    if (negate || isWord(Word::NOT)) {
+    const bool bang = isSymbol("!"); // FANUC's mixed logic writes NOT as `!`
+    if (negate || bang || isWord(Word::NOT)) {
         if (!enterNesting(pos)) {
             return false;
         }
         m_lx.next();
         e->kind = negate ? ExprKind::Negate : ExprKind::Not;
+        e->bang = bang;
         e->pos = pos;
         e->operands.resize(1);
         const bool ok = parseUnary(&e->operands[0]);
@@ -199,7 +204,19 @@ bool LineParser::parsePrimary(Expr* e) {
         m_lx.next();
         e->kind = ExprKind::Ref;
         e->ref = *ref;
-        if (!expectSymbol("[") || !parseInt(&e->index, nullptr, "an index")) {
+        if (!expectSymbol("[")) {
+            return false;
+        }
+        if (m_lx.peek().kind == TokenKind::Identifier) {
+            const Token inner = m_lx.peek();
+            if (upper(inner.text).rfind("GP", 0) == 0) {
+                return unsupported(inner.pos, upper(t.text) + "[" + inner.text + ":…]", "PR[GPk:]",
+                                   "a position register of one motion group");
+            }
+            return unsupported(inner.pos, "an index from " + inner.text + "[…]", "indirect index",
+                               "indirect addressing");
+        }
+        if (!parseInt(&e->index, nullptr, "an index")) {
             return false;
         }
         if (e->ref == RefKind::PR) {
@@ -215,6 +232,22 @@ bool LineParser::parsePrimary(Expr* e) {
             e->name = m_lx.rawUntil(']');
         }
         return expectSymbol("]");
+    }
+    if (t.kind == TokenKind::String) {
+        return unsupported(t.pos, "'" + t.text + "'", "string value", "a string value");
+    }
+    if (t.kind == TokenKind::Identifier) {
+        if (t.text[0] == '$') {
+            return unsupported(t.pos, t.text, "$ system variable", "a system variable");
+        }
+        const std::string word = upper(t.text);
+        if (const char* why = refusedRegister(word)) {
+            m_lx.next();
+            return unsupported(t.pos, shownWithBracket(word), word + "[]", why);
+        }
+        if (const char* why = refusedFunction(word)) {
+            return unsupported(t.pos, word, word + "()", why);
+        }
     }
     return failAtNext("a value");
 }

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "tp_line_parser.h"
+#include "tp_unsupported.h"
 
 namespace deltalab::core::tp {
 
@@ -35,7 +36,7 @@ bool LineParser::parseStatement(Statement* s) {
         return failAtNext("an instruction");
     }
     if (!t.word) {
-        return fail(t.pos, "unknown instruction '" + t.text + "'");
+        return parseUnknownWord(t);
     }
     m_lx.next();
     // Every word of the table is listed: a new word must say here whether it starts a statement.
@@ -58,6 +59,14 @@ bool LineParser::parseStatement(Statement* s) {
     case Word::ENDFOR:
         s->instruction = ins::EndFor{};
         return true;
+    case Word::ENDIF:
+        s->instruction = ins::EndIf{};
+        return true;
+    case Word::PAYLOAD:
+    case Word::UALM:
+        return parseIndexStatement(s, *t.word);
+    case Word::SKIP:
+        return parseSkip(s);
     case Word::MESSAGE:
         return parseMessage(s);
     case Word::J:
@@ -70,7 +79,7 @@ bool LineParser::parseStatement(Statement* s) {
     case Word::OVERRIDE:
         return parseOverride(s);
     case Word::IF:
-        return parseIf(s);
+        return parseIfAction(s);
     case Word::SELECT:
         return parseSelect(s);
     case Word::ELSE:
@@ -85,6 +94,11 @@ bool LineParser::parseStatement(Statement* s) {
     case Word::DI:
     case Word::RO:
     case Word::DO:
+    case Word::F:
+    case Word::GI:
+    case Word::GO:
+    case Word::AR:
+    case Word::TIMER:
         return parseRegisterStatement(s, *t.word, t);
     case Word::P:
     case Word::TO:
@@ -100,16 +114,90 @@ bool LineParser::parseStatement(Statement* s) {
     case Word::MM:
     case Word::CM:
     case Word::MIN:
+    case Word::THEN:
+    case Word::CONDITION:
+    case Word::TOOL_OFFSET:
+    case Word::ACC:
+    case Word::TB:
+    case Word::RT_LD:
+    case Word::AP_LD:
+    case Word::PTH:
     case Word::ON:
     case Word::OFF:
+    case Word::START:
+    case Word::STOP:
+    case Word::RESET:
     case Word::AND:
     case Word::OR:
     case Word::NOT:
     case Word::DIV:
     case Word::MOD:
-        break; // words that do not start a statement
+        break; // words that do not start a statement (OFFSET CONDITION is refused below)
+    }
+    if (!refuseKnown(t, &refusedInstruction)) {
+        return false;
     }
     return fail(t.pos, "unknown instruction '" + t.text + "'");
+}
+
+/// A first word the language does not know: a refused feature, a site macro, or a typo.
+bool LineParser::parseUnknownWord(const Token& t) {
+    if (t.text[0] == '$') {
+        return unsupported(t.pos, t.text, "$ system variable", "a system variable");
+    }
+    if (!refuseKnown(t, &refusedInstruction) || !refuseKnown(t, &refusedRegister)) {
+        return false;
+    }
+    const std::string word = upper(t.text);
+    if (word == "C" || word == "A") {
+        return unsupported(t.pos, word + " motion", "C/A motion", "circular motion");
+    }
+    if (m_lsFile) {
+        // An LS file was written by a controller: a word it knows and DeltaLab does not is a
+        // macro of that site or an instruction of one of its options.
+        return unsupported(t.pos, t.text, "macro or option instruction",
+                           "a macro or an instruction of a controller option");
+    }
+    return fail(t.pos, "unknown instruction '" + t.text + "'");
+}
+
+/// PAYLOAD[n], UALM[n].
+bool LineParser::parseIndexStatement(Statement* s, Word which) {
+    int index = 0;
+    SourcePos pos;
+    std::string ignored;
+    if (!parseBracketIndex(&index, &pos, &ignored)) {
+        return false;
+    }
+    if (which == Word::PAYLOAD) {
+        s->instruction = ins::Payload{index, pos};
+    } else {
+        s->instruction = ins::UserAlarm{index, pos};
+    }
+    return true;
+}
+
+/// SKIP CONDITION condition
+bool LineParser::parseSkip(Statement* s) {
+    ins::SkipCondition& k = s->instruction.emplace<ins::SkipCondition>();
+    return expectWord(Word::CONDITION) && parseExpr(&k.condition);
+}
+
+/// `(arg, arg, …)` after a CALL's program name, when written.
+bool LineParser::parseCallArgs(std::vector<Expr>* args) {
+    if (!acceptSymbol("(")) {
+        return true;
+    }
+    if (acceptSymbol(")")) {
+        return true;
+    }
+    do {
+        Expr& a = args->emplace_back();
+        if (!parseExpr(&a)) {
+            return false;
+        }
+    } while (acceptSymbol(","));
+    return expectSymbol(")");
 }
 
 bool LineParser::parseLabel(Statement* s) {
@@ -125,7 +213,7 @@ bool LineParser::parseJump(Statement* s) {
 
 bool LineParser::parseCall(Statement* s) {
     ins::Call& c = s->instruction.emplace<ins::Call>();
-    return parseProgramName(&c.program, &c.programPos);
+    return parseProgramName(&c.program, &c.programPos) && parseCallArgs(&c.args);
 }
 
 bool LineParser::parseMessage(Statement* s) {
@@ -133,7 +221,7 @@ bool LineParser::parseMessage(Statement* s) {
     if (!expectSymbol("[")) {
         return false;
     }
-    m.text = m_lx.rawUntil(']');
+    m.text = m_lx.rawUntilLast(']', ';'); // the text may hold spaces, words and ']'
     return expectSymbol("]");
 }
 
@@ -152,12 +240,30 @@ bool LineParser::parseMotion(Statement* s, MotionType type) {
     }
     m.target.pos = t.pos;
     const Token speed = m_lx.peek();
-    if (speed.kind != TokenKind::Number) {
-        return failAtNext("a speed");
-    }
-    m_lx.next();
-    m.speed = speed.number;
     m.speedPos = speed.pos;
+    if (speed.word == Word::R) {
+        m_lx.next();
+        int index = 0;
+        SourcePos pos;
+        if (!parseBracketIndex(&index, &pos, &m.speedRegisterName)) {
+            return false;
+        }
+        m.speedRegister = index;
+    } else if (speed.kind == TokenKind::Identifier && upper(speed.text) == "MAX_SPEED") {
+        return unsupported(speed.pos, "max_speed", "max_speed", "the fastest speed of a robot");
+    } else if (speed.kind != TokenKind::Number) {
+        return failAtNext("a speed");
+    } else {
+        m_lx.next();
+        m.speed = speed.number;
+    }
+    if (isWord(Word::SEC)) {
+        return unsupported(m_lx.peek().pos, "a speed in sec", "speed in sec",
+                           "a move given by its time");
+    }
+    if (isName("DEG")) {
+        return unsupported(m_lx.peek().pos, "deg/sec", "deg/sec", "a rotation speed");
+    }
     if (acceptSymbol("%")) {
         m.unit = SpeedUnit::Percent;
     } else if (isWord(Word::MM) || isWord(Word::CM)) {
@@ -170,21 +276,107 @@ bool LineParser::parseMotion(Statement* s, MotionType type) {
     } else {
         return failAtNext("a speed unit (%, mm/sec or cm/min)");
     }
-    if (!parseTermination(&m)) {
-        return false;
-    }
-    if (acceptWord(Word::OFFSET)) {
-        m.offsetPos = m_lx.position();
-        if (!expectSymbol(",") || !expectWord(Word::PR)) {
+    return parseTermination(&m) && parseMotionOptions(&m);
+}
+
+/// What follows the termination: `Offset,PR[m]`, `Tool_Offset,PR[m]`, `Skip,LBL[n]`, the
+/// ignored path-planner options, or a refused option.
+bool LineParser::parseMotionOptions(MotionStatement* m) {
+    while (!isSymbol(";") && m_lx.peek().kind != TokenKind::End) {
+        const Token t = m_lx.peek();
+        if (t.word == Word::OFFSET || t.word == Word::TOOL_OFFSET) {
+            m_lx.next();
+            const bool tool = t.word == Word::TOOL_OFFSET;
+            SourcePos& pos = tool ? m->toolOffsetPos : m->offsetPos;
+            pos = m_lx.position();
+            if (!isSymbol(",")) {
+                return unsupported(t.pos, t.text + " without PR[]", t.text + " CONDITION",
+                                   "an offset set by OFFSET CONDITION");
+            }
+            m_lx.next();
+            if (!expectWord(Word::PR)) {
+                return false;
+            }
+            int pr = 0;
+            std::string ignored;
+            if (!parseBracketIndex(&pr, &pos, &ignored)) {
+                return false;
+            }
+            (tool ? m->toolOffsetPr : m->offsetPr) = pr;
+            continue;
+        }
+        if (t.word == Word::SKIP) {
+            m_lx.next();
+            int label = 0;
+            std::string ignored;
+            if (!expectSymbol(",") || !expectWord(Word::LBL) ||
+                !parseBracketIndex(&label, &m->skipPos, &ignored)) {
+                return false;
+            }
+            if (isSymbol(",")) {
+                return unsupported(m_lx.peek().pos, "Skip,LBL[n],PR[m]=LPOS", "skip position",
+                                   "recording the position where the skip happened");
+            }
+            m->skipLabel = label;
+            continue;
+        }
+        if (!parseIgnoredOption(m, t)) {
             return false;
         }
-        int pr = 0;
-        std::string ignored;
-        if (!parseBracketIndex(&pr, &m.offsetPos, &ignored)) {
+    }
+    return true;
+}
+
+/// ACCn, TB t sec,P-SPS, RT_LDn, AP_LDn, PTH: read, kept as written for the printer, noted.
+bool LineParser::parseIgnoredOption(MotionStatement* m, const Token& t) {
+    const std::string word = t.kind == TokenKind::Identifier ? upper(t.text) : "";
+    const auto prefixed = [&](Word w) {
+        const std::string_view spelled = spelling(w);
+        if (word.compare(0, spelled.size(), spelled) != 0 || word.size() == spelled.size()) {
             return false;
         }
-        m.offsetPr = pr;
+        return word.find_first_not_of("0123456789", spelled.size()) == std::string::npos;
+    };
+    std::string option;
+    if (prefixed(Word::ACC) || prefixed(Word::RT_LD) || prefixed(Word::AP_LD) ||
+        t.word == Word::PTH) {
+        m_lx.next();
+        option = word;
+    } else if (t.word == Word::TB) {
+        m_lx.next();
+        const Token time = m_lx.peek();
+        if (time.kind != TokenKind::Number) {
+            return failAtNext("a time before");
+        }
+        m_lx.next();
+        if (!expectWord(Word::SEC)) {
+            return false;
+        }
+        option = "TB " + time.text + "sec";
+        if (acceptSymbol(",")) {
+            const Token action = m_lx.peek();
+            const bool pointLogic = acceptWord(Word::P) && acceptSymbol("-") && isName("SPS");
+            if (pointLogic) {
+                m_lx.next();
+                option += ",P-SPS"; // the point logic under the motion line runs then
+            } else {
+                return unsupported(action.pos, "TB with an action", "TB action",
+                                   "an action triggered before the end of a move");
+            }
+        }
+    } else if (t.kind == TokenKind::Identifier) {
+        const std::string base = word.substr(0, word.find_first_of("0123456789"));
+        const char* why = refusedMotionOption(base);
+        return unsupported(t.pos, "motion option " + t.text, base.empty() ? word : base,
+                           why ? why : "a motion option of a controller package");
+    } else {
+        return failAtNext("';' or a motion option");
     }
+    const std::string feature = option.substr(0, option.find_first_of("0123456789 "));
+    note(t.pos, feature,
+         option + " is ignored: DeltaLab's path planner has no such option (the robot goes to "
+                  "the same place)");
+    m->ignoredOptions.push_back(std::move(option));
     return true;
 }
 
@@ -246,10 +438,17 @@ bool LineParser::parseRegisterStatement(Statement* s, Word which, const Token& t
     switch (ref) {
     case RefKind::RO:
     case RefKind::DO:
+    case RefKind::F:
+    case RefKind::GO:
         return parseOutput(s, ref);
     case RefKind::RI:
     case RefKind::DI:
+    case RefKind::GI:
         return fail(t.pos, upper(t.text) + " is an input: it cannot be assigned");
+    case RefKind::AR:
+        return fail(t.pos, "AR is an argument of the CALL: it cannot be assigned");
+    case RefKind::TIMER:
+        return parseTimer(s);
     case RefKind::R:
         return parseRegisterAssign(s);
     case RefKind::PR:
@@ -265,12 +464,17 @@ bool LineParser::parseOutput(Statement* s, RefKind io) {
         return false;
     }
     const Token t = m_lx.peek();
+    if (io == RefKind::GO || isSymbol("(")) {
+        // GO takes a number; `=(logic)` sets an output or a flag to a condition's value.
+        o.value = OutputValue::Expression;
+        return parseExpr(&o.expr);
+    }
     if (t.word == Word::ON || t.word == Word::OFF) {
         m_lx.next();
         o.value = t.word == Word::ON ? OutputValue::On : OutputValue::Off;
         return true;
     }
-    if (t.word == Word::PULSE) {
+    if (t.word == Word::PULSE && io != RefKind::F) {
         m_lx.next();
         o.value = OutputValue::Pulse;
         if (acceptSymbol(",")) {
@@ -285,6 +489,25 @@ bool LineParser::parseOutput(Statement* s, RefKind io) {
         return true;
     }
     return failAtNext("ON, OFF or PULSE");
+}
+
+/// TIMER[n] = START | STOP | RESET
+bool LineParser::parseTimer(Statement* s) {
+    ins::Timer& timer = s->instruction.emplace<ins::Timer>();
+    std::string ignored;
+    if (!parseBracketIndex(&timer.index, &timer.indexPos, &ignored) || !expectSymbol("=")) {
+        return false;
+    }
+    if (acceptWord(Word::START)) {
+        timer.op = TimerOp::Start;
+    } else if (acceptWord(Word::STOP)) {
+        timer.op = TimerOp::Stop;
+    } else if (acceptWord(Word::RESET)) {
+        timer.op = TimerOp::Reset;
+    } else {
+        return failAtNext("START, STOP or RESET");
+    }
+    return true;
 }
 
 bool LineParser::parseRegisterAssign(Statement* s) {
@@ -340,9 +563,28 @@ bool LineParser::parsePosRegAssign(Statement* s) {
     return failAtNext("LPOS, JPOS, P[n] or PR[n]");
 }
 
-bool LineParser::parseIf(Statement* s) {
+/// IF condition, JMP LBL[n] | CALL NAME   or the block form   IF condition THEN
+bool LineParser::parseIfAction(Statement* s) {
+    Expr condition;
+    if (!parseExpr(&condition)) {
+        return false;
+    }
+    if (acceptWord(Word::THEN)) {
+        s->instruction = ins::IfThen{std::move(condition)};
+        return true;
+    }
     ins::If& i = s->instruction.emplace<ins::If>();
-    return parseExpr(&i.condition) && expectSymbol(",") && parseBranch(&i.branch);
+    i.condition = std::move(condition);
+    if (!expectSymbol(",")) {
+        return false;
+    }
+    const Token action = m_lx.peek();
+    if (action.word != Word::JMP && action.word != Word::CALL &&
+        action.kind == TokenKind::Identifier && m_lsFile) {
+        return unsupported(action.pos, "IF …," + action.text + "…", "IF with an assignment",
+                           "an IF whose action is an assignment (write IF … THEN … ENDIF)");
+    }
+    return parseBranch(&i.branch);
 }
 
 bool LineParser::parseSelect(Statement* s) {
@@ -357,7 +599,12 @@ bool LineParser::parseSelectCase(Statement* s) {
     return parseExpr(&c.value) && expectSymbol(",") && parseBranch(&c.branch);
 }
 
+/// `ELSE,branch` of a SELECT, or `ELSE` of a block IF.
 bool LineParser::parseElse(Statement* s) {
+    if (!isSymbol(",")) {
+        s->instruction = ins::Else{};
+        return true;
+    }
     ins::SelectElse& e = s->instruction.emplace<ins::SelectElse>();
     return expectSymbol(",") && parseBranch(&e.branch);
 }

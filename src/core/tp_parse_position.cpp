@@ -22,12 +22,28 @@ bool LineParser::parsePosition(PositionEntry* p) {
             p->name = m_lx.rawUntil(']');
         }
     }
-    if (!expectSymbol("]") || !expectSymbol("{") || !expectName("GP1") || !expectSymbol(":")) {
+    if (!expectSymbol("]") || !expectSymbol("{")) {
+        return false;
+    }
+    const std::string name = "P[" + std::to_string(p->index) + "]";
+    const Token group = m_lx.peek();
+    if (group.kind == TokenKind::Identifier && upper(group.text) != "GP1" &&
+        upper(group.text).rfind("GP", 0) == 0) {
+        p->refused = true;
+        return unsupported(group.pos, name + " (" + group.text + ")", "GP2..GP5",
+                           "a position of another motion group");
+    }
+    if (!expectName("GP1") || !expectSymbol(":")) {
         return false;
     }
     bool seen[6] = {false, false, false, false, false, false}; // J1 J2 J3 X Y Z
     while (!isSymbol("}")) {
         const Token key = m_lx.peek();
+        if (key.kind == TokenKind::Identifier && upper(key.text).rfind("GP", 0) == 0) {
+            p->refused = true;
+            return unsupported(key.pos, name + " (" + key.text + ")", "GP2..GP5",
+                               "a position of another motion group");
+        }
         if (key.kind != TokenKind::Identifier) {
             return failAtNext("a position field (UF, UT, J1..J3, X, Y, Z, …) or '}'");
         }
@@ -66,6 +82,14 @@ bool LineParser::parsePosition(PositionEntry* p) {
                     static_cast<int>(std::clamp(value, -1e6, 1e6));
             } else if (k == "W" || k == "P" || k == "R") {
                 p->orientation[k == "W" ? 0 : k == "P" ? 1 : 2] = value;
+            } else if (k == "J4" || k == "J5" || k == "J6" || k == "J7" || k == "J8" || k == "J9") {
+                p->refused = true;
+                return unsupported(key.pos, name + " (J4..J6)", "J4..J6",
+                                   "a six-axis position: the delta robot has three joints");
+            } else if (k.size() == 2 && k[0] == 'E' && k[1] >= '1' && k[1] <= '9') {
+                p->refused = true;
+                return unsupported(key.pos, name + " (" + key.text + ")", "E1..E3",
+                                   "an extended axis");
             } else if (!known) {
                 return fail(key.pos, "unknown position field '" + key.text + "'");
             }

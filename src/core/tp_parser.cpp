@@ -47,6 +47,50 @@ bool LineParser::fail(SourcePos pos, std::string message) {
     return false;
 }
 
+bool LineParser::unsupported(SourcePos pos, const std::string& shown, const std::string& feature,
+                             const std::string& why) {
+    if (!m_failed) {
+        m_problems.push_back({pos, shown + " is not supported by DeltaLab (" + why + ")",
+                              Severity::Unsupported, feature});
+        m_failed = true;
+    }
+    return false;
+}
+
+std::string LineParser::shownWithBracket(const std::string& word) {
+    if (!isSymbol("[")) {
+        return word;
+    }
+    m_lx.next();
+    std::string inside = m_lx.rawUntil(']');
+    acceptSymbol("]");
+    return word + "[" + inside + "]";
+}
+
+bool LineParser::refuseKnown(const Token& t, const char* (*table)(std::string_view)) {
+    if (t.kind != TokenKind::Identifier) {
+        return true;
+    }
+    const std::string word = upper(t.text);
+    const char* why = table(word);
+    if (!why) {
+        return true;
+    }
+    if (m_lx.peek().pos.column == t.pos.column && m_lx.peek().pos.line == t.pos.line) {
+        m_lx.next(); // t is still the next token
+    }
+    std::string shown = t.text;
+    if (m_lx.peek().kind == TokenKind::Identifier) {
+        shown += " " + m_lx.peek().text; // two words: Arc Start[1], COL DETECT, RUN TASK2
+        m_lx.next();
+    }
+    return unsupported(t.pos, shownWithBracket(shown), word, why);
+}
+
+void LineParser::note(SourcePos pos, const std::string& feature, std::string message) {
+    m_notes.push_back({pos, std::move(message), Severity::Note, feature});
+}
+
 bool LineParser::failAtNext(const std::string& expected) {
     const Token& t = m_lx.peek();
     if (t.kind == TokenKind::Error) {
@@ -124,7 +168,15 @@ bool LineParser::parseInt(int* out, SourcePos* pos, const char* what) {
 }
 
 bool LineParser::parseBracketIndex(int* index, SourcePos* pos, std::string* name) {
-    if (!expectSymbol("[") || !parseInt(index, pos, "an index")) {
+    if (!expectSymbol("[")) {
+        return false;
+    }
+    if (m_lx.peek().kind == TokenKind::Identifier) {
+        const Token inner = m_lx.peek();
+        return unsupported(inner.pos, "an index from " + inner.text + "[…]", "indirect index",
+                           "indirect addressing");
+    }
+    if (!parseInt(index, pos, "an index")) {
         return false;
     }
     if (acceptSymbol(":")) {
@@ -147,7 +199,7 @@ bool LineParser::parseBranch(Branch* b) {
     }
     if (acceptWord(Word::CALL)) {
         b->call = true;
-        return parseProgramName(&b->program, &b->pos);
+        return parseProgramName(&b->program, &b->pos) && parseCallArgs(&b->args);
     }
     return failAtNext("JMP LBL[n] or CALL program");
 }
@@ -187,10 +239,22 @@ void LineParser::parseLine(ProgramLine* line) {
         if (m_lx.atLineEnd()) {
             return;
         }
+    } else if (isSymbol(":")) {
+        m_lx.next(); // an unnumbered line ` : INSTR ;`, as some exports write them
     }
-    if (!parseStatement(&s) || !expectSymbol(";")) {
-        invalidate(s, s.pos);
-        return;
+    if (isSymbol("-")) {
+        // `------ ;` closes the point logic written under a motion line.
+        while (acceptSymbol("-")) {
+        }
+        if (!expectSymbol(";")) {
+            invalidate(s, s.pos);
+            return;
+        }
+    } else if (!acceptSymbol(";")) { // `N:  ;` is a blank numbered line
+        if (!parseStatement(&s) || !expectSymbol(";")) {
+            invalidate(s, s.pos);
+            return;
+        }
     }
     while (!m_lx.atLineEnd()) {
         if (!isSymbol("(")) {
@@ -249,14 +313,103 @@ std::vector<SourceLine> splitLines(std::string_view text) {
     return lines;
 }
 
-void parseBodyLine(const SourceLine& src, Program& program, std::vector<Problem>& problems) {
-    TpLexer lexer(src.text, src.number);
-    LineParser parser(lexer, problems);
+/// Whether body line `text` is continued on the next line: FANUC wraps a long instruction, and
+/// the continuation starts with `:` (no line number).
+bool continues(std::string_view text, std::string_view next) {
+    next = trimView(next);
+    return text.find(';') == std::string_view::npos && !trimView(text).empty() && !next.empty() &&
+           next.front() == ':';
+}
+
+/// The body lines `lines[*i]…` that make one statement, as one text whose line breaks are kept
+/// (so positions stay those of the file) and whose continuation colons are spaces.
+std::string joinContinued(const std::vector<SourceLine>& lines, std::size_t* i, std::size_t end) {
+    std::string text(lines[*i].text);
+    while (*i + 1 < end && continues(text, lines[*i + 1].text)) {
+        ++*i;
+        std::string next(lines[*i].text);
+        next[next.find(':')] = ' ';
+        text += "\n" + next;
+    }
+    return text;
+}
+
+void parseBodyLine(const SourceLine& src, std::string_view text, Program& program,
+                   std::vector<Problem>& problems, std::vector<Problem>& notes) {
+    TpLexer lexer(text, src.number);
+    LineParser parser(lexer, problems, notes, program.lsFile);
     ProgramLine line;
     line.sourceLine = src.number;
     line.statement.pos = {src.number, 1};
     parser.parseLine(&line);
     program.lines.push_back(std::move(line));
+}
+
+/// The /POS entries, each `P[n]{ … };` parsed on its own, so that an entry DeltaLab refuses or
+/// cannot read is reported there and the later entries are still read.
+void parsePositions(const std::vector<SourceLine>& lines, Program& program,
+                    std::vector<Problem>& problems, std::vector<Problem>& notes) {
+    std::size_t i = 0;
+    while (i < lines.size()) {
+        if (trimView(lines[i].text).empty()) {
+            ++i;
+            continue;
+        }
+        const std::size_t firstLine = lines[i].number;
+        std::string entryText;
+        while (i < lines.size()) {
+            entryText.append(lines[i].text);
+            entryText.push_back('\n');
+            const bool closed = lines[i].text.find("};") != std::string_view::npos;
+            ++i;
+            if (closed) {
+                break;
+            }
+        }
+        TpLexer lexer(entryText, firstLine);
+        LineParser parser(lexer, problems, notes, true);
+        PositionEntry entry;
+        if (!parser.parsePosition(&entry)) {
+            if (!entry.refused) {
+                continue;
+            }
+        } else if (lexer.peek().kind != TokenKind::End) {
+            problems.push_back({lexer.peek().pos, "expected the next P[n] of /POS, found '" +
+                                                      lexer.peek().text + "'"});
+        }
+        if (program.position(entry.index)) {
+            problems.push_back(
+                {entry.pos, "duplicate P[" + std::to_string(entry.index) + "] in /POS"});
+            continue;
+        }
+        program.positions.push_back(std::move(entry));
+    }
+}
+
+/// Source order, and one problem per refused feature (its first use): a program that uses
+/// SPOT forty times is refused once, not forty times.
+void finish(ParseResult& result) {
+    const auto bySource = [](const Problem& a, const Problem& b) {
+        return a.pos.line != b.pos.line ? a.pos.line < b.pos.line : a.pos.column < b.pos.column;
+    };
+    std::stable_sort(result.problems.begin(), result.problems.end(), bySource);
+    std::stable_sort(result.notes.begin(), result.notes.end(), bySource);
+    const auto firstOfFeature = [](std::vector<Problem>& list, Severity severity) {
+        std::vector<std::string> seen;
+        std::vector<Problem> kept;
+        for (Problem& p : list) {
+            if (p.severity == severity) {
+                if (std::find(seen.begin(), seen.end(), p.feature) != seen.end()) {
+                    continue;
+                }
+                seen.push_back(p.feature);
+            }
+            kept.push_back(std::move(p));
+        }
+        list = std::move(kept);
+    };
+    firstOfFeature(result.problems, Severity::Unsupported);
+    firstOfFeature(result.notes, Severity::Note);
 }
 
 /// "/MN" for a section line ("/" and a letter), else empty.
@@ -283,17 +436,19 @@ ParseResult TpParser::parse(std::string_view text) {
         ++first;
     }
     if (first == lines.size() || sectionName(lines[first].text) != "/PROG") {
-        for (const SourceLine& l : lines) {
-            parseBodyLine(l, program, result.problems);
+        for (std::size_t i = 0; i < lines.size(); ++i) {
+            const SourceLine& l = lines[i];
+            const std::string joined = joinContinued(lines, &i, lines.size());
+            parseBodyLine(l, joined, program, result.problems, result.notes);
         }
+        finish(result);
         return result;
     }
 
     program.lsFile = true;
     enum class Section { Header, Mn, Pos, End } section = Section::Header;
     bool sawMn = false;
-    std::string posText;
-    std::size_t posFirstLine = 0;
+    std::vector<SourceLine> posLines;
     for (std::size_t i = first; i < lines.size(); ++i) {
         const SourceLine& l = lines[i];
         const std::string name = sectionName(l.text);
@@ -320,7 +475,6 @@ ParseResult TpParser::parse(std::string_view text) {
         }
         if (name == "/POS") {
             section = Section::Pos;
-            posFirstLine = l.number + 1;
             continue;
         }
         if (name == "/END") {
@@ -328,8 +482,7 @@ ParseResult TpParser::parse(std::string_view text) {
             continue;
         }
         if (section == Section::Pos) {
-            posText.append(l.text);
-            posText.push_back('\n');
+            posLines.push_back(l);
             continue;
         }
         if (!name.empty() || section == Section::Header) {
@@ -341,31 +494,14 @@ ParseResult TpParser::parse(std::string_view text) {
             program.headerLines.emplace_back(l.text);
             continue;
         }
-        parseBodyLine(l, program, result.problems);
+        const std::string joined = joinContinued(lines, &i, lines.size());
+        parseBodyLine(l, joined, program, result.problems, result.notes);
     }
     if (!sawMn) {
         result.problems.push_back({{lines[first].number, 1}, "missing /MN section"});
     }
-    if (!posText.empty()) {
-        TpLexer lexer(posText, posFirstLine);
-        LineParser parser(lexer, result.problems);
-        while (lexer.peek().kind != TokenKind::End) {
-            PositionEntry entry;
-            if (!parser.parsePosition(&entry)) {
-                break;
-            }
-            if (program.position(entry.index)) {
-                result.problems.push_back(
-                    {entry.pos, "duplicate P[" + std::to_string(entry.index) + "] in /POS"});
-                break;
-            }
-            program.positions.push_back(std::move(entry));
-        }
-    }
-    std::stable_sort(
-        result.problems.begin(), result.problems.end(), [](const Problem& a, const Problem& b) {
-            return a.pos.line != b.pos.line ? a.pos.line < b.pos.line : a.pos.column < b.pos.column;
-        });
+    parsePositions(posLines, program, result.problems, result.notes);
+    finish(result);
     return result;
 }
 

@@ -20,8 +20,20 @@ std::string bracket(const std::string& what, int index, const std::string& name)
     return s + "]";
 }
 
+/// `(a,b,…)` of a CALL, or nothing.
+std::string callArgs(const std::vector<Expr>& args) {
+    if (args.empty()) {
+        return {};
+    }
+    std::string text = "(";
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        text += (i ? "," : "") + TpPrinter::expression(args[i]);
+    }
+    return text + ")";
+}
+
 std::string branch(const Branch& b) {
-    return b.call ? word(Word::CALL) + " " + b.program
+    return b.call ? word(Word::CALL) + " " + b.program + callArgs(b.args)
                   : word(Word::JMP) + " " + bracket(word(Word::LBL), b.label, {});
 }
 
@@ -61,7 +73,8 @@ std::string TpPrinter::expression(const Expr& e) {
     case ExprKind::Negate:
         return "-" + expression(e.operands[0]);
     case ExprKind::Not:
-        return word(Word::NOT) + " " + expression(e.operands[0]);
+        return e.bang ? "!" + expression(e.operands[0])
+                      : word(Word::NOT) + " " + expression(e.operands[0]);
     case ExprKind::Binary: {
         const bool spelled = e.op == BinaryOp::IntDiv || e.op == BinaryOp::Mod ||
                              e.op == BinaryOp::And || e.op == BinaryOp::Or;
@@ -87,7 +100,9 @@ struct InstructionPrinter {
     std::string operator()(const ins::Jump& j) const {
         return word(Word::JMP) + " " + bracket(word(Word::LBL), j.label, {});
     }
-    std::string operator()(const ins::Call& c) const { return word(Word::CALL) + " " + c.program; }
+    std::string operator()(const ins::Call& c) const {
+        return word(Word::CALL) + " " + c.program + callArgs(c.args);
+    }
     std::string operator()(const ins::End&) const { return word(Word::END); }
     std::string operator()(const ins::Abort&) const { return word(Word::ABORT); }
     std::string operator()(const ins::Pause&) const { return word(Word::PAUSE); }
@@ -98,10 +113,22 @@ struct InstructionPrinter {
         std::string text = word(m.type == MotionType::Joint ? Word::J : Word::L) + " ";
         text += bracket(word(m.target.positionRegister ? Word::PR : Word::P), m.target.index,
                         m.target.name);
-        text += " " + TpPrinter::number(m.speed) + toString(m.unit) + " ";
+        text += " " +
+                (m.speedRegister ? bracket(word(Word::R), *m.speedRegister, m.speedRegisterName)
+                                 : TpPrinter::number(m.speed)) +
+                toString(m.unit) + " ";
         text += m.fine ? word(Word::FINE) : word(Word::CNT) + std::to_string(m.cnt);
         if (m.offsetPr) {
             text += " Offset," + bracket(word(Word::PR), *m.offsetPr, {});
+        }
+        if (m.toolOffsetPr) {
+            text += " Tool_Offset," + bracket(word(Word::PR), *m.toolOffsetPr, {});
+        }
+        if (m.skipLabel) {
+            text += " Skip," + bracket(word(Word::LBL), *m.skipLabel, {});
+        }
+        for (const std::string& option : m.ignoredOptions) {
+            text += " " + option;
         }
         return text;
     }
@@ -124,6 +151,8 @@ struct InstructionPrinter {
         case OutputValue::Pulse:
             return text + word(Word::PULSE) +
                    (o.pulseS ? "," + TpPrinter::number(*o.pulseS) + "sec" : "");
+        case OutputValue::Expression:
+            return text + TpPrinter::expression(o.expr);
         }
         return text;
     }
@@ -173,6 +202,27 @@ struct InstructionPrinter {
     std::string operator()(const ins::EndFor&) const { return word(Word::ENDFOR); }
     std::string operator()(const ins::WaitTime& w) const {
         return word(Word::WAIT) + " " + TpPrinter::number(w.seconds) + "(sec)";
+    }
+    std::string operator()(const ins::IfThen& i) const {
+        return word(Word::IF) + " " + TpPrinter::expression(i.condition) + " " + word(Word::THEN);
+    }
+    std::string operator()(const ins::Else&) const { return word(Word::ELSE); }
+    std::string operator()(const ins::EndIf&) const { return word(Word::ENDIF); }
+    std::string operator()(const ins::Payload& p) const {
+        return bracket(word(Word::PAYLOAD), p.index, {});
+    }
+    std::string operator()(const ins::UserAlarm& u) const {
+        return bracket(word(Word::UALM), u.index, {});
+    }
+    std::string operator()(const ins::Timer& t) const {
+        const Word op = t.op == TimerOp::Start  ? Word::START
+                        : t.op == TimerOp::Stop ? Word::STOP
+                                                : Word::RESET;
+        return bracket(word(Word::TIMER), t.index, {}) + "=" + word(op);
+    }
+    std::string operator()(const ins::SkipCondition& k) const {
+        return word(Word::SKIP) + " " + word(Word::CONDITION) + " " +
+               TpPrinter::expression(k.condition);
     }
     std::string operator()(const ins::WaitCondition& w) const {
         return word(Word::WAIT) + " " + TpPrinter::expression(w.condition) +

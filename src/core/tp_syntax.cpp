@@ -3,7 +3,8 @@
 namespace deltalab::core::tp {
 
 std::string Problem::toString() const {
-    return std::to_string(pos.line) + ":" + std::to_string(pos.column) + ": " + message;
+    return std::to_string(pos.line) + ":" + std::to_string(pos.column) + ": " +
+           (severity == Severity::Note ? "note: " : "") + message;
 }
 
 const char* toString(RefKind kind) {
@@ -20,6 +21,16 @@ const char* toString(RefKind kind) {
         return "RO";
     case RefKind::DO:
         return "DO";
+    case RefKind::F:
+        return "F";
+    case RefKind::GI:
+        return "GI";
+    case RefKind::GO:
+        return "GO";
+    case RefKind::AR:
+        return "AR";
+    case RefKind::TIMER:
+        return "TIMER";
     }
     return "?";
 }

@@ -333,5 +333,115 @@ INSTANTIATE_TEST_SUITE_P(Examples, ProgramRunnerExample,
                                            Example{"pick_and_place.ls", true, 3},
                                            Example{"pick_and_place.ls", false, 0}));
 
+// ---- the features of real FANUC programs (docs/program-language.md, "Supported") ----
+
+TEST(ProgramRunner, BlockIfRunsOneBranch) {
+    for (const double r1 : {1.0, 2.0}) {
+        Rig rig;
+        rig.runner.setRegister(1, r1);
+        EXPECT_EQ(rig.run("IF R[1]=1 THEN ;\nR[2]=10 ;\nELSE ;\nR[2]=20 ;\nENDIF ;\n"
+                          "IF R[1]=2 THEN ;\nR[3]=30 ;\nENDIF ;\nR[4]=R[2]+R[3] ;\n"),
+                  RunState::Finished);
+        EXPECT_EQ(rig.runner.registerValue(4), r1 == 1 ? 10.0 : 50.0);
+    }
+}
+
+TEST(ProgramRunner, FlagsBangAndLogicAssignmentsSetOutputs) {
+    Rig rig;
+    rig.port.setInput(IoSignal::DI, 1, true);
+    EXPECT_EQ(rig.run("F[1]=(ON) ;\nF[2]=OFF ;\nRO[1]=(!RO[1]) ;\nDO[1]=(DI[1] AND F[1]) ;\n"
+                      "DO[2]=(DI[1] AND F[2]) ;\nIF (F[1] AND !F[2]),JMP LBL[1] ;\nR[1]=99 ;\n"
+                      "LBL[1] ;\n"),
+              RunState::Finished);
+    EXPECT_EQ(rig.port.outputLog(),
+              (std::vector<std::string>{"RO[1]=ON", "DO[1]=ON", "DO[2]=OFF"}));
+    EXPECT_EQ(rig.runner.registerValue(1), 0.0);
+}
+
+TEST(ProgramRunner, GroupOutputsWriteEightBitsAndGroupInputsReadThem) {
+    Rig rig;
+    rig.port.setInput(IoSignal::DI, 9, true);  // GI[2] bit 0
+    rig.port.setInput(IoSignal::DI, 11, true); // GI[2] bit 2
+    EXPECT_EQ(rig.run("GO[1]=5 ;\nR[1]=GI[2] ;\nR[2]=GO[1] ;\n"), RunState::Finished);
+    const std::vector<std::string> log = rig.port.outputLog();
+    ASSERT_EQ(log.size(), 8u);
+    EXPECT_EQ(log[0], "DO[1]=ON");
+    EXPECT_EQ(log[1], "DO[2]=OFF");
+    EXPECT_EQ(log[2], "DO[3]=ON");
+    EXPECT_EQ(log[7], "DO[8]=OFF");
+    EXPECT_EQ(rig.runner.registerValue(1), 5.0);
+    EXPECT_EQ(rig.runner.registerValue(2), 5.0);
+    Rig big;
+    EXPECT_EQ(big.run("GO[1]=256 ;\n"), RunState::Failed);
+    EXPECT_EQ(big.runner.error().message, "GO[1]=256: a group output takes a whole number 0..255");
+}
+
+TEST(ProgramRunner, CallArgumentsAreTheCalleesAr) {
+    Rig rig;
+    const Program sub = parseOk("/PROG SUB\n/MN\n 1: R[1]=AR[1]*10+AR[2] ;\n/POS\n/END\n");
+    ASSERT_EQ(rig.runner.start(parseOk("R[2]=3 ;\nCALL SUB(4,R[2]) ;\nCALL SUB(1) ;\n"), rig.points,
+                               [&sub](const std::string& name) {
+                                   return name == "SUB" ? std::optional<Program>(sub)
+                                                        : std::nullopt;
+                               }),
+              RunResult::Ok);
+    DryRunPort::run(rig.runner, rig.port, 0.01, 10);
+    EXPECT_EQ(rig.runner.state(), RunState::Failed);
+    EXPECT_EQ(rig.runner.error().toString(), "3:5: AR[2] was not passed: the CALL gave 1 argument");
+    EXPECT_EQ(rig.runner.registerValue(1), 43.0);
+}
+
+TEST(ProgramRunner, TimerMeasuresTheTimeBetweenStartAndStop) {
+    Rig rig;
+    EXPECT_EQ(rig.run("TIMER[1]=RESET ;\nTIMER[1]=START ;\nWAIT 1.5(sec) ;\nTIMER[1]=STOP ;\n"
+                      "WAIT 1(sec) ;\nR[1]=TIMER[1] ;\n"),
+              RunState::Finished);
+    EXPECT_NEAR(rig.runner.registerValue(1), 1.5, 0.02);
+}
+
+TEST(ProgramRunner, UserAlarmStopsWithItsNumberAndPayloadIsRecorded) {
+    Rig rig;
+    EXPECT_EQ(rig.run("PAYLOAD[2] ;\nR[1]=1 ;\nUALM[3] ;\nR[1]=2 ;\n"), RunState::Failed);
+    EXPECT_EQ(rig.runner.error().toString(), "3:1: UALM[3]: user alarm");
+    EXPECT_EQ(rig.runner.registerValue(1), 1.0);
+}
+
+TEST(ProgramRunner, SpeedFromARegisterIsReadWhenTheMoveStarts) {
+    Rig rig;
+    EXPECT_EQ(rig.run("R[5]=0 ;\nL P[2] R[5]mm/sec FINE ;\n"), RunState::Failed);
+    EXPECT_EQ(rig.runner.error().toString(), "2:1: the speed R[5] = 0 must be greater than 0");
+    Rig ok;
+    EXPECT_EQ(ok.run("R[6]=40 ;\nJ P[2] R[6]% FINE ;\n"), RunState::Finished);
+    EXPECT_EQ(ok.targets(), 1u);
+}
+
+TEST(ProgramRunner, SkipConditionEndsTheMoveOrJumpsWhenItNeverHolds) {
+    // The sensor comes on early in the move: the move ends there and the next line runs.
+    Rig early;
+    early.port.scheduleInput(0.3, IoSignal::RI, 1, true);
+    EXPECT_EQ(early.run("SKIP CONDITION RI[1]=ON ;\nJ P[2] 10% FINE Skip,LBL[9] ;\nR[1]=1 ;\n"
+                        "END ;\nLBL[9] ;\nR[1]=9 ;\n"),
+              RunState::Finished);
+    EXPECT_EQ(early.runner.registerValue(1), 1.0);
+    // Never on: at the end of the move the program jumps to LBL[9].
+    Rig never;
+    EXPECT_EQ(never.run("SKIP CONDITION RI[1]=ON ;\nJ P[2] 10% FINE Skip,LBL[9] ;\nR[1]=1 ;\n"
+                        "END ;\nLBL[9] ;\nR[1]=9 ;\n"),
+              RunState::Finished);
+    EXPECT_EQ(never.runner.registerValue(1), 9.0);
+    EXPECT_LT(early.endS, never.endS);
+}
+
+TEST(ProgramRunner, ToolOffsetMovesLikeOffsetOnTheDelta) {
+    Rig offset, tool;
+    const std::string pr = "PR[1,1]=0 ;\nPR[1,2]=0 ;\nPR[1,3]=10 ;\n";
+    EXPECT_EQ(offset.run(pr + "L P[2] 100mm/sec FINE Offset,PR[1] ;\n"), RunState::Finished);
+    EXPECT_EQ(tool.run(pr + "L P[2] 100mm/sec FINE Tool_Offset,PR[1] ACC80 ;\n"),
+              RunState::Finished);
+    ASSERT_FALSE(offset.port.log().empty());
+    ASSERT_EQ(offset.port.log().size(), tool.port.log().size());
+    EXPECT_TRUE(offset.port.log().back().anglesDeg.isApprox(tool.port.log().back().anglesDeg));
+}
+
 } // namespace
 } // namespace deltalab::core::tp

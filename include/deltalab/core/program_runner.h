@@ -175,6 +175,8 @@ private:
         Program program;
         std::map<int, std::size_t> labels; ///< label → line index
         std::vector<std::size_t> match;    ///< FOR ↔ ENDFOR line index; npos when unmatched
+        /// IF … THEN → its ELSE (or ENDIF), ELSE → its ENDIF; npos when unmatched
+        std::vector<std::size_t> blockMatch;
 
         /// Fills labels and match from program.
         void index();
@@ -200,6 +202,12 @@ private:
         double sentS = 0;
         // Condition
         const Statement* statement = nullptr;
+        // Motion with Skip,LBL[n]: ends early when the SKIP CONDITION holds, else jumps there
+        std::optional<int> skipLabel;
+    };
+    struct Timer {
+        double accumulatedS = 0;
+        std::optional<double> sinceS; ///< running since
     };
     struct Pulse {
         IoSignal signal;
@@ -218,7 +226,11 @@ private:
     std::optional<double> eval(const Expr& e);
     void takeBranch(const Branch& b, std::size_t returnLine);
     bool jumpTo(int label);
-    bool call(const std::string& name, std::size_t returnLine);
+    bool call(const std::string& name, std::size_t returnLine, const std::vector<Expr>& args);
+    std::optional<double> argument(int index);
+    std::optional<double> groupValue(RefKind kind, int index);
+    void setOutputs(const ins::Output& o);
+    void executeTimer(const ins::Timer& t);
     bool resolveTarget(const MotionStatement& m, JointAngles* angles);
     bool resolveP(int index, JointAngles* angles);
     bool startMotion(const MotionStatement& m);
@@ -240,10 +252,15 @@ private:
     struct Frame {
         std::size_t program;
         std::size_t pc;
+        std::vector<double> args; ///< AR[1], AR[2], … of the CALL that started it
     };
     std::vector<Frame> m_stack;
     std::map<std::pair<std::size_t, std::size_t>, double> m_forEnd; ///< (program, FOR line) → end
     std::map<int, double> m_registers;
+    std::map<int, bool> m_flags;         ///< F[n]
+    std::map<int, Timer> m_timers;       ///< TIMER[n]
+    std::optional<Expr> m_skipCondition; ///< the last SKIP CONDITION
+    int m_payload = 0;
     std::map<int, PositionRegister> m_posRegisters;
     Wait m_wait;
     std::vector<Pulse> m_pulses;

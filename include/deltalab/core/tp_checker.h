@@ -16,7 +16,11 @@
 /// - "FOR without ENDFOR", "ENDFOR without FOR", a SELECT case or ELSE not under a SELECT;
 /// - a jump from outside a FOR loop to a label inside it ("jump into the FOR loop of line L …");
 /// - "unknown program 'NAME'" for a CALL that is neither this program nor one the resolver
-///   knows.
+///   knows (unless CheckOptions::lenientCalls);
+/// - block IF structure: "ELSE without IF … THEN", "ENDIF without IF … THEN", "IF … THEN
+///   without ENDIF".
+///
+/// A program with refused features (Severity::Unsupported) is reported by those only.
 ///
 /// Pure function of its inputs; no I/O (the resolver does any).
 
@@ -36,6 +40,9 @@ struct CheckOptions {
     /// True when a program of that name exists (the other .ls files of the folder). Unset: only
     /// the program itself may be called.
     std::function<bool(const std::string& name)> programExists;
+    /// Programs not found are external (one file of a backup checked alone): no "unknown
+    /// program" ( `deltactl check --lenient-calls`).
+    bool lenientCalls = false;
 };
 
 class TpChecker {

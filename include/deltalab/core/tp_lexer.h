@@ -3,7 +3,8 @@
 /// Splits TP program text into tokens with their source positions (DESIGN.md §7).
 ///
 /// Tokens: identifiers (letters, digits, `_`, starting with a letter: `UFRAME_NUM`, `CNT100`,
-/// `mm`), unsigned numbers (`12`, `0.5`, `.5`), strings ('…' or "…"), and symbols
+/// `mm`; or a system variable `$NAME.$FIELD`), unsigned numbers (`12`, `0.5`, `.5`), strings ('…'
+/// or "…"), and symbols
 /// `[ ] ( ) { } : ; , = + - * / % ! < > <= >= <>`. Spaces and tabs separate tokens; line
 /// breaks are skipped but tracked. Numbers are read independently of the C locale.
 ///
@@ -44,6 +45,9 @@ public:
     /// Consumes the raw text up to (not including) the first `delimiter` on the current line,
     /// or to the end of the line; surrounding spaces are trimmed.
     std::string rawUntil(char delimiter);
+    /// Consumes the raw text up to the last `delimiter` before the last `stop` on the current
+    /// line (MESSAGE[text with ] in it] ;), or as rawUntil(delimiter) when there is none.
+    std::string rawUntilLast(char delimiter, char stop);
     /// True when nothing but spaces and tabs remains on the current line.
     bool atLineEnd();
 

@@ -23,7 +23,11 @@ namespace deltalab::core::tp {
 
 struct ParseResult {
     Program program;
-    std::vector<Problem> problems; ///< syntax errors, in source order
+    /// Syntax errors and refused features (Severity::Unsupported, one per feature: its first
+    /// use), in source order.
+    std::vector<Problem> problems;
+    /// Options read and ignored (ACC, TB, …; Severity::Note, one per option), in source order.
+    std::vector<Problem> notes;
     bool ok() const { return problems.empty(); }
 };
 

@@ -29,22 +29,40 @@ struct SourcePos {
     std::size_t column = 0; ///< 1-based byte column in that line
 };
 
+/// What a Problem is: an error in the program, a feature of real FANUC programs that DeltaLab
+/// refuses (docs/program-language.md, "Refused"), or a note that does not stop the program.
+enum class Severity { Error, Unsupported, Note };
+
 /// A message tied to a place in the source: a syntax error, a static check, a run-time error.
 struct Problem {
+    Problem() = default;
+    Problem(SourcePos p, std::string m, Severity s = Severity::Error, std::string f = {})
+        : pos(p)
+        , message(std::move(m))
+        , severity(s)
+        , feature(std::move(f)) {}
+
     SourcePos pos;
     std::string message;
-    /// "LINE:COL: message".
+    Severity severity = Severity::Error;
+    std::string feature; ///< Unsupported/Note: the feature's short name ("SPOT[]", "ACC")
+    /// "LINE:COL: message" ("LINE:COL: note: message" for a note).
     std::string toString() const;
 };
 
 /// The register and I/O kinds an index refers to.
 enum class RefKind {
-    R,  ///< numeric register R[n]
-    PR, ///< position register PR[n] (or its element PR[i,j])
-    RI, ///< robot input
-    DI, ///< digital input
-    RO, ///< robot output
-    DO, ///< digital output
+    R,     ///< numeric register R[n]
+    PR,    ///< position register PR[n] (or its element PR[i,j])
+    RI,    ///< robot input
+    DI,    ///< digital input
+    RO,    ///< robot output
+    DO,    ///< digital output
+    F,     ///< flag F[n] (an internal on/off, 0/1)
+    GI,    ///< group input GI[n]: 8 digital inputs as a number (docs/program-language.md)
+    GO,    ///< group output GO[n]: 8 digital outputs as a number
+    AR,    ///< argument AR[n] of the CALL that started this program
+    TIMER, ///< program timer TIMER[n] [s]
 };
 
 const char* toString(RefKind kind); ///< "R", "PR", …
@@ -75,6 +93,7 @@ struct Expr {
     std::string name;            ///< Ref: optional comment of R[n:name]
     BinaryOp op = BinaryOp::Add; ///< Binary
     std::vector<Expr> operands;  ///< Paren/Negate/Not: 1; Binary: 2
+    bool bang = false;           ///< Not written as `!` (FANUC's mixed logic) instead of NOT
 };
 
 /// Where a motion goes: P[n] or PR[n].
@@ -121,6 +140,13 @@ enum class StatementKind {
     EndFor,
     WaitTime,
     WaitCondition,
+    IfThen,
+    Else,
+    EndIf,
+    Payload,
+    UserAlarm,
+    Timer,
+    SkipCondition,
 };
 
 struct MotionStatement {
@@ -135,6 +161,15 @@ struct MotionStatement {
     SourcePos terminationPos;
     std::optional<int> offsetPr; ///< `Offset,PR[m]`: added to the target's x, y, z
     SourcePos offsetPos;
+    std::optional<int> speedRegister; ///< `R[n]mm/sec`: the speed is R[n] when the move starts
+    std::string speedRegisterName;    ///< the comment of R[n:name]
+    std::optional<int> toolOffsetPr;  ///< `Tool_Offset,PR[m]`: in the tool frame (= base, docs)
+    SourcePos toolOffsetPos;
+    std::optional<int> skipLabel; ///< `Skip,LBL[n]`: jump there when SKIP CONDITION never held
+    SourcePos skipPos;
+    /// Path-planner options that do not change where the robot goes (ACC100, TB 0.10sec,P-SPS,
+    /// RT_LD10, AP_LD20, PTH), as written: read, printed back, not used.
+    std::vector<std::string> ignoredOptions;
 };
 
 /// The action of IF, of a SELECT case and of a WAIT's TIMEOUT: JMP LBL[n] or CALL NAME.
@@ -142,10 +177,17 @@ struct Branch {
     bool call = false; ///< CALL `program` instead of JMP LBL[`label`]
     int label = 0;
     std::string program;
-    SourcePos pos; ///< the label number or the program name
+    std::vector<Expr> args; ///< CALL NAME(args): AR[1], AR[2], … of the called program
+    SourcePos pos;          ///< the label number or the program name
 };
 
-enum class OutputValue { On, Off, Pulse };
+enum class OutputValue {
+    On,
+    Off,
+    Pulse,
+    Expression, ///< `=(logic)`, or a number for GO: Output::expr (for RO/DO/F non-zero is ON)
+};
+enum class TimerOp { Start, Stop, Reset };
 
 enum class PosRegSource { Lpos, Jpos, P, PR }; ///< what `PR[n] = …` copies
 
@@ -179,10 +221,11 @@ struct Jump { ///< JMP LBL[label]
     int label = 0;
     SourcePos labelPos;
 };
-struct Call { ///< CALL program
+struct Call { ///< CALL program[(args)]
     static constexpr StatementKind kind = StatementKind::Call;
     std::string program;
     SourcePos programPos;
+    std::vector<Expr> args; ///< AR[1], AR[2], … of the called program
 };
 struct End { ///< END
     static constexpr StatementKind kind = StatementKind::End;
@@ -213,7 +256,7 @@ struct Override { ///< OVERRIDE = percent %
     int percent = 0;
     SourcePos percentPos;
 };
-struct Output { ///< RO/DO[index] = ON | OFF | PULSE[,width sec]
+struct Output { ///< RO/DO/F[index] = ON | OFF | PULSE[,width sec] | (logic); GO[index] = value
     static constexpr StatementKind kind = StatementKind::Output;
     RefKind io = RefKind::RO;
     int index = 0;
@@ -221,6 +264,7 @@ struct Output { ///< RO/DO[index] = ON | OFF | PULSE[,width sec]
     std::string name; ///< comment of RO[n:name]
     OutputValue value = OutputValue::On;
     std::optional<double> pulseS; ///< PULSE width [s]; nullopt = default width
+    Expr expr;                    ///< OutputValue::Expression
 };
 struct RegisterAssign { ///< R[index] = value
     static constexpr StatementKind kind = StatementKind::RegisterAssign;
@@ -284,6 +328,36 @@ struct WaitTime { ///< WAIT seconds (sec)
     static constexpr StatementKind kind = StatementKind::WaitTime;
     double seconds = 0; ///< [s]
 };
+struct IfThen { ///< IF condition THEN (a block up to ELSE / ENDIF)
+    static constexpr StatementKind kind = StatementKind::IfThen;
+    Expr condition;
+};
+struct Else { ///< ELSE of a block IF
+    static constexpr StatementKind kind = StatementKind::Else;
+};
+struct EndIf { ///< ENDIF
+    static constexpr StatementKind kind = StatementKind::EndIf;
+};
+struct Payload { ///< PAYLOAD[index] (recorded, like UFRAME_NUM)
+    static constexpr StatementKind kind = StatementKind::Payload;
+    int index = 0;
+    SourcePos indexPos;
+};
+struct UserAlarm { ///< UALM[index]: stops the program with that user alarm
+    static constexpr StatementKind kind = StatementKind::UserAlarm;
+    int index = 0;
+    SourcePos indexPos;
+};
+struct Timer { ///< TIMER[index] = START | STOP | RESET
+    static constexpr StatementKind kind = StatementKind::Timer;
+    int index = 0;
+    SourcePos indexPos;
+    TimerOp op = TimerOp::Start;
+};
+struct SkipCondition { ///< SKIP CONDITION condition (for the next moves with Skip,LBL[n])
+    static constexpr StatementKind kind = StatementKind::SkipCondition;
+    Expr condition;
+};
 struct WaitCondition { ///< WAIT condition [TIMEOUT, LBL[timeout->label]]
     static constexpr StatementKind kind = StatementKind::WaitCondition;
     Expr condition;
@@ -297,7 +371,9 @@ using Instruction =
                  ins::Call, ins::End, ins::Abort, ins::Pause, ins::Message, ins::Motion,
                  ins::UFrame, ins::UTool, ins::Override, ins::Output, ins::RegisterAssign,
                  ins::PosRegAssign, ins::PosRegElement, ins::If, ins::Select, ins::SelectCase,
-                 ins::SelectElse, ins::For, ins::EndFor, ins::WaitTime, ins::WaitCondition>;
+                 ins::SelectElse, ins::For, ins::EndFor, ins::WaitTime, ins::WaitCondition,
+                 ins::IfThen, ins::Else, ins::EndIf, ins::Payload, ins::UserAlarm, ins::Timer,
+                 ins::SkipCondition>;
 
 namespace detail {
 template <std::size_t... I>
@@ -362,6 +438,9 @@ struct PositionEntry {
     Eigen::Vector3d values = Eigen::Vector3d::Zero();      ///< [deg] or [mm]
     Eigen::Vector3d orientation = Eigen::Vector3d::Zero(); ///< W, P, R [deg] (unused by a delta)
     std::string config; ///< CONFIG : '…' as written (unused by a delta)
+    /// Read but refused (a six-axis or second-group position): reported once where it is, and
+    /// not reported again as "not taught" where a move names it.
+    bool refused = false;
 };
 
 struct Program {

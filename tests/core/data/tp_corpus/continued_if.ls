@@ -1,0 +1,40 @@
+/PROG  CONTINUED_IF
+/ATTR
+OWNER		= MNEDITOR;
+COMMENT		= "";
+PROG_SIZE	= 612;
+CREATE		= DATE 24-03-11  TIME 17:10:42;
+MODIFIED	= DATE 24-03-12  TIME 08:14:06;
+FILE_NAME	= ;
+VERSION		= 0;
+LINE_COUNT	= 6;
+MEMORY_SIZE	= 1024;
+PROTECT		= READ_WRITE;
+TCD:  STACK_SIZE	= 0,
+      TASK_PRIORITY	= 50,
+      TIME_SLICE	= 0,
+      BUSY_LAMP_OFF	= 0,
+      ABORT_REQUEST	= 0,
+      PAUSE_REQUEST	= 0;
+DEFAULT_GROUP	= 1,*,*,*,*;
+CONTROL_CODE	= 00000000 00000000;
+/APPL
+/MN
+   1:  R[1:count]=0    ;
+   2:  LBL[1] ;
+   3:  R[1:count]=R[1:count]+1    ;
+   4:  IF (R[1:count]<3 AND DI[1]=OFF AND DI[2]=OFF AND DI[3]=OFF AND
+    :  DI[4]=OFF),JMP LBL[1] ;
+   5:  END ;
+/POS
+P[1:"Perch"]{
+   GP1:
+	UF : 0, UT : 1,
+	J1=     30.000 deg,	J2=     30.000 deg,	J3=     30.000 deg
+};
+P[2]{
+   GP1:
+	UF : 0, UT : 1,
+	J1=     40.000 deg,	J2=     20.000 deg,	J3=     50.000 deg
+};
+/END
