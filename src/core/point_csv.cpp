@@ -14,6 +14,7 @@
 #include <vector>
 
 #include <deltalab/core/point_csv.h>
+#include <deltalab/core/text_file.h>
 
 #if !defined(_WIN32)
 #include <fcntl.h>
@@ -60,6 +61,40 @@ std::string lower(std::string_view s) {
     std::transform(out.begin(), out.end(), out.begin(), [](char c) {
         return (c >= 'A' && c <= 'Z') ? static_cast<char>(c - 'A' + 'a') : c;
     });
+    return out;
+}
+
+/// Most characters of a field an error message quotes: a 15 MB field must not flood a terminal.
+constexpr std::size_t kQuotedFieldChars = 60;
+
+/// `field` in double quotes for an error message: at most kQuotedFieldChars characters (cut at
+/// a UTF-8 boundary, then "..." and the field's full size), control bytes as \xNN.
+std::string quoteField(std::string_view field) {
+    std::size_t cut = field.size();
+    std::size_t characters = 0;
+    for (std::size_t i = 0; i < field.size(); ++i) {
+        const auto c = static_cast<unsigned char>(field[i]);
+        if ((c & 0xC0u) != 0x80u && characters++ == kQuotedFieldChars) {
+            cut = i;
+            break;
+        }
+    }
+    std::string out = "\"";
+    for (std::size_t i = 0; i < cut; ++i) {
+        const auto c = static_cast<unsigned char>(field[i]);
+        if (c < 0x20u || c == 0x7Fu) {
+            char hex[8];
+            std::snprintf(hex, sizeof hex, "\\x%02X", c);
+            out += hex;
+        } else {
+            out += field[i];
+        }
+    }
+    if (cut < field.size()) {
+        out += "...\" (" + std::to_string(field.size()) + " bytes)";
+    } else {
+        out += '"';
+    }
     return out;
 }
 
@@ -120,15 +155,15 @@ std::optional<double> parseNumber(const std::string& field, const char* name, Li
     double value = 0;
     const auto [ptr, ec] = std::from_chars(first, last, value);
     if (ec == std::errc::result_out_of_range) {
-        error->message = std::string(name) + " \"" + field + "\" is out of range";
+        error->message = std::string(name) + " " + quoteField(field) + " is out of range";
         return std::nullopt;
     }
     if (ec != std::errc() || ptr != last) {
-        error->message = std::string(name) + " \"" + field + "\" is not a number";
+        error->message = std::string(name) + " " + quoteField(field) + " is not a number";
         return std::nullopt;
     }
     if (!std::isfinite(value)) {
-        error->message = std::string(name) + " \"" + field + "\" is not a finite number";
+        error->message = std::string(name) + " " + quoteField(field) + " is not a finite number";
         return std::nullopt;
     }
     return value;
@@ -192,7 +227,7 @@ std::optional<Layout> parseHeader(std::vector<std::string> fields, LineError* er
     layout.fieldCount = fields.size();
     const auto assign = [&](int* slot, const std::string& name, int column) {
         if (*slot >= 0) {
-            error->message = "column \"" + name + "\" appears twice in the header";
+            error->message = "column " + quoteField(name) + " appears twice in the header";
             return false;
         }
         *slot = column;
@@ -223,8 +258,8 @@ std::optional<Layout> parseHeader(std::vector<std::string> fields, LineError* er
         if (!known) {
             error->message = fields[c].empty()
                                  ? "column " + std::to_string(c + 1) + " of the header has no name"
-                                 : "unknown column \"" + fields[c] +
-                                       "\" (expected point, a1, a2, a3, v1, v2, v3, x, y, z)";
+                                 : "unknown column " + quoteField(fields[c]) +
+                                       " (expected point, a1, a2, a3, v1, v2, v3, x, y, z)";
             return std::nullopt;
         }
     }
@@ -392,14 +427,15 @@ void appendLabel(std::string* out, const std::string& label) {
 
 /// Why `point` cannot be written so that it reads back the same, or nullopt. Reachability is
 /// not required: angles stay as taught when the geometry changes.
-std::optional<std::string> unwritable(const TaughtPoint& point) {
+std::optional<std::string> unwritable(const TaughtPoint& point, PointCsvFormat format) {
     if (!point.anglesDeg.allFinite()) {
         return std::string("an angle is not a finite number");
     }
     if (!point.speedsDegPerS.allFinite() || (point.speedsDegPerS.array() < 0.0).any()) {
         return std::string("a speed is negative or not a finite number");
     }
-    if (point.label.find_first_of("\r\n") != std::string::npos) {
+    if (format == PointCsvFormat::DeltaLab &&
+        point.label.find_first_of("\r\n") != std::string::npos) {
         return std::string("the label contains a line break");
     }
     return std::nullopt;
@@ -517,6 +553,7 @@ PointCsvReadResult PointCsv::readText(std::string_view text, const std::string& 
     std::vector<TaughtPoint> points;
     std::optional<Layout> layout;
     std::size_t lineNumber = 0;
+    std::size_t skippedEmptyRows = 0;
     while (!text.empty()) {
         ++lineNumber;
         const std::size_t end = text.find('\n');
@@ -535,6 +572,13 @@ PointCsvReadResult PointCsv::readText(std::string_view text, const std::string& 
         auto fields = splitFields(line, &error);
         if (!fields) {
             return failure(displayName, lineNumber, error.message);
+        }
+        // The original tool's grid saved its blank new row as " , , , , , ,"; its replay
+        // skipped such rows, and so do we (a row with only some cells empty is still an error).
+        if (std::all_of(fields->begin(), fields->end(),
+                        [](const std::string& f) { return f.empty(); })) {
+            ++skippedEmptyRows;
+            continue;
         }
         if (!layout) {
             if (looksLikeHeader(*fields)) {
@@ -559,40 +603,35 @@ PointCsvReadResult PointCsv::readText(std::string_view text, const std::string& 
     PointCsvReadResult result;
     result.ok = true;
     result.points = PointList(std::move(points));
+    result.skippedEmptyRows = skippedEmptyRows;
+    result.format =
+        layout && layout->headerless ? PointCsvFormat::Original : PointCsvFormat::DeltaLab;
     return result;
 }
 
 PointCsvReadResult PointCsv::read(const std::string& path, const DeltaKinematics& kinematics) {
-    std::error_code ec;
-    if (fs::is_directory(path, ec)) {
-        return failure(path, 0, "is a directory, not a CSV file");
+    const TextFileRead file = readTextFile(path, kMaxFileBytes);
+    if (!file.ok()) {
+        return failure(path, 0, file.describe(kMaxFileBytes));
     }
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-        return failure(path, 0, "cannot open: " + systemMessage(errno));
-    }
-    std::string text;
-    char buffer[65536];
-    while (in) {
-        in.read(buffer, sizeof buffer);
-        text.append(buffer, static_cast<std::size_t>(in.gcount()));
-        if (text.size() > kMaxFileBytes) {
-            return failure(path, 0,
-                           "the file is larger than " + std::to_string(kMaxFileBytes) + " bytes");
-        }
-    }
-    if (in.bad()) {
-        return failure(path, 0, "cannot read the file");
-    }
-    return readText(text, path, kinematics);
+    return readText(file.text, path, kinematics);
 }
 
-std::string PointCsv::toText(const PointList& points, const DeltaKinematics& kinematics) {
+std::string PointCsv::toText(const PointList& points, const DeltaKinematics& kinematics,
+                             PointCsvFormat format) {
     std::string out;
     out.reserve(64 * (points.size() + 1));
-    out.append(kHeader).push_back('\n');
-    for (const TaughtPoint& p : points.points()) {
-        appendLabel(&out, p.label);
+    const bool original = format == PointCsvFormat::Original;
+    if (!original) {
+        out.append(kHeader).push_back('\n');
+    }
+    for (std::size_t row = 0; row < points.size(); ++row) {
+        const TaughtPoint& p = points[row];
+        if (original) {
+            out.append("P[" + std::to_string(row + 1) + "]"); // the old tool numbers by row
+        } else {
+            appendLabel(&out, p.label);
+        }
         for (Eigen::Index i = 0; i < 3; ++i) {
             out.push_back(',');
             appendExact(&out, p.anglesDeg[i]);
@@ -600,6 +639,10 @@ std::string PointCsv::toText(const PointList& points, const DeltaKinematics& kin
         for (Eigen::Index i = 0; i < 3; ++i) {
             out.push_back(',');
             appendExact(&out, p.speedsDegPerS[i]);
+        }
+        if (original) {
+            out.append(",\n"); // the trailing comma the old tool writes and expects
+            continue;
         }
         const FkResult fk = kinematics.forward(p.anglesDeg);
         for (Eigen::Index i = 0; i < 3; ++i) {
@@ -614,10 +657,11 @@ std::string PointCsv::toText(const PointList& points, const DeltaKinematics& kin
 }
 
 PointCsvWriteResult PointCsv::write(const std::string& path, const PointList& points,
-                                    const DeltaKinematics& kinematics) {
+                                    const DeltaKinematics& kinematics, PointCsvFormat format) {
     for (std::size_t row = 0; row < points.size(); ++row) {
-        if (auto why = unwritable(points[row])) {
-            return writeFailure(path, "row " + std::to_string(row + 1) + " (" + points[row].label +
+        if (auto why = unwritable(points[row], format)) {
+            return writeFailure(path, "row " + std::to_string(row + 1) + " (" +
+                                          quoteField(points[row].label) +
                                           ") cannot be saved: " + *why);
         }
     }
@@ -629,7 +673,7 @@ PointCsvWriteResult PointCsv::write(const std::string& path, const PointList& po
     if (fs::is_directory(target, ec)) {
         return writeFailure(path, "is a directory; cannot save a point list over it");
     }
-    const std::string text = toText(points, kinematics);
+    const std::string text = toText(points, kinematics, format);
 
     std::mt19937_64 random(std::random_device{}());
     fs::path tmp;

@@ -1,12 +1,16 @@
 // PointCsv: the point-list file format of DESIGN.md §6 — the original tool's headerless rows,
 // the header format, world points, and all-or-nothing loading / atomic saving.
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <fcntl.h>
 #include <filesystem>
 #include <fstream>
+#include <future>
 #include <sstream>
 #include <string>
+#include <sys/stat.h>
 #include <unistd.h>
 #include <vector>
 
@@ -15,6 +19,7 @@
 #include <deltalab/core/delta_kinematics.h>
 #include <deltalab/core/point_csv.h>
 #include <deltalab/core/point_list.h>
+#include <deltalab/core/text_file.h>
 
 namespace fs = std::filesystem;
 using deltalab::core::DeltaGeometry;
@@ -466,4 +471,176 @@ TEST(PointCsv, MangledInputNeverCrashesAndNamesALineInTheFile) {
         }
     }
     EXPECT_GT(failures, 0u);
+}
+
+// ---- the original tool's files: blank rows, and writing its format ----
+
+struct EmptyRowsCase {
+    const char* name;
+    std::string text;
+    std::size_t points;
+    std::size_t skipped;
+};
+
+class PointCsvEmptyRows : public ::testing::TestWithParam<EmptyRowsCase> {};
+
+TEST_P(PointCsvEmptyRows, AreSkippedAndCounted) {
+    const EmptyRowsCase& c = GetParam();
+    const auto result = PointCsv::readText(c.text, "old.csv", DeltaKinematics());
+    ASSERT_TRUE(result.ok) << result.error.toString();
+    EXPECT_EQ(result.points.size(), c.points);
+    EXPECT_EQ(result.skippedEmptyRows, c.skipped);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    PointCsv, PointCsvEmptyRows,
+    ::testing::Values(
+        // The original tool's grid saves its blank new row as " , , , , , ,".
+        EmptyRowsCase{
+            "OriginalToolsBlankNewRow",
+            "P[1],10,20,30,0,0,0,\r\n , , , , , ,\r\nP[2],5,5,5,0,0,0,\r\n , , , , , ,\r\n", 2, 2},
+        EmptyRowsCase{"BeforeTheFirstPoint", " , , , , , ,\nP[1],10,20,30,\n", 1, 1},
+        EmptyRowsCase{"WithAHeader", "point,a1,a2,a3,v1,v2,v3\nP[1],1,2,3,0,0,0\n,,,,,,\n", 1, 1},
+        EmptyRowsCase{"QuotedEmptyCells", "P[1],1,2,3,\n\"\",\"\" , ,\n", 1, 1},
+        EmptyRowsCase{"BlankLinesAreNotRows", "P[1],1,2,3,\n\n   \n", 1, 0},
+        EmptyRowsCase{"OnlyEmptyRows", " , , , , , ,\n , , , , , ,\n", 0, 2}),
+    CaseName());
+
+TEST(PointCsv, APartlyEmptyRowIsStillRefused) {
+    for (const char* text : {"P[1],1,2,3,\nP[2], , , , , , ,\n", "P[1],1,2,3,\n , ,2, , , ,\n"}) {
+        const auto result = PointCsv::readText(text, "old.csv", DeltaKinematics());
+        ASSERT_FALSE(result.ok) << text;
+        EXPECT_EQ(result.error.line, 2u) << result.error.toString();
+        EXPECT_NE(result.error.message.find("is empty"), std::string::npos)
+            << result.error.toString();
+    }
+}
+
+TEST(PointCsv, WritesTheOriginalToolsHeaderlessRows) {
+    const PointList list({point("P[1]", {0, 0, 0}), point("Perch", {10, 20.5, 30}, {5, 0, 12.5}),
+                          point("pick, left\nline two", {1.0 / 3.0, -19.25, 88})});
+    // Rows numbered P[n] (the old tool has no labels), angles and speeds exact, trailing comma.
+    EXPECT_EQ(PointCsv::toText(list, DeltaKinematics(), deltalab::core::PointCsvFormat::Original),
+              "P[1],0,0,0,0,0,0,\n"
+              "P[2],10,20.5,30,5,0,12.5,\n"
+              "P[3],0.3333333333333333,-19.25,88,0,0,0,\n");
+}
+
+TEST(PointCsv, OriginalFormatSavesAtomicallyAndReadsBackAsTheOriginalFormat) {
+    ScratchDir dir;
+    const fs::path file = dir.path() / "for_the_old_tool.csv";
+    const PointList list({point("home", {0.1, 1.0 / 3.0, -19.999999999999996}, {0.1, 2.5, 90}),
+                          point("P[7]", {45.123456789012345, 12, 13})});
+    const auto saved = PointCsv::write(file.string(), list, DeltaKinematics(),
+                                       deltalab::core::PointCsvFormat::Original);
+    ASSERT_TRUE(saved.ok) << saved.error.toString();
+    EXPECT_EQ(slurp(file).rfind("P[1],0.1,", 0), 0u) << slurp(file);
+    const auto loaded = PointCsv::read(file.string(), DeltaKinematics());
+    ASSERT_TRUE(loaded.ok) << loaded.error.toString();
+    EXPECT_EQ(loaded.format, deltalab::core::PointCsvFormat::Original);
+    ASSERT_EQ(loaded.points.size(), 2u);
+    for (std::size_t i = 0; i < 2; ++i) {
+        EXPECT_EQ(loaded.points[i].label, "P[" + std::to_string(i + 1) + "]");
+        EXPECT_EQ(loaded.points[i].anglesDeg, list[i].anglesDeg); // bit-exact
+        EXPECT_EQ(loaded.points[i].speedsDegPerS, list[i].speedsDegPerS);
+    }
+    EXPECT_EQ(dir.entries(), (std::vector<std::string>{"for_the_old_tool.csv"}));
+    // DeltaLab's own format is read back as such.
+    ASSERT_TRUE(PointCsv::write(file.string(), list, DeltaKinematics()).ok);
+    EXPECT_EQ(PointCsv::read(file.string(), DeltaKinematics()).format,
+              deltalab::core::PointCsvFormat::DeltaLab);
+}
+
+// ---- errors quote a bounded part of a field ----
+
+TEST(PointCsv, AHugeBadFieldIsQuotedShort) {
+    const std::string field(15u * 1024u * 1024u, '7');
+    const std::string badField = "x" + field;
+    const struct {
+        std::string text;
+        const char* what;
+    } cases[] = {
+        {"P[1],10," + badField + ",30,\n", "a2 \"x7777"},
+        {"point,a1,a2,a3," + badField + "\n", "unknown column \"x7777"},
+        {"P[1],1,2,3," + field + ",0,0,\n", "v1 \"7777"}, // a number out of range
+    };
+    for (const auto& c : cases) {
+        const auto result = PointCsv::readText(c.text, "big.csv", DeltaKinematics());
+        ASSERT_FALSE(result.ok);
+        const std::string message = result.error.toString();
+        EXPECT_LT(message.size(), 200u) << message.substr(0, 300);
+        EXPECT_NE(message.find(c.what), std::string::npos) << message.substr(0, 300);
+        EXPECT_NE(message.find("...\" ("), std::string::npos) << message.substr(0, 300);
+    }
+}
+
+TEST(PointCsv, AQuotedFieldKeepsItsFirst60CharactersWhole) {
+    // 70 two-byte characters: the quote cuts after 60 characters, never inside one.
+    std::string label;
+    for (int i = 0; i < 70; ++i) {
+        label += "\xC3\xA9"; // é
+    }
+    const auto result =
+        PointCsv::readText("P[1],1," + label + ",3,\n", "utf8.csv", DeltaKinematics());
+    ASSERT_FALSE(result.ok);
+    std::string sixty;
+    for (int i = 0; i < 60; ++i) {
+        sixty += "\xC3\xA9";
+    }
+    EXPECT_NE(result.error.message.find("a2 \"" + sixty + "...\" (140 bytes) is not a number"),
+              std::string::npos)
+        << result.error.message;
+}
+
+TEST(PointCsv, ControlCharactersInAQuotedFieldAreEscaped) {
+    const auto result = PointCsv::readText("P[1],1,\x1B[2J,3,\n", "escape.csv", DeltaKinematics());
+    ASSERT_FALSE(result.ok);
+    EXPECT_NE(result.error.message.find("a2 \"\\x1B[2J\" is not a number"), std::string::npos)
+        << result.error.message;
+}
+
+// ---- only regular files are read ----
+
+TEST(PointCsv, AFifoWithNoWriterIsRefusedWithoutBlocking) {
+    ScratchDir dir;
+    const fs::path fifo = dir.path() / "points.csv";
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+    auto reading = std::async(std::launch::async,
+                              [&] { return PointCsv::read(fifo.string(), DeltaKinematics()); });
+    if (reading.wait_for(std::chrono::seconds(20)) != std::future_status::ready) {
+        // Unblock the reader stuck in open() so that the test ends (and fails).
+        const int fd = ::open(fifo.c_str(), O_WRONLY | O_NONBLOCK);
+        if (fd >= 0) {
+            ::close(fd);
+        }
+        ADD_FAILURE() << "reading a FIFO blocked";
+    }
+    const auto result = reading.get();
+    ASSERT_FALSE(result.ok);
+    EXPECT_EQ(result.error.toString(), fifo.string() + ": not a regular file");
+}
+
+TEST(PointCsv, DevicesAndDirectoriesAreNotRegularFiles) {
+    ScratchDir dir;
+    for (const std::string& path :
+         {std::string("/dev/zero"), std::string("/dev/null"), dir.path().string()}) {
+        const auto result = PointCsv::read(path, DeltaKinematics());
+        ASSERT_FALSE(result.ok) << path;
+        EXPECT_EQ(result.error.toString(), path + ": not a regular file");
+    }
+}
+
+TEST(TextFile, ReadsARegularFileWholeAndRefusesOneLargerThanTheBound) {
+    ScratchDir dir;
+    const fs::path file = dir.path() / "p.ls";
+    spit(file, std::string(1000, 'a') + "\n");
+    const auto whole = deltalab::core::readTextFile(file.string(), 1001);
+    ASSERT_TRUE(whole.ok()) << whole.describe(1001);
+    EXPECT_EQ(whole.text.size(), 1001u);
+    const auto tooLarge = deltalab::core::readTextFile(file.string(), 1000);
+    EXPECT_EQ(tooLarge.status, deltalab::core::TextFileStatus::TooLarge);
+    EXPECT_EQ(tooLarge.describe(1000), "the file is larger than 1000 bytes");
+    const auto missing = deltalab::core::readTextFile((dir.path() / "none").string(), 1000);
+    EXPECT_EQ(missing.status, deltalab::core::TextFileStatus::CannotOpen);
+    EXPECT_EQ(missing.describe(1000), "cannot open: No such file or directory");
 }

@@ -26,10 +26,19 @@
 ///   comma (`P[1],10,20,30,0,0,0,`); missing speeds are 0.
 /// - Everywhere: an optional UTF-8 BOM, LF or CRLF line endings, blank lines skipped, spaces
 ///   around fields ignored, numbers read independently of the C locale.
+/// - Rows whose cells are all empty (`" , , , , , ,"`, the blank new row the original tool's grid
+///   saved) are skipped and counted in skippedEmptyRows; a row with only some cells empty is
+///   still an error.
 ///
 /// Loading is all-or-nothing: the first bad line gives an error `file:line: reason` (line is the
 /// 1-based line in the file) and no list. Every point is checked with PointList::checkPoint
-/// (finite values, joint limits, reachability, speeds ≥ 0).
+/// (finite values, joint limits, reachability, speeds ≥ 0). An error quotes at most 60
+/// characters of a field. Only a regular file is read (text_file.h): a FIFO, device or
+/// directory gives "file: not a regular file".
+///
+/// PointCsvFormat::Original writes what the original tool reads: no header, one row
+/// `P[n],a1,a2,a3,v1,v2,v3,` per point (n = the row, from 1, since that tool has no labels;
+/// numbers as above; no x, y, z).
 ///
 /// Saving is atomic: the text goes to a temporary file in the target's directory, is flushed
 /// (and fsync'ed on POSIX), then renamed over the target. On any failure the target is left as
@@ -56,10 +65,17 @@ struct PointCsvError {
     std::string toString() const;
 };
 
+/// The two ways of writing a list: DeltaLab's with a header (the default), or the original
+/// tool's headerless rows.
+enum class PointCsvFormat { DeltaLab, Original };
+
 struct PointCsvReadResult {
     bool ok = false;
-    PointList points;    ///< the loaded list when ok, else empty
-    PointCsvError error; ///< meaningful only when !ok
+    PointList points;                 ///< the loaded list when ok, else empty
+    PointCsvError error;              ///< meaningful only when !ok
+    std::size_t skippedEmptyRows = 0; ///< rows of only empty cells, skipped
+    /// Original when the file had no header (the original tool's rows), else DeltaLab.
+    PointCsvFormat format = PointCsvFormat::DeltaLab;
 };
 
 struct PointCsvWriteResult {
@@ -80,13 +96,15 @@ public:
 
     /// The CSV text write() stores for `points` (x, y, z from `kinematics`). Meant for points
     /// write() accepts; a non-finite value would come out as "nan"/"inf".
-    static std::string toText(const PointList& points, const DeltaKinematics& kinematics);
-    /// Writes atomically to `path`. Refuses (touching nothing) a list that could not be read
-    /// back as written: a label with a line break, a NaN/Inf angle, a negative or non-finite
-    /// speed. Points outside the workspace or the limits are written (angles are kept as taught
-    /// when the geometry changes); read() will report them.
+    static std::string toText(const PointList& points, const DeltaKinematics& kinematics,
+                              PointCsvFormat format = PointCsvFormat::DeltaLab);
+    /// Writes atomically to `path` in `format`. Refuses (touching nothing) a list that could not
+    /// be read back as written: a label with a line break (DeltaLab format), a NaN/Inf angle, a
+    /// negative or non-finite speed. Points outside the workspace or the limits are written (angles
+    /// are kept as taught when the geometry changes); read() will report them.
     static PointCsvWriteResult write(const std::string& path, const PointList& points,
-                                     const DeltaKinematics& kinematics);
+                                     const DeltaKinematics& kinematics,
+                                     PointCsvFormat format = PointCsvFormat::DeltaLab);
 };
 
 } // namespace deltalab::core
