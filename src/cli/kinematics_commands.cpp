@@ -139,8 +139,18 @@ int runWorkspace(const Tokens& tokens, std::ostream& out, std::ostream& err) {
     }
     const core::WorkspaceSample w =
         core::sampleWorkspace(core::DeltaKinematics(*geometry), options);
+    if (w.status == core::WorkspaceStatus::TooManyCells) {
+        err << "error: the workspace needs " << w.cellsNeeded << " cells of "
+            << formatValue(options.cellMm) << " mm, more than the limit of "
+            << core::kMaxWorkspaceCells << " cells";
+        if (w.suggestedCellMm > 0.0) {
+            err << "; use --cell " << formatValue(w.suggestedCellMm) << " or more";
+        }
+        err << "\n";
+        return kExitBadInput;
+    }
     if (!w.ok) {
-        err << "error: no reachable cell at " << formatValue(options.cellMm) << " mm\n";
+        err << "error: " << w.describe() << "\n";
         return kExitBadInput;
     }
     if (args.flag("json")) {

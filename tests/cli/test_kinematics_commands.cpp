@@ -122,6 +122,26 @@ TEST(DeltactlWorkspace, RejectsTinyCells) {
     EXPECT_NE(r.err.find("--cell"), std::string::npos);
 }
 
+TEST(DeltactlWorkspace, AHugeRobotExits2NamingTheLimitAndTheCellToUse) {
+    // Used to abort on std::bad_alloc.
+    const CommandRun r = run(runWorkspace, {"--geometry", "1000000,1000000,1000000,1000000"});
+    EXPECT_EQ(r.code, 2);
+    EXPECT_EQ(r.out, "");
+    EXPECT_EQ(r.err.rfind("error: the workspace needs ", 0), 0u) << r.err;
+    EXPECT_NE(r.err.find(" cells of 4.000 mm, more than the limit of 20000000 cells; use --cell "),
+              std::string::npos)
+        << r.err;
+    // The cell it names is refused no more for its size: 0.1 mm less still is.
+    const std::size_t at = r.err.find("--cell ") + 7;
+    const std::string cell = r.err.substr(at, r.err.find(' ', at) - at);
+    const double mm = std::stod(cell);
+    EXPECT_GT(mm, 4.0);
+    const CommandRun finer = run(runWorkspace, {"--geometry", "1000000,1000000,1000000,1000000",
+                                                "--cell", formatValue(mm - 0.1)});
+    EXPECT_EQ(finer.code, 2);
+    EXPECT_NE(finer.err.find("more than the limit"), std::string::npos) << finer.err;
+}
+
 TEST(DeltactlDemo, ShowsTheLabRobotWithoutPretendingAGui) {
     const CommandRun r = run(runDemo, {});
     ASSERT_EQ(r.code, 0);

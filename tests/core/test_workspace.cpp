@@ -1,3 +1,5 @@
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include <deltalab/core/workspace.h>
@@ -71,6 +73,50 @@ TEST(Workspace, LargerRobotHasLargerWorkspace) {
         DeltaKinematics(test::makeGeometry(567, 152, 524, 1244, -40, 90)), {30.0, 30});
     ASSERT_TRUE(lab.ok && abb.ok);
     EXPECT_GT(abb.volumeMm3, 50 * lab.volumeMm3);
+}
+
+TEST(Workspace, AHugeRobotIsRefusedBeforeAnythingIsAllocatedWithACellThatFits) {
+    // f = e = rf = re = 1 km at 4 mm cells: ~10^18 cells, which used to end in std::bad_alloc.
+    const DeltaKinematics huge(test::makeGeometry(1e6, 1e6, 1e6, 1e6, -20, 89));
+    ASSERT_TRUE(huge.valid());
+    const WorkspaceSample w = sampleWorkspace(huge);
+    EXPECT_FALSE(w.ok);
+    ASSERT_EQ(w.status, WorkspaceStatus::TooManyCells);
+    EXPECT_GT(w.cellsNeeded, kMaxWorkspaceCells);
+    EXPECT_EQ(w.testedCells, 0u);
+    // The suggestion is a whole number of 0.1 mm that fits, and 0.1 mm less would not.
+    ASSERT_GT(w.suggestedCellMm, 4.0);
+    EXPECT_NEAR(w.suggestedCellMm * 10.0, std::round(w.suggestedCellMm * 10.0), 1e-6);
+    EXPECT_EQ(sampleWorkspace(huge, {w.suggestedCellMm - 0.1, 90}).status,
+              WorkspaceStatus::TooManyCells);
+    EXPECT_NE(w.describe().find("more than the limit of 20000000"), std::string::npos)
+        << w.describe();
+}
+
+TEST(Workspace, TheSuggestedCellSamplesWithinTheLimit) {
+    // The lab robot at 0.5 mm needs more than the limit; at the suggested cell it is sampled.
+    const DeltaKinematics lab;
+    const WorkspaceSample fine = sampleWorkspace(lab, {0.5, 30});
+    ASSERT_EQ(fine.status, WorkspaceStatus::TooManyCells);
+    const WorkspaceSample fits = sampleWorkspace(lab, {fine.suggestedCellMm, 30});
+    ASSERT_TRUE(fits.ok) << fits.describe();
+    EXPECT_LE(fits.testedCells, kMaxWorkspaceCells);
+    EXPECT_GT(fits.testedCells, kMaxWorkspaceCells / 2); // the finest cell that fits, near it
+}
+
+TEST(Workspace, TheLabRobotAtTheDefaultCellNeedsAboutOnePercentOfTheLimit) {
+    const WorkspaceSample w = sampleWorkspace(DeltaKinematics(), {4.0, 30});
+    ASSERT_TRUE(w.ok);
+    EXPECT_EQ(w.status, WorkspaceStatus::Ok);
+    EXPECT_LT(w.testedCells, kMaxWorkspaceCells / 50);
+    EXPECT_GT(w.testedCells, kMaxWorkspaceCells / 200);
+}
+
+TEST(Workspace, AHugeRobotHasNoSlice) {
+    const DeltaKinematics huge(test::makeGeometry(1e6, 1e6, 1e6, 1e6, -20, 89));
+    const WorkspaceSlice s = sliceWorkspace(huge, -1e6, 2.0);
+    EXPECT_EQ(s.columns, 0);
+    EXPECT_TRUE(s.reachable.empty());
 }
 
 } // namespace

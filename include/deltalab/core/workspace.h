@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -17,11 +18,24 @@ struct WorkspaceOptions {
     int jointSteps = 90; ///< samples per joint range for the bounding box and z range
 };
 
+/// Why a sample has no volume, or Ok.
+enum class WorkspaceStatus {
+    Ok,
+    InvalidGeometry,  ///< the dimensions make no robot, or the cell is not > 0
+    NothingReachable, ///< no cell centre passes inverse kinematics
+    TooManyCells,     ///< the grid would exceed kMaxWorkspaceCells; nothing was sampled
+};
+
+/// Most cells sampleWorkspace() tests: bounds its time (and keeps huge dimensions from asking
+/// for an impossible grid). The lab robot at the default 4 mm needs about 1 % of it.
+constexpr std::uint64_t kMaxWorkspaceCells = 20'000'000;
+
 /// A sampled workspace. The z range and bounds come from forward kinematics over a joint grid
 /// (every combination of `jointSteps + 1` angles per joint, the limits included); the volume
 /// counts the Cartesian cells whose centre passes inverse kinematics with the limits.
 struct WorkspaceSample {
-    bool ok = false;            ///< false when the geometry is invalid or nothing is reachable
+    WorkspaceStatus status = WorkspaceStatus::InvalidGeometry;
+    bool ok = false;            ///< status == Ok: something is reachable
     double volumeMm3 = 0;       ///< [mm³]
     double zMinMm = 0;          ///< [mm]
     double zMaxMm = 0;          ///< [mm]
@@ -29,6 +43,15 @@ struct WorkspaceSample {
     std::size_t reachableCells = 0;
     std::size_t testedCells = 0;
     double cellMm = 0; ///< [mm]
+    /// With TooManyCells: the cells the grid of `cellMm` would have, and the finest cell edge
+    /// (a multiple of 0.1 mm) whose grid stays within kMaxWorkspaceCells [mm]; 0 when none.
+    std::uint64_t cellsNeeded = 0;
+    double suggestedCellMm = 0;
+
+    /// One sentence for a sample that is not ok ("" when ok), e.g. "the workspace needs
+    /// 2.41e+15 cells of 4.000 mm, more than the limit of 20000000; cells of 2150.3 mm or more
+    /// fit".
+    std::string describe() const;
 };
 
 /// The reachable region of the plane z = const, on a square grid.
@@ -51,7 +74,8 @@ struct WorkspaceSlice {
 WorkspaceSample sampleWorkspace(const DeltaKinematics& kinematics,
                                 const WorkspaceOptions& options = {});
 
-/// Grid of `cellMm` cells covering the robot's reach around the z axis at height `zMm`.
+/// Grid of `cellMm` cells covering the robot's reach around the z axis at height `zMm`. Empty
+/// (no columns) for an invalid robot, or when the grid would exceed kMaxWorkspaceCells.
 WorkspaceSlice sliceWorkspace(const DeltaKinematics& kinematics, double zMm, double cellMm = 2.0);
 
 } // namespace deltalab::core
