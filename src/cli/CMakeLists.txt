@@ -4,6 +4,7 @@ add_library(deltalab_cli_commands
     robot_options.cpp
     kinematics_commands.cpp
     link_options.cpp
+    point_file.cpp
     link_commands.cpp
     program_commands.cpp)
 add_library(deltalab::cli_commands ALIAS deltalab_cli_commands)

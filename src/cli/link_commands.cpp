@@ -6,16 +6,16 @@
 
 #include <QCoreApplication>
 #include <QEventLoop>
-#include <QTimer>
 
-#include <deltalab/core/point_csv.h>
 #include <deltalab/link/replay_driver.h>
 #include <deltalab/link/robot_link.h>
 
 #include "app_guard.h"
 #include "cli_args.h"
 #include "commands.h"
+#include "deadline.h"
 #include "link_options.h"
+#include "point_file.h"
 #include "robot_options.h"
 
 namespace deltalab::cli {
@@ -38,18 +38,22 @@ constexpr const char* kReplayUsage =
 constexpr const char* kMonitorUsage =
     "deltactl monitor --host H --port P [--unit U] [--count N] [--poll MS] [--timeout S]";
 
-/// The value options of a robot command: link + geometry + extra.
-/// Runs an event loop until `done` is called or `timeoutS` passes; returns done's exit code,
-/// or kExitCommunication with a message on timeout.
+/// The link's per-point and motion timeouts take int milliseconds; the bound on --timeout keeps
+/// every value in range.
+static_assert(kMaxTimeoutS * 1000.0 <= 2147483647.0, "--timeout's bound must fit an int of ms");
+
+/// Runs an event loop until `done` is called or `timeoutMs` passes (0: no overall deadline);
+/// returns done's exit code, or kExitCommunication on timeout.
 class CommandLoop {
 public:
-    explicit CommandLoop(double timeoutS) {
-        m_deadline.setSingleShot(true);
-        QObject::connect(&m_deadline, &QTimer::timeout, &m_loop, [this] {
+    explicit CommandLoop(std::int64_t timeoutMs)
+        : m_deadline([this] {
             m_timedOut = true;
             m_loop.exit(kExitCommunication);
-        });
-        m_deadline.start(static_cast<int>(timeoutS * 1000.0));
+        }) {
+        if (timeoutMs > 0) {
+            m_deadline.start(timeoutMs);
+        }
     }
     void done(int code) { m_loop.exit(code); }
     int exec() { return m_loop.exec(); }
@@ -58,9 +62,14 @@ public:
 
 private:
     QEventLoop m_loop;
-    QTimer m_deadline;
+    Deadline m_deadline;
     bool m_timedOut = false;
 };
+
+/// Most times the link may drop before the replay's current point is reached (counted from the
+/// last point reached): a link that keeps coming back just long enough to resend the point
+/// would otherwise keep a replay alive forever.
+constexpr int kMaxOutagesPerPoint = 10;
 
 std::string describeLink(const link::RobotLink& l) {
     return std::string(link::toString(l.state())) +
@@ -100,7 +109,7 @@ int runMove(const Tokens& tokens, std::ostream& out, std::ostream& err) {
 
     AppGuard app;
     link::RobotLink robot;
-    CommandLoop loop(link->timeoutS);
+    CommandLoop loop(link->timeoutMs());
     quint16 sequence = 0;
     bool sent = false;
     QObject::connect(&robot, &link::RobotLink::stateChanged, &loop.loop(),
@@ -175,16 +184,16 @@ int runReplay(const Tokens& tokens, std::ostream& out, std::ostream& err) {
     }
     // The whole file, and every point's reachability, before anything is sent.
     const core::DeltaKinematics kin(*geometry);
-    const core::PointCsvReadResult file = core::PointCsv::read(args.positionals()[0], kin);
-    if (!file.ok) {
-        err << file.error.toString() << "\n";
+    const std::optional<core::PointList> points =
+        readPointFile(args.positionals()[0], kin, out, err);
+    if (!points) {
         return kExitBadInput;
     }
-    if (file.points.empty()) {
+    if (points->empty()) {
         err << args.positionals()[0] << ": no points to replay\n";
         return kExitBadInput;
     }
-    if (const auto problem = file.points.firstProblem(kin)) {
+    if (const auto problem = points->firstProblem(kin)) {
         err << args.positionals()[0] << ": " << problem->message << "\n";
         return kExitBadInput;
     }
@@ -196,17 +205,19 @@ int runReplay(const Tokens& tokens, std::ostream& out, std::ostream& err) {
     QObject::connect(&robot, &link::RobotLink::targetRefused, &robot,
                      [&](quint16, int code, const QString&) { refusalCode = code; });
     link::ReplayDriver driver(robot);
-    driver.setPointTimeout(static_cast<int>(link->timeoutS * 1000.0));
-    // No overall deadline: each point has its own, and the first must connect within it.
-    CommandLoop loop(link->timeoutS * static_cast<double>(file.points.size() + 1) *
-                     std::max(1u, replayOptions.loops));
+    driver.setPointTimeout(static_cast<int>(link->timeoutMs()));
+    // No overall deadline, so neither a long file nor many outages can end a replay that is
+    // still reaching points. Every wait is bounded instead: connecting (connectDeadline), each
+    // point from when it is sent and each outage until the link is back (the driver's
+    // --timeout), and the outages before a point is reached (kMaxOutagesPerPoint).
+    CommandLoop loop(0);
+    int outagesThisPoint = 0;
     bool started = false;
     QObject::connect(&robot, &link::RobotLink::stateChanged, &loop.loop(),
                      [&](link::LinkState state, const QString& reason) {
                          if (state == link::LinkState::Connected && !started) {
                              started = true;
-                             const core::ReplayResult r =
-                                 driver.start(file.points, kin, replayOptions);
+                             const core::ReplayResult r = driver.start(*points, kin, replayOptions);
                              if (r != core::ReplayResult::Ok) {
                                  err << "error: " << driver.engine().error().message << "\n";
                                  loop.done(kExitBadInput);
@@ -216,13 +227,21 @@ int runReplay(const Tokens& tokens, std::ostream& out, std::ostream& err) {
                                  << "\n";
                          }
                      });
-    QObject::connect(&driver, &link::ReplayDriver::replayEvent, &loop.loop(),
-                     [&](const core::ReplayEvent& e) {
-                         if (e.type == core::ReplayEventType::PointReached ||
-                             e.type == core::ReplayEventType::Resumed) {
-                             out << e.describe() << "\n" << std::flush;
-                         }
-                     });
+    QObject::connect(
+        &driver, &link::ReplayDriver::replayEvent, &loop.loop(), [&](const core::ReplayEvent& e) {
+            if (e.type == core::ReplayEventType::PointReached) {
+                outagesThisPoint = 0;
+            } else if (e.type == core::ReplayEventType::LinkLost &&
+                       ++outagesThisPoint > kMaxOutagesPerPoint) {
+                err << "error: the link dropped " << outagesThisPoint << " times before row "
+                    << e.row + 1 << " was reached; link " << describeLink(robot) << "\n";
+                loop.done(kExitCommunication);
+            }
+            if (e.type == core::ReplayEventType::PointReached ||
+                e.type == core::ReplayEventType::Resumed) {
+                out << e.describe() << "\n" << std::flush;
+            }
+        });
     QObject::connect(
         &driver, &link::ReplayDriver::replayEnded, &loop.loop(),
         [&](bool ok, const QString& message) {
@@ -233,22 +252,16 @@ int runReplay(const Tokens& tokens, std::ostream& out, std::ostream& err) {
                 driver.engine().error().kind == core::ReplayErrorKind::TargetRefused;
             loop.done(ok ? kExitOk : refused ? exitForRefusal(refusalCode) : kExitCommunication);
         });
-    QTimer connectDeadline;
-    connectDeadline.setSingleShot(true);
-    QObject::connect(&connectDeadline, &QTimer::timeout, &loop.loop(), [&] {
+    Deadline connectDeadline([&] {
         if (!started) {
             err << "error: no connection within " << formatValue(link->timeoutS) << " s; link "
                 << describeLink(robot) << "\n";
             loop.done(kExitCommunication);
         }
     });
-    connectDeadline.start(static_cast<int>(link->timeoutS * 1000.0));
+    connectDeadline.start(link->timeoutMs());
     robot.connectTo(link->settings);
-    const int code = loop.exec();
-    if (loop.timedOut()) {
-        err << "error: timeout; link " << describeLink(robot) << "\n";
-    }
-    return code;
+    return loop.exec();
 }
 
 int runMonitor(const Tokens& tokens, std::ostream& out, std::ostream& err) {
@@ -279,9 +292,7 @@ int runMonitor(const Tokens& tokens, std::ostream& out, std::ostream& err) {
     link::RobotLink robot;
     // Without --count it runs until interrupted; the timeout guards only the silence.
     QEventLoop loop;
-    QTimer silence;
-    silence.setSingleShot(true);
-    QObject::connect(&silence, &QTimer::timeout, &loop, [&] {
+    Deadline silence([&] {
         err << "error: no feedback for " << formatValue(link->timeoutS) << " s; link "
             << describeLink(robot) << "\n";
         loop.exit(kExitCommunication);
@@ -289,7 +300,7 @@ int runMonitor(const Tokens& tokens, std::ostream& out, std::ostream& err) {
     long printed = 0;
     QObject::connect(&robot, &link::RobotLink::feedbackReceived, &loop,
                      [&](const link::RobotFeedback& f) {
-                         silence.start(static_cast<int>(link->timeoutS * 1000.0));
+                         silence.start(link->timeoutMs());
                          if (robot.state() != link::LinkState::Connected) {
                              return; // the map-detection read: no coils in it yet
                          }
@@ -308,7 +319,7 @@ int runMonitor(const Tokens& tokens, std::ostream& out, std::ostream& err) {
                              loop.exit(kExitOk);
                          }
                      });
-    silence.start(static_cast<int>(link->timeoutS * 1000.0));
+    silence.start(link->timeoutMs());
     robot.connectTo(link->settings);
     return loop.exec();
 }

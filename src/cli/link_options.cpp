@@ -1,5 +1,7 @@
 #include "link_options.h"
 
+#include <cmath>
+
 #include <QHostAddress>
 
 #include "robot_options.h"
@@ -19,6 +21,25 @@ std::set<std::string> robotCommandValueOptions(std::initializer_list<const char*
         names.insert(n);
     }
     return names;
+}
+
+std::optional<double> secondsFromArgs(const CliArgs& args, const std::string& name,
+                                      double fallbackS, std::string* error) {
+    const auto text = args.value(name);
+    if (!text) {
+        return fallbackS;
+    }
+    double v = 0;
+    if (!parseNumber(*text, &v) || !(v > 0) || v > kMaxTimeoutS) {
+        *error = "--" + name + " '" + *text + "' must be a positive number of seconds, at most " +
+                 std::to_string(static_cast<int>(kMaxTimeoutS)) + " (one day)";
+        return std::nullopt;
+    }
+    return v;
+}
+
+std::int64_t toMilliseconds(double seconds) {
+    return std::llround(seconds * 1000.0);
 }
 
 std::optional<LinkOptions> linkOptionsFromArgs(const CliArgs& args, double defaultTimeoutS,
@@ -49,12 +70,11 @@ std::optional<LinkOptions> linkOptionsFromArgs(const CliArgs& args, double defau
         }
         o.settings.unitId = static_cast<quint8>(v);
     }
-    if (const auto timeout = args.value("timeout")) {
-        if (!parseNumber(*timeout, &o.timeoutS) || o.timeoutS <= 0) {
-            *error = "--timeout '" + *timeout + "' must be a positive number of seconds";
-            return std::nullopt;
-        }
+    const auto timeout = secondsFromArgs(args, "timeout", defaultTimeoutS, error);
+    if (!timeout) {
+        return std::nullopt;
     }
+    o.timeoutS = *timeout;
     if (const auto poll = args.value("poll")) {
         if (!parseNumber(*poll, &v) || v < 5 || v > 10000) {
             *error = "--poll '" + *poll + "' must be 5..10000 ms";

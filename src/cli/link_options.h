@@ -3,6 +3,7 @@
 /// The connection options shared by deltactl's robot commands: --host, --port, --unit,
 /// --timeout, --word-order (DESIGN.md §8).
 
+#include <cstdint>
 #include <initializer_list>
 #include <optional>
 #include <set>
@@ -20,9 +21,24 @@ std::set<std::string> linkValueOptions();
 /// The value options of a robot command: the link's, the geometry's, and `extra`.
 std::set<std::string> robotCommandValueOptions(std::initializer_list<const char*> extra);
 
+/// Longest --timeout (and run's --time-limit) accepted: one day [s]. Every deadline is kept in
+/// 64-bit milliseconds (deadline.h); the bound is what keeps a typo (3000000, 1e300) from
+/// meaning "never".
+constexpr double kMaxTimeoutS = 86400.0;
+
+/// The value of the duration option `--name` [s]: a positive number of seconds up to
+/// kMaxTimeoutS; nullopt with `error` set when it is not. `fallbackS` when the option is absent.
+std::optional<double> secondsFromArgs(const CliArgs& args, const std::string& name,
+                                      double fallbackS, std::string* error);
+
+/// `seconds` as whole milliseconds [ms], 64-bit.
+std::int64_t toMilliseconds(double seconds);
+
 struct LinkOptions {
     link::LinkSettings settings;
-    double timeoutS = 30.0; ///< [s]
+    double timeoutS = 30.0; ///< [s], at most kMaxTimeoutS
+
+    std::int64_t timeoutMs() const { return toMilliseconds(timeoutS); } ///< [ms]
 };
 
 /// --host and --port are required; nullopt with `error` set when something is missing or bad.

@@ -22,8 +22,10 @@ constexpr const char* kUsage =
     "  replay FILE.csv --host H --port P [--timeout S] [--loops N] validate, then replay\n"
     "  monitor --host H --port P [--count N] [--poll MS]           print live feedback\n"
     "  check PROGRAM.ls [--points FILE.csv]                        static check of a program\n"
-    "  run PROGRAM.ls [--points FILE.csv] --host H --port P [--timeout S]  check, then run it\n"
-    "  (robot commands also take --geometry, --limits, --word-order ABCD|CDAB|BADC|DCBA)\n"
+    "  run PROGRAM.ls [--points FILE.csv] --host H --port P [--timeout S] [--time-limit S]\n"
+    "                                                              check, then run it\n"
+    "  (robot commands also take --geometry, --limits, --word-order ABCD|CDAB|BADC|DCBA;\n"
+    "   --timeout and --time-limit are at most 86400 s)\n"
     "exit codes: 0 ok, 2 bad input (message on stderr), 3 communication failure\n";
 
 struct Command {

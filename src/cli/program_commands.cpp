@@ -4,20 +4,18 @@
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <map>
 #include <memory>
 #include <optional>
 #include <ostream>
-#include <sstream>
+#include <utility>
 
 #include <QCoreApplication>
 #include <QEventLoop>
-#include <QTimer>
 
 #include <deltalab/core/delta_kinematics.h>
-#include <deltalab/core/point_csv.h>
+#include <deltalab/core/text_file.h>
 #include <deltalab/core/tp_checker.h>
 #include <deltalab/core/tp_parser.h>
 #include <deltalab/core/tp_printer.h>
@@ -27,7 +25,9 @@
 #include "app_guard.h"
 #include "cli_args.h"
 #include "commands.h"
+#include "deadline.h"
 #include "link_options.h"
+#include "point_file.h"
 #include "robot_options.h"
 
 namespace deltalab::cli {
@@ -38,16 +38,22 @@ constexpr const char* kCheckUsage =
     "deltactl check PROGRAM.ls... [--points FILE.csv] [--lenient-calls] [--summary]";
 constexpr const char* kRunUsage =
     "deltactl run PROGRAM.ls [--points FILE.csv] --host H --port P [--unit U] [--timeout S] "
-    "[--geometry f,e,rf,re] [--limits MIN,MAX]";
+    "[--time-limit S] [--geometry f,e,rf,re] [--limits MIN,MAX]";
+
+/// Program files larger than this are refused rather than read into memory. [bytes]
+constexpr std::size_t kMaxProgramBytes = 16u * 1024u * 1024u;
+
+/// The whole program file; a FIFO, device or directory is refused before it is opened.
+core::TextFileRead readProgram(const std::string& path) {
+    return core::readTextFile(path, kMaxProgramBytes);
+}
 
 std::optional<std::string> readFile(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
+    core::TextFileRead file = readProgram(path);
+    if (!file.ok()) {
         return std::nullopt;
     }
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
+    return std::move(file.text);
 }
 
 /// The file of program `name` beside `program`: NAME.ls, name.ls or any case of it.
@@ -85,20 +91,30 @@ struct CheckedProgram {
 };
 
 /// One file's check: its parse, its problems (refused features only, when it has any) and
-/// notes; false when it cannot be read (the message is in `problems`).
+/// notes; `read` false when it cannot be read (why in `file`).
 struct FileCheck {
     bool read = false;
+    core::TextFileRead file;
     core::tp::ParseResult parsed;
     std::vector<core::tp::Problem> problems;
     std::filesystem::path folder;
+
+    /// Why the file could not be read: "FILE: not a regular file" or "error: cannot read …".
+    std::string unreadable(const std::string& path) const {
+        if (file.status == core::TextFileStatus::NotRegularFile) {
+            return path + ": " + file.describe(kMaxProgramBytes);
+        }
+        return "error: cannot read '" + path + "': " + file.describe(kMaxProgramBytes);
+    }
 };
 
 FileCheck checkFile(const std::string& path, const core::PointList& points, bool lenientCalls) {
     FileCheck result;
-    const std::optional<std::string> text = readFile(path);
-    if (!text) {
+    result.file = readProgram(path);
+    if (!result.file.ok()) {
         return result;
     }
+    const std::string text = std::move(result.file.text);
     result.read = true;
     result.folder = std::filesystem::path(path).parent_path().empty()
                         ? std::filesystem::path(".")
@@ -110,28 +126,28 @@ FileCheck checkFile(const std::string& path, const core::PointList& points, bool
     options.programExists = [folder](const std::string& name) {
         return findProgram(folder, name).has_value();
     };
-    result.parsed = core::tp::TpParser::parse(*text);
+    result.parsed = core::tp::TpParser::parse(text);
     result.problems = core::tp::TpChecker::check(result.parsed, options);
     return result;
 }
 
 /// Reads the options, points and program shared by check and run; false with the messages
-/// written to `err` and `*code` set when anything is wrong (problems as FILE:LINE:COL).
-bool loadAndCheck(const CliArgs& args, std::ostream& err, const core::DeltaKinematics& kinematics,
-                  CheckedProgram* out, int* code) {
+/// written to `err` and `*code` set when anything is wrong (problems as FILE:LINE:COL). Notes
+/// (empty rows skipped) go to `log`.
+bool loadAndCheck(const CliArgs& args, std::ostream& log, std::ostream& err,
+                  const core::DeltaKinematics& kinematics, CheckedProgram* out, int* code) {
     *code = kExitBadInput;
     if (const auto csv = args.value("points")) {
-        const core::PointCsvReadResult read = core::PointCsv::read(*csv, kinematics);
-        if (!read.ok) {
-            err << read.error.toString() << "\n";
+        std::optional<core::PointList> points = readPointFile(*csv, kinematics, log, err);
+        if (!points) {
             return false;
         }
-        out->points = read.points;
+        out->points = std::move(*points);
     }
     const std::string& path = args.positionals()[0];
     FileCheck checked = checkFile(path, out->points, false);
     if (!checked.read) {
-        err << "error: cannot read '" << path << "'\n";
+        err << checked.unreadable(path) << "\n";
         return false;
     }
     out->folder = checked.folder;
@@ -234,12 +250,11 @@ int runCheck(const Tokens& tokens, std::ostream& out, std::ostream& err) {
     const core::DeltaKinematics kinematics(*geometry);
     core::PointList points;
     if (const auto csv = args.value("points")) {
-        const core::PointCsvReadResult read = core::PointCsv::read(*csv, kinematics);
-        if (!read.ok) {
-            err << read.error.toString() << "\n";
+        std::optional<core::PointList> read = readPointFile(*csv, kinematics, out, err);
+        if (!read) {
             return kExitBadInput;
         }
-        points = read.points;
+        points = std::move(*read);
     }
     CheckSummary summary;
     bool allOk = true;
@@ -247,7 +262,7 @@ int runCheck(const Tokens& tokens, std::ostream& out, std::ostream& err) {
         const FileCheck checked = checkFile(path, points, args.flag("lenient-calls"));
         summary.add(checked);
         if (!checked.read) {
-            err << "error: cannot read '" << path << "'\n";
+            err << checked.unreadable(path) << "\n";
             allOk = false;
             continue;
         }
@@ -269,7 +284,7 @@ int runCheck(const Tokens& tokens, std::ostream& out, std::ostream& err) {
 }
 
 int runRun(const Tokens& tokens, std::ostream& out, std::ostream& err) {
-    const CliArgs args(tokens, robotCommandValueOptions({"points"}), {});
+    const CliArgs args(tokens, robotCommandValueOptions({"points", "time-limit"}), {});
     if (!args.error().empty() || args.positionals().size() != 1) {
         err << "error: " << (args.error().empty() ? "expected one program file" : args.error())
             << "\nusage: " << kRunUsage << "\n";
@@ -283,10 +298,16 @@ int runRun(const Tokens& tokens, std::ostream& out, std::ostream& err) {
     }
     const core::DeltaGeometry* geometry = &options->geometry;
     const LinkOptions* link = &options->link;
+    // --time-limit: the longest the program may run, from its start [s]; 0 = no limit.
+    const auto timeLimitS = secondsFromArgs(args, "time-limit", 0.0, &error);
+    if (!timeLimitS) {
+        err << "error: " << error << "\n";
+        return kExitBadInput;
+    }
     const core::DeltaKinematics kinematics(*geometry);
     CheckedProgram checked;
     int code = kExitOk;
-    if (!loadAndCheck(args, err, kinematics, &checked, &code)) {
+    if (!loadAndCheck(args, out, err, kinematics, &checked, &code)) {
         return code; // nothing sent: the robot was not even connected to
     }
 
@@ -335,9 +356,16 @@ int runRun(const Tokens& tokens, std::ostream& out, std::ostream& err) {
     AppGuard app;
     link::RobotLink robot;
     link::ProgramDriver driver(robot, kinematics);
-    driver.setMotionTimeout(static_cast<int>(link->timeoutS * 1000.0));
+    driver.setMotionTimeout(static_cast<int>(link->timeoutMs())); // fits: --timeout is bounded
     QEventLoop loop;
     bool started = false;
+    // A program that never ends (a JMP loop, a WAIT for a signal that never comes) is aborted
+    // at the limit — which also holds the robot where it is — and reported at its line.
+    bool timeLimitReached = false;
+    Deadline timeLimit([&] {
+        timeLimitReached = true;
+        driver.abort(); // ends the run through `finished`, synchronously
+    });
     QObject::connect(&robot, &link::RobotLink::stateChanged, &loop,
                      [&](link::LinkState state, const QString&) {
                          if (state != link::LinkState::Connected || started) {
@@ -348,6 +376,8 @@ int runRun(const Tokens& tokens, std::ostream& out, std::ostream& err) {
                              core::tp::RunResult::Ok) {
                              err << "error: the program could not start\n";
                              loop.exit(kExitCommunication);
+                         } else if (*timeLimitS > 0) {
+                             timeLimit.start(toMilliseconds(*timeLimitS));
                          }
                      });
     QObject::connect(&driver, &link::ProgramDriver::programEvent, &loop,
@@ -369,6 +399,7 @@ int runRun(const Tokens& tokens, std::ostream& out, std::ostream& err) {
     QObject::connect(
         &driver, &link::ProgramDriver::finished, &loop, [&](bool ok, const QString& message) {
             using Reason = link::ProgramDriver::EndReason;
+            timeLimit.stop();
             if (ok) {
                 out << "END: " << driver.runner().statementsExecuted() << " statements\n";
                 loop.exit(kExitOk);
@@ -377,6 +408,12 @@ int runRun(const Tokens& tokens, std::ostream& out, std::ostream& err) {
             const core::tp::ProgramRunner& runner = driver.runner();
             const std::string where = fileOf(runner.currentProgram()) + ":" +
                                       std::to_string(runner.currentPosition().line) + ": ";
+            if (timeLimitReached) {
+                err << where << "the time limit of " << formatValue(*timeLimitS)
+                    << " s was reached; the program was aborted\n";
+                loop.exit(kExitCommunication);
+                return;
+            }
             switch (driver.endReason()) {
             case Reason::ProgramError:
             case Reason::LinkLost:
@@ -390,9 +427,7 @@ int runRun(const Tokens& tokens, std::ostream& out, std::ostream& err) {
                 driver.endReason() == Reason::LinkLost || driver.endReason() == Reason::Timeout;
             loop.exit(communication ? kExitCommunication : kExitBadInput);
         });
-    QTimer connectDeadline;
-    connectDeadline.setSingleShot(true);
-    QObject::connect(&connectDeadline, &QTimer::timeout, &loop, [&] {
+    Deadline connectDeadline([&] {
         if (!started) {
             err << "error: no connection within " << formatValue(link->timeoutS) << " s; link "
                 << link::toString(robot.state()) << " (" << robot.stateReason().toStdString()
@@ -400,7 +435,7 @@ int runRun(const Tokens& tokens, std::ostream& out, std::ostream& err) {
             loop.exit(kExitCommunication);
         }
     });
-    connectDeadline.start(static_cast<int>(link->timeoutS * 1000.0));
+    connectDeadline.start(link->timeoutMs());
     robot.connectTo(link->settings);
     return loop.exec();
 }

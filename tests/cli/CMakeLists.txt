@@ -2,11 +2,13 @@
 file(GLOB DELTALAB_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 list(REMOVE_ITEM DELTALAB_CLI_TESTS ${CMAKE_CURRENT_SOURCE_DIR}/test_link_commands.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/test_run_command.cpp
-    ${CMAKE_CURRENT_SOURCE_DIR}/test_replay_faults.cpp)
+    ${CMAKE_CURRENT_SOURCE_DIR}/test_replay_faults.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_inputs.cpp)
 # The link commands are driven end to end against the deltasim program, when it is built.
 if(TARGET deltasim)
     list(APPEND DELTALAB_CLI_TESTS ${CMAKE_CURRENT_SOURCE_DIR}/test_link_commands.cpp
-        ${CMAKE_CURRENT_SOURCE_DIR}/test_run_command.cpp)
+        ${CMAKE_CURRENT_SOURCE_DIR}/test_run_command.cpp
+        ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_inputs.cpp)
 endif()
 add_executable(deltalab_cli_tests ${DELTALAB_CLI_TESTS})
 # The Qt-aware main: the end-to-end tests wait for processes with an event loop.
@@ -43,6 +45,9 @@ deltactl_e2e(IkAsTyped 0 "^15\\.052 49\\.313 49\\.313$" ik 0 -50 -200)
 deltactl_e2e(IkUnreachableExits2 2 "^error: unreachable: .*arm 1" ik 0 0 -400)
 deltactl_e2e(IkJointLimitExits2 2 "^error: joint 1 at 90\\.083 deg" ik 80 40 -280)
 deltactl_e2e(WorkspaceJson 0 "\"volume_mm3\": [0-9]+" workspace --json)
+# A huge robot used to abort on std::bad_alloc: the cell count is bounded (exit 2).
+deltactl_e2e(WorkspaceHugeRobotExits2 2 "more than the limit of 20000000 cells. use --cell [0-9.]+ or more"
+    workspace --geometry 1000000,1000000,1000000,1000000)
 deltactl_e2e(UnknownCommandExits2 2 "unknown command 'jog'" jog)
 deltactl_e2e(HelpExits0 0 "deltactl fk|fk A1 A2 A3" --help)
 # deltactl check (issue 7): the shipped example programs are clean; problems are FILE:LINE:COL.

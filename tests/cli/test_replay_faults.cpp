@@ -325,4 +325,51 @@ TEST_F(DeltactlReplayFaults, ServerBusyOnEveryTargetForAWhileStillReplaysEveryPo
     EXPECT_EQ(busy, 5);
 }
 
+TEST_F(DeltactlReplayFaults, ManyOutagesDoNotEndAReplayThatIsStillReachingPoints) {
+    // Each point is sent, the link drops, comes back, the point is sent again… five times before
+    // it is let through. A replay has no overall deadline (it used to have --timeout × (points
+    // + 1), here 6 s, which these ten outages of ~0.75 s each outlast); each outage is well
+    // within --timeout and the outages per point within the bound.
+    const std::vector<Point> points = campaignPoints(2);
+    constexpr int kOutagesPerPoint = 5;
+    std::map<int, int> writes;
+    proxy->setRequestHook([&](const FaultProxy::Request& r) {
+        if (!FaultProxy::isTargetWrite(r) || proxy->killed()) {
+            return;
+        }
+        if (++writes[rowOf(r, points)] <= kOutagesPerPoint) {
+            proxy->kill(); // refused for 0.5 s: the link's backoff gets back in at ~0.75 s
+            QTimer::singleShot(500, proxy.get(), [&] { EXPECT_TRUE(proxy->restart()); });
+        }
+    });
+    const int code = replay(writeCsv(points), 2);
+    ASSERT_NE(code, -1) << "deltactl replay hung";
+    EXPECT_EQ(code, 0) << out.toStdString() << err.toStdString();
+    EXPECT_EQ(reachedLines(out), expectedReached(2, 2)) << out.toStdString();
+    EXPECT_EQ(writes[0], kOutagesPerPoint + 1);
+    EXPECT_EQ(writes[1], kOutagesPerPoint + 1);
+    EXPECT_EQ(out.count(QStringLiteral("resumed at row")), 2 * kOutagesPerPoint)
+        << out.toStdString();
+    EXPECT_TRUE(inFileOrder(*proxy, points, 1));
+}
+
+TEST_F(DeltactlReplayFaults, ALinkDroppingOnEveryResendEndsAfterTenOutagesAtItsRow) {
+    // Row 2's target always gets half a reply and a closed connection: the link comes straight
+    // back and the point is resent, forever — unless the outages per point are bounded.
+    const std::vector<Point> points = campaignPoints(3);
+    proxy->setRequestHook([&](const FaultProxy::Request& r) {
+        if (FaultProxy::isTargetWrite(r) && rowOf(r, points) == 1 && proxy->armedCount() == 0) {
+            proxy->armFault(Fault::TruncateAndClose, 1, true);
+        }
+    });
+    const int code = replay(writeCsv(points), 10);
+    ASSERT_NE(code, -1) << "deltactl replay hung";
+    EXPECT_EQ(code, 3) << out.toStdString() << err.toStdString();
+    EXPECT_EQ(reachedLines(out), expectedReached(1, 3)) << out.toStdString();
+    EXPECT_TRUE(err.startsWith(
+        QStringLiteral("error: the link dropped 11 times before row 2 was reached; link ")))
+        << err.toStdString();
+    EXPECT_TRUE(inFileOrder(*proxy, points, 1));
+}
+
 } // namespace

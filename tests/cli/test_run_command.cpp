@@ -5,6 +5,7 @@
 #include <QElapsedTimer>
 #include <QFile>
 #include <QProcess>
+#include <QRegularExpression>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
@@ -186,6 +187,59 @@ TEST_F(DeltactlRun, ALinkLostMidMoveExits3AtItsLine) {
     EXPECT_EQ(process.exitCode(), 3);
     const QString err = QString::fromUtf8(process.readAllStandardError());
     EXPECT_TRUE(err.startsWith(path + ":1: link lost")) << err.toStdString();
+}
+
+// ---- --time-limit: a grading script's bound on a program that never ends ----
+
+TEST_F(DeltactlRun, TimeLimitAbortsAProgramWaitingForeverAtItsLine) {
+    ASSERT_NO_FATAL_FAILURE(startRobot());
+    const QString path =
+        write(QStringLiteral("wait.ls"), "RO[1]=ON ;\nWAIT DI[1]=ON ;\nRO[1]=OFF ;\nEND ;\n");
+    const CommandRun run = deltactl(QStringList{"run", path, "--time-limit", "1"} + at());
+    EXPECT_EQ(run.code, 3) << run.err.toStdString();
+    EXPECT_EQ(run.err,
+              path + ":2: the time limit of 1.000 s was reached; the program was aborted\n");
+    EXPECT_EQ(lines(run.out), (QStringList{"1: RO[1]=ON", "2: WAIT DI[1]=ON"}))
+        << run.out.toStdString();
+}
+
+TEST_F(DeltactlRun, TimeLimitAbortsAJumpLoopWithoutMotion) {
+    ASSERT_NO_FATAL_FAILURE(startRobot());
+    const QString path =
+        write(QStringLiteral("spin.ls"), "LBL[1] ;\nR[1]=R[1]+1 ;\nJMP LBL[1] ;\nEND ;\n");
+    const CommandRun run = deltactl(QStringList{"run", path, "--time-limit", "0.5"} + at());
+    EXPECT_EQ(run.code, 3) << run.err.toStdString();
+    EXPECT_TRUE(QRegularExpression(QRegularExpression::escape(path) +
+                                   ":[123]: the time limit of 0\\.500 s was reached; the "
+                                   "program was aborted\n")
+                    .match(run.err)
+                    .hasMatch())
+        << run.err.toStdString();
+}
+
+TEST_F(DeltactlRun, TimeLimitAbortsTheThesisExampleLoopOnTheRobot) {
+    ASSERT_NO_FATAL_FAILURE(startRobot());
+    const CommandRun run =
+        deltactl(QStringList{"run", kPrograms + "/thesis_example.ls", "--points",
+                             kPrograms + "/thesis_points.csv", "--time-limit", "2"} +
+                 at());
+    EXPECT_EQ(run.code, 3) << run.err.toStdString();
+    EXPECT_TRUE(QRegularExpression(
+                    "^" + QRegularExpression::escape(kPrograms + "/thesis_example.ls") +
+                    ":\\d+: the time limit of 2\\.000 s was reached; the program was aborted\n$")
+                    .match(run.err)
+                    .hasMatch())
+        << run.err.toStdString();
+    EXPECT_TRUE(run.out.startsWith(QStringLiteral("4: J P[1:Perch] 50% CNT100\n")))
+        << run.out.toStdString();
+}
+
+TEST_F(DeltactlRun, AProgramEndingWithinItsTimeLimitExits0) {
+    ASSERT_NO_FATAL_FAILURE(startRobot());
+    const CommandRun run =
+        deltactl(QStringList{"run", kPrograms + "/square.ls", "--time-limit", "50"} + at());
+    EXPECT_EQ(run.code, 0) << run.err.toStdString();
+    EXPECT_EQ(lines(run.out), kSquareTrace) << run.out.toStdString();
 }
 
 } // namespace
