@@ -25,6 +25,9 @@ namespace deltalab::app {
 namespace {
 
 const QString kCsvFilter = QStringLiteral("Point lists (*.csv);;All files (*)");
+const QString kDeltaLabFileType = QStringLiteral("DeltaLab point list (*.csv)");
+const QString kOriginalFileType =
+    QStringLiteral("Original tool's point list, P[n],a1,a2,a3,v1,v2,v3, (*.csv)");
 
 /// Decimals of the angle and speed editors: what the table shows.
 constexpr int kEditDecimals = 3;
@@ -99,7 +102,7 @@ PositionWindow::PositionWindow(RobotSession& session, QWidget* parent)
     , m_session(session)
     , m_ui(std::make_unique<Ui::PositionWindow>())
     , m_openChooser(openFileDialog())
-    , m_saveChooser(saveFileDialog())
+    , m_saveChooser(saveFileTypeDialog())
     , m_unsavedQuestion(unsavedChangesDialog(
           tr("Position"), tr("The point table has unsaved changes. Save them?"))) {
     m_ui->setupUi(this);
@@ -152,7 +155,24 @@ void PositionWindow::setOpenFileChooser(FileChooser chooser) {
 }
 
 void PositionWindow::setSaveFileChooser(FileChooser chooser) {
+    m_saveChooser = [chooser = std::move(chooser)](QWidget* parent, const QString& caption,
+                                                   const QString& dir, const QString& filter,
+                                                   QString* selectedFilter) {
+        *selectedFilter = kDeltaLabFileType;
+        return chooser(parent, caption, dir, filter);
+    };
+}
+
+void PositionWindow::setSaveFileTypeChooser(FileTypeChooser chooser) {
     m_saveChooser = std::move(chooser);
+}
+
+QString PositionWindow::deltaLabFileType() {
+    return kDeltaLabFileType;
+}
+
+QString PositionWindow::originalFileType() {
+    return kOriginalFileType;
 }
 
 void PositionWindow::setUnsavedChangesQuestion(UnsavedChangesQuestion question) {
@@ -201,10 +221,17 @@ bool PositionWindow::loadFile(const QString& path) {
     }
     m_session.points().setPoints(result.points);
     m_currentFile = path;
+    m_currentFormat = result.format; // Save keeps a file readable by the tool that wrote it
     rememberFile(path);
     updateFileLabel();
-    setStatus(tr("Loaded %n point(s) from %1", nullptr, static_cast<int>(result.points.size()))
-                  .arg(QDir::toNativeSeparators(path)));
+    QString status =
+        tr("Loaded %n point(s) from %1", nullptr, static_cast<int>(result.points.size()))
+            .arg(QDir::toNativeSeparators(path));
+    if (result.skippedEmptyRows > 0) {
+        status +=
+            tr("; skipped %n empty row(s)", nullptr, static_cast<int>(result.skippedEmptyRows));
+    }
+    setStatus(status);
     return true;
 }
 
@@ -212,14 +239,18 @@ bool PositionWindow::save() {
     if (m_currentFile.isEmpty()) {
         return saveAs();
     }
-    return saveToFile(m_currentFile);
+    return saveToFile(m_currentFile, m_currentFormat);
 }
 
 bool PositionWindow::saveAs() {
     const QString suggestion = m_currentFile.isEmpty()
                                    ? QDir(startDirectory()).filePath(QStringLiteral("points.csv"))
                                    : m_currentFile;
-    QString path = m_saveChooser(this, tr("Save point list"), suggestion, kCsvFilter);
+    const QString types = kDeltaLabFileType + QStringLiteral(";;") + kOriginalFileType +
+                          QStringLiteral(";;All files (*)");
+    QString type =
+        m_currentFormat == core::PointCsvFormat::Original ? kOriginalFileType : kDeltaLabFileType;
+    QString path = m_saveChooser(this, tr("Save point list"), suggestion, types, &type);
     if (path.isEmpty()) {
         setStatus(tr("Not saved."));
         return false;
@@ -227,23 +258,29 @@ bool PositionWindow::saveAs() {
     if (QFileInfo(path).suffix().isEmpty()) {
         path += QStringLiteral(".csv");
     }
-    return saveToFile(path);
+    return saveToFile(path, type == kOriginalFileType ? core::PointCsvFormat::Original
+                                                      : core::PointCsvFormat::DeltaLab);
 }
 
-bool PositionWindow::saveToFile(const QString& path) {
+bool PositionWindow::saveToFile(const QString& path, core::PointCsvFormat format) {
     const core::PointList& points = m_session.points().points();
     const core::PointCsvWriteResult result = core::PointCsv::write(
-        QFile::encodeName(path).toStdString(), points, m_session.kinematics());
+        QFile::encodeName(path).toStdString(), points, m_session.kinematics(), format);
     if (!result.ok) {
         setStatus(toQString(result.error.toString()), true);
         return false;
     }
     m_currentFile = path;
+    m_currentFormat = format;
     m_session.points().setModified(false);
     rememberFile(path);
     updateFileLabel();
-    setStatus(tr("Saved %n point(s) to %1", nullptr, static_cast<int>(points.size()))
-                  .arg(QDir::toNativeSeparators(path)));
+    QString status = tr("Saved %n point(s) to %1", nullptr, static_cast<int>(points.size()))
+                         .arg(QDir::toNativeSeparators(path));
+    if (format == core::PointCsvFormat::Original) {
+        status += tr(" in the original tool's format (labels become P[1], P[2], …)");
+    }
+    setStatus(status);
     return true;
 }
 

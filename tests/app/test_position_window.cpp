@@ -24,13 +24,14 @@
 #include <QTest>
 #include <QTimer>
 #include <gtest/gtest.h>
-#include "qt_gtest.h"
 
 #include <deltalab/app/app_settings.h>
 #include <deltalab/app/point_table_model.h>
 #include <deltalab/app/position_window.h>
 #include <deltalab/app/robot_session.h>
 #include <deltalab/core/point_csv.h>
+
+#include "qt_gtest.h"
 
 namespace deltalab::app {
 namespace {
@@ -257,6 +258,77 @@ TEST_F(PositionWindowTest, SaveWithoutAFileAsksForOneAndSaveAgainDoesNot) {
     ASSERT_TRUE(read.ok) << read.error.toString();
     EXPECT_EQ(read.points.size(), 2u);
     EXPECT_FALSE(model().isModified());
+}
+
+TEST_F(PositionWindowTest, SaveAsOffersTheOriginalToolsFormatAndSaveKeepsIt) {
+    // A file of the original tool, with the blank rows its grid saved: they are skipped and
+    // counted in the status line.
+    const QString old = path("thesis.csv");
+    ASSERT_TRUE(writeText(old, "P[1],10,20,30,0,0,0,\r\n , , , , , ,\r\n"
+                               "P[2],5,5,5,10,0,0.5,\r\n , , , , , ,\r\n"));
+    openAnswer = old;
+    click("openButton");
+    ASSERT_EQ(model().rowCount(), 2) << window->statusText().toStdString();
+    EXPECT_TRUE(window->statusText().contains(QLatin1String("skipped 2 empty row")))
+        << window->statusText().toStdString();
+    EXPECT_EQ(window->currentFormat(), core::PointCsvFormat::Original);
+
+    // Save As lists both file types and preselects the current file's.
+    QStringList offered;
+    QString preselected;
+    QString answerType = PositionWindow::originalFileType();
+    int calls = 0;
+    window->setSaveFileTypeChooser(
+        [&](QWidget*, const QString&, const QString&, const QString& filter, QString* selected) {
+            ++calls;
+            offered = filter.split(QStringLiteral(";;"));
+            preselected = *selected;
+            *selected = answerType;
+            return saveAnswer;
+        });
+    ASSERT_NO_FATAL_FAILURE(
+        typeIntoCell<QLineEdit>(1, PointTableModel::Label, QStringLiteral("Perch")));
+    saveAnswer = path("back_to_the_old_tool.csv");
+    click("saveAsButton");
+    EXPECT_EQ(calls, 1);
+    EXPECT_TRUE(offered.contains(PositionWindow::deltaLabFileType()))
+        << offered.join('|').toStdString();
+    EXPECT_TRUE(offered.contains(PositionWindow::originalFileType()))
+        << offered.join('|').toStdString();
+    EXPECT_EQ(preselected, PositionWindow::originalFileType());
+    QFile saved(saveAnswer);
+    ASSERT_TRUE(saved.open(QIODevice::ReadOnly)) << window->statusText().toStdString();
+    // What the thesis tool reads: no header, P[n] by row, trailing comma.
+    EXPECT_EQ(saved.readAll(), QByteArray("P[1],10,20,30,0,0,0,\nP[2],5,5,5,10,0,0.5,\n"));
+    saved.close();
+    EXPECT_TRUE(window->statusText().contains(QLatin1String("original tool's format")))
+        << window->statusText().toStdString();
+    EXPECT_FALSE(model().isModified());
+
+    // Save (no dialog) keeps the file's format.
+    session.sendJointTarget({1, 2, 3}, Eigen::Vector3d::Zero());
+    click("addButton");
+    click("saveButton");
+    EXPECT_EQ(calls, 1);
+    ASSERT_TRUE(saved.open(QIODevice::ReadOnly));
+    const QByteArray text = saved.readAll();
+    saved.close();
+    EXPECT_TRUE(text.startsWith("P[1],10,20,30,0,0,0,\n")) << text.toStdString();
+    EXPECT_EQ(text.count('\n'), 3) << text.toStdString();
+    EXPECT_FALSE(text.contains("point,")) << text.toStdString();
+
+    // Choosing DeltaLab's type writes the header format again.
+    answerType = PositionWindow::deltaLabFileType();
+    saveAnswer = path("deltalab.csv");
+    click("saveAsButton");
+    EXPECT_EQ(calls, 2);
+    EXPECT_EQ(preselected, PositionWindow::originalFileType());
+    const auto read =
+        core::PointCsv::read(QFile::encodeName(saveAnswer).toStdString(), session.kinematics());
+    ASSERT_TRUE(read.ok) << read.error.toString();
+    EXPECT_EQ(read.format, core::PointCsvFormat::DeltaLab);
+    EXPECT_EQ(read.points, model().points());
+    EXPECT_EQ(window->currentFormat(), core::PointCsvFormat::DeltaLab);
 }
 
 TEST_F(PositionWindowTest, AddDeleteMoveAndTouchUpChangeRowsAsExpected) {

@@ -15,6 +15,12 @@ namespace deltalab::app {
 /// Returns the chosen path, or an empty string when the user cancelled.
 using FileChooser = std::function<QString(QWidget* parent, const QString& caption,
                                           const QString& directory, const QString& filter)>;
+/// A save chooser that also offers file types: `filter` lists them (";;"-separated);
+/// `selectedFilter` comes in as the one to preselect and goes out as the one the user chose.
+/// Returns the chosen path, or an empty string when the user cancelled.
+using FileTypeChooser =
+    std::function<QString(QWidget* parent, const QString& caption, const QString& directory,
+                          const QString& filter, QString* selectedFilter)>;
 /// Save, Discard or Cancel for unsaved changes.
 using UnsavedChangesQuestion = std::function<QMessageBox::StandardButton(QWidget* parent)>;
 
@@ -27,6 +33,13 @@ inline FileChooser openFileDialog() {
 inline FileChooser saveFileDialog() {
     return [](QWidget* p, const QString& caption, const QString& dir, const QString& filter) {
         return QFileDialog::getSaveFileName(p, caption, dir, filter);
+    };
+}
+
+inline FileTypeChooser saveFileTypeDialog() {
+    return [](QWidget* p, const QString& caption, const QString& dir, const QString& filter,
+              QString* selectedFilter) {
+        return QFileDialog::getSaveFileName(p, caption, dir, filter, selectedFilter);
     };
 }
 

@@ -2,10 +2,10 @@
 
 /// PositionWindow: the pendant's Position subwindow (DESIGN.md §1, issue 5) — the taught-point
 /// table of the session (RobotSession::points()) with Open / Save / Save As (CSV of DESIGN.md §6
-/// through core::PointCsv), Add / Delete / Move up / Move down / Touch up / Go to, and "Send":
-/// a non-blocking replay of the list through RobotSession::replay() with the current row
-/// highlighted, a progress bar, a "row k of n reached" status line, Pause / Resume / Stop and a
-/// loop count.
+/// through core::PointCsv; Save As also offers the original tool's headerless format), Add / Delete
+/// / Move up / Move down / Touch up / Go to, and "Send": a non-blocking replay of the list through
+/// RobotSession::replay() with the current row highlighted, a progress bar, a "row k of n reached"
+/// status line, Pause / Resume / Stop and a loop count.
 ///
 /// Threading: GUI thread only. Nothing here waits: the replay is core's state machine driven by
 /// the link's queued signals (link::ReplayDriver), and this window only reacts to its events.
@@ -29,6 +29,7 @@
 
 #include <deltalab/app/file_dialogs.h>
 #include <deltalab/core/kinematics_types.h>
+#include <deltalab/core/point_csv.h>
 #include <deltalab/core/replay_engine.h>
 
 namespace deltalab::app {
@@ -44,6 +45,7 @@ class PositionWindow : public QWidget {
 public:
     /// Chooses a file: returns its path, or an empty string when the user cancelled.
     using FileChooser = app::FileChooser;                       ///< file_dialogs.h
+    using FileTypeChooser = app::FileTypeChooser;               ///< file_dialogs.h
     using UnsavedChangesQuestion = app::UnsavedChangesQuestion; ///< file_dialogs.h
 
     /// The session must outlive the window.
@@ -52,7 +54,14 @@ public:
 
     // ---- injectable dialogs (defaults: QFileDialog / QMessageBox::question) ----
     void setOpenFileChooser(FileChooser chooser);
+    /// Save As's chooser when the file type does not matter: it always saves DeltaLab's format.
     void setSaveFileChooser(FileChooser chooser);
+    /// Save As's chooser with the file type: kDeltaLabFileType or kOriginalFileType (the
+    /// original tool's headerless rows, core::PointCsvFormat::Original).
+    void setSaveFileTypeChooser(FileTypeChooser chooser);
+    /// The file types Save As offers, as QFileDialog filters.
+    static QString deltaLabFileType();
+    static QString originalFileType();
     void setUnsavedChangesQuestion(UnsavedChangesQuestion question);
 
     /// True when it is fine to close or replace the table: nothing unsaved, or the user chose
@@ -62,8 +71,12 @@ public:
     /// Loads `path` into the table (all or nothing). On failure the table is unchanged and the
     /// status line shows "file:line: reason". Does not ask about unsaved changes.
     bool loadFile(const QString& path);
-    /// Saves the table atomically to `path` and makes it the current file.
-    bool saveToFile(const QString& path);
+    /// Saves the table atomically to `path` in `format` and makes it the current file (Save
+    /// then keeps that format). Loading a file also remembers its format.
+    bool saveToFile(const QString& path,
+                    core::PointCsvFormat format = core::PointCsvFormat::DeltaLab);
+    /// The format Save writes the current file in.
+    core::PointCsvFormat currentFormat() const { return m_currentFormat; }
     /// The file the table was loaded from or last saved to; empty for a new table.
     QString currentFile() const { return m_currentFile; }
     /// The status line's text (also what tests check).
@@ -109,9 +122,10 @@ private:
     RobotSession& m_session;
     std::unique_ptr<Ui::PositionWindow> m_ui;
     FileChooser m_openChooser;
-    FileChooser m_saveChooser;
+    FileTypeChooser m_saveChooser;
     UnsavedChangesQuestion m_unsavedQuestion;
     QString m_currentFile;
+    core::PointCsvFormat m_currentFormat = core::PointCsvFormat::DeltaLab;
     /// The table's edit triggers from the form, restored after a replay.
     QAbstractItemView::EditTriggers m_editTriggers;
     /// The last "row k of n reached" line of the running replay.
