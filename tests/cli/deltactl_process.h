@@ -4,10 +4,13 @@
 /// and what it printed. Needs DELTACTL_BINARY and a Qt event loop (the Qt test main).
 
 #include <QElapsedTimer>
+#include <QFile>
 #include <QProcess>
 #include <QSignalSpy>
 #include <QString>
 #include <QStringList>
+#include <QTemporaryDir>
+#include <gtest/gtest.h>
 
 namespace deltalab::test {
 
@@ -37,6 +40,15 @@ inline CommandRun deltactl(const QStringList& args, int limitMs = 30000) {
     run.out = QString::fromUtf8(process.readAllStandardOutput());
     run.err = QString::fromUtf8(process.readAllStandardError());
     return run;
+}
+
+/// Writes `content` to the file `name` in `dir` (a failure is a test failure); its path.
+inline QString writeFile(const QTemporaryDir& dir, const QString& name, const QByteArray& content) {
+    const QString path = dir.filePath(name);
+    QFile f(path);
+    const bool written = f.open(QIODevice::WriteOnly) && f.write(content) == content.size();
+    EXPECT_TRUE(written) << path.toStdString();
+    return path;
 }
 
 /// The non-empty lines of `text`.

@@ -28,11 +28,7 @@ protected:
     void SetUp() override { ASSERT_TRUE(dir.isValid()); }
 
     QString write(const QString& name, const QByteArray& content) {
-        const QString path = dir.filePath(name);
-        QFile f(path);
-        EXPECT_TRUE(f.open(QIODevice::WriteOnly));
-        f.write(content);
-        return path;
+        return deltalab::test::writeFile(dir, name, content);
     }
     QString fifo(const QString& name) {
         const QString path = dir.filePath(name);

@@ -82,11 +82,7 @@ protected:
     }
 
     QString writeCsv(const QString& name, const QByteArray& content) {
-        const QString path = dir.filePath(name);
-        QFile f(path);
-        EXPECT_TRUE(f.open(QIODevice::WriteOnly));
-        f.write(content);
-        return path;
+        return deltalab::test::writeFile(dir, name, content);
     }
 
     deltalab::test::PeerProcess robot;

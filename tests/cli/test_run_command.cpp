@@ -60,11 +60,7 @@ protected:
     }
 
     QString write(const QString& name, const QByteArray& content) {
-        const QString path = dir.filePath(name);
-        QFile f(path);
-        EXPECT_TRUE(f.open(QIODevice::WriteOnly));
-        f.write(content);
-        return path;
+        return deltalab::test::writeFile(dir, name, content);
     }
 
     int connections() {
