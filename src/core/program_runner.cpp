@@ -970,10 +970,22 @@ void ProgramRunner::execute(const Statement& s) {
     }
     case StatementKind::If: {
         const ins::If& i = s.get<ins::If>();
-        if (const auto v = eval(i.condition)) {
-            if (*v != 0) {
-                takeBranch(i.branch, here + 1);
+        const auto v = eval(i.condition);
+        if (!v || *v == 0) {
+            break;
+        }
+        if (i.assignment.empty()) {
+            takeBranch(i.branch, here + 1);
+        } else if (const auto* r = i.assignment.front().as<ins::RegisterAssign>()) {
+            if (const auto value = eval(r->value)) {
+                m_registers[r->index] = *value;
             }
+        } else if (const auto* e = i.assignment.front().as<ins::PosRegElement>()) {
+            if (const auto value = eval(e->value); value && e->element >= 1 && e->element <= 6) {
+                m_posRegisters[e->index].values[static_cast<std::size_t>(e->element - 1)] = *value;
+            }
+        } else if (const auto* o = i.assignment.front().as<ins::Output>()) {
+            setOutputs(*o);
         }
         break;
     }

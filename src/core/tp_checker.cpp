@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cctype>
 #include <map>
+#include <set>
 
 #include <deltalab/core/register_map.h>
 #include <deltalab/core/tp_checker.h>
@@ -123,7 +124,11 @@ public:
     }
     void operator()(const ins::If& i) {
         checkExpr(i.condition);
-        checkBranch(i.branch);
+        if (i.assignment.empty()) {
+            checkBranch(i.branch);
+        } else {
+            std::visit(*this, i.assignment.front().instruction);
+        }
     }
     void operator()(const ins::Select& sel) {
         checkIndex("R", sel.index, sel.indexPos);
@@ -264,7 +269,9 @@ private:
             return;
         }
         const int count = ioCount(kind);
-        if (count > 0 && index > count) {
+        // Each missing signal once, at its first use: a plant program that writes DO[49] ten
+        // times is told once that the robot has no DO[49].
+        if (count > 0 && index > count && m_missingIo.insert({kind, index}).second) {
             const std::string name = toString(kind);
             report(pos,
                    name + "[" + std::to_string(index) + "] does not exist: the robot has " +
@@ -377,10 +384,11 @@ private:
     };
     std::map<int, std::size_t> m_labels; ///< label → index in m_program.lines of its LBL
     std::vector<Loop> m_loops;
-    std::size_t m_line = 0;                 ///< index of the line being checked
-    const Statement* m_statement = nullptr; ///< … its statement
-    const Statement* m_previous = nullptr;  ///< the last non-empty statement before it
-    std::vector<SourcePos> m_forStack;      ///< the FORs open at this line
+    std::set<std::pair<RefKind, int>> m_missingIo; ///< signals outside the map, reported
+    std::size_t m_line = 0;                        ///< index of the line being checked
+    const Statement* m_statement = nullptr;        ///< … its statement
+    const Statement* m_previous = nullptr;         ///< the last non-empty statement before it
+    std::vector<SourcePos> m_forStack;             ///< the FORs open at this line
     struct Block {
         SourcePos pos; ///< the IF … THEN
         bool sawElse;

@@ -113,6 +113,7 @@ private:
     bool parseMotionOptions(MotionStatement* m);
     bool parseIgnoredOption(MotionStatement* m, const Token& t);
     bool parseTimer(Statement* s);
+    bool refusePositionArithmetic();
     bool parseFlagOrGroup(Statement* s, RefKind ref);
     bool parseSkip(Statement* s);
     bool parseIndexStatement(Statement* s, Word which);

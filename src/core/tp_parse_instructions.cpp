@@ -491,6 +491,16 @@ bool LineParser::parseOutput(Statement* s, RefKind io) {
     return failAtNext("ON, OFF or PULSE");
 }
 
+/// `PR[i]=LPOS-LPOS`, `PR[i]=PR[j]+PR[k]`: whole positions added or subtracted.
+bool LineParser::refusePositionArithmetic() {
+    if (isSymbol("+") || isSymbol("-")) {
+        return unsupported(m_lx.peek().pos,
+                           "position arithmetic (PR[i]=… " + m_lx.peek().text + " …)",
+                           "position arithmetic", "adding or subtracting whole positions");
+    }
+    return true;
+}
+
 /// TIMER[n] = START | STOP | RESET
 bool LineParser::parseTimer(Statement* s) {
     ins::Timer& timer = s->instruction.emplace<ins::Timer>();
@@ -551,14 +561,15 @@ bool LineParser::parsePosRegAssign(Statement* s) {
     if (t.word == Word::LPOS || t.word == Word::JPOS) {
         m_lx.next();
         a.source = t.word == Word::LPOS ? PosRegSource::Lpos : PosRegSource::Jpos;
-        return true;
+        return refusePositionArithmetic();
     }
     if (t.word == Word::P || t.word == Word::PR) {
         m_lx.next();
         a.source = t.word == Word::P ? PosRegSource::P : PosRegSource::PR;
         std::string ignored;
         SourcePos sourceIndexPos;
-        return parseBracketIndex(&a.sourceIndex, &sourceIndexPos, &ignored);
+        return parseBracketIndex(&a.sourceIndex, &sourceIndexPos, &ignored) &&
+               refusePositionArithmetic();
     }
     return failAtNext("LPOS, JPOS, P[n] or PR[n]");
 }
@@ -579,10 +590,16 @@ bool LineParser::parseIfAction(Statement* s) {
         return false;
     }
     const Token action = m_lx.peek();
-    if (action.word != Word::JMP && action.word != Word::CALL &&
-        action.kind == TokenKind::Identifier && m_lsFile) {
-        return unsupported(action.pos, "IF …," + action.text + "…", "IF with an assignment",
-                           "an IF whose action is an assignment (write IF … THEN … ENDIF)");
+    const std::optional<RefKind> ref = refKindOf(action.word);
+    if (ref && *ref != RefKind::TIMER) {
+        // Mixed logic: `IF (cond),F[1]=(ON)`, `IF (cond),R[2]=(R[2]+1)`.
+        m_lx.next();
+        Statement& a = i.assignment.emplace_back();
+        a.pos = action.pos;
+        return parseRegisterStatement(&a, *action.word, action) &&
+               (a.is<ins::RegisterAssign>() || a.is<ins::PosRegElement>() || a.is<ins::Output>() ||
+                unsupported(action.pos, "IF …," + action.text + "[…]=…", "IF with this action",
+                            "an IF whose action is this assignment"));
     }
     return parseBranch(&i.branch);
 }

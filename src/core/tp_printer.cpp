@@ -182,7 +182,9 @@ struct InstructionPrinter {
         return text + "]=" + TpPrinter::expression(e.value);
     }
     std::string operator()(const ins::If& i) const {
-        return word(Word::IF) + " " + TpPrinter::expression(i.condition) + "," + branch(i.branch);
+        return word(Word::IF) + " " + TpPrinter::expression(i.condition) + "," +
+               (i.assignment.empty() ? branch(i.branch)
+                                     : TpPrinter::statement(i.assignment.front()));
     }
     std::string operator()(const ins::Select& s) const {
         return word(Word::SELECT) + " " + bracket(word(Word::R), s.index, s.name) + "=" +

@@ -135,6 +135,15 @@ TEST(TpChecker, IoAtTheEdgesOfTheMapAndJumpsWithinOrOutOfLoopsAreFine) {
                     .empty());
 }
 
+TEST(TpChecker, ASignalOutsideTheMapIsReportedOnceWhereItIsFirstUsed) {
+    const std::vector<Problem> problems =
+        checkText("DO[49]=ON ;\nWAIT DI[20]=ON ;\nDO[49]=OFF ;\nR[1]=DI[20] ;\nDO[50]=ON ;\n");
+    ASSERT_EQ(problems.size(), 3u);
+    EXPECT_EQ(problems[0].toString(), "1:4: DO[49] does not exist: the robot has DO[1]..DO[16]");
+    EXPECT_EQ(problems[1].toString(), "2:6: DI[20] does not exist: the robot has DI[1]..DI[16]");
+    EXPECT_EQ(problems[2].toString(), "5:4: DO[50] does not exist: the robot has DO[1]..DO[16]");
+}
+
 TEST(TpChecker, ProgramMayCallItselfWithoutResolver) {
     const ParseResult r = TpParser::parse("/PROG MAIN\n/MN\n 1: CALL MAIN ;\n/POS\n/END\n");
     EXPECT_TRUE(TpChecker::check(r).empty());

@@ -391,6 +391,19 @@ TEST(ProgramRunner, CallArgumentsAreTheCalleesAr) {
     EXPECT_EQ(rig.runner.registerValue(1), 43.0);
 }
 
+TEST(ProgramRunner, IfWithAnAssignmentRunsItOnlyWhenTheConditionHolds) {
+    Rig rig;
+    rig.port.setInput(IoSignal::DI, 1, true);
+    EXPECT_EQ(
+        rig.run("IF (DI[1] AND !F[2]),F[1]=(ON) ;\nIF (F[1]),R[1]=(R[1]+5) ;\n"
+                "IF (DI[2]),R[2]=(7) ;\nIF (F[1]),DO[3]=(DI[1]) ;\nIF R[1]=5,PR[1,3]=(2) ;\n"),
+        RunState::Finished);
+    EXPECT_EQ(rig.runner.registerValue(1), 5.0);
+    EXPECT_EQ(rig.runner.registerValue(2), 0.0);
+    EXPECT_EQ(rig.runner.positionRegister(1).values[2], 2.0);
+    EXPECT_EQ(rig.port.outputLog(), std::vector<std::string>{"DO[3]=ON"});
+}
+
 TEST(ProgramRunner, TimerMeasuresTheTimeBetweenStartAndStop) {
     Rig rig;
     EXPECT_EQ(rig.run("TIMER[1]=RESET ;\nTIMER[1]=START ;\nWAIT 1.5(sec) ;\nTIMER[1]=STOP ;\n"

@@ -194,6 +194,8 @@ enum class PosRegSource { Lpos, Jpos, P, PR }; ///< what `PR[n] = …` copies
 /// The instructions, one small struct per kind. A statement holds exactly one of them
 /// (Instruction); code that handles every kind visits it (std::visit), so a new kind that is
 /// not handled somewhere fails to compile there. docs/architecture.md: "Add a TP instruction".
+struct Statement;
+
 namespace ins {
 
 struct Empty { ///< blank line (or a line holding only a line number)
@@ -290,10 +292,13 @@ struct PosRegElement { ///< PR[index, element] = value
     int element = 0;
     Expr value;
 };
-struct If { ///< IF condition, branch
+struct If { ///< IF condition, branch   or   IF condition, assignment (mixed logic)
     static constexpr StatementKind kind = StatementKind::If;
     Expr condition;
-    Branch branch;
+    Branch branch; ///< when `assignment` is empty
+    /// `IF (cond),R[1]=(R[1]+1)`: one RegisterAssign, PosRegElement or Output (RO/DO/F/GO)
+    /// run when the condition holds; empty for a JMP/CALL branch.
+    std::vector<Statement> assignment;
 };
 struct Select { ///< SELECT R[index] = value, branch
     static constexpr StatementKind kind = StatementKind::Select;
