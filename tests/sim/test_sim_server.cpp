@@ -53,7 +53,9 @@ TEST(SimServer, StartsInItsOwnThreadOnAFreePortAndReportsIt) {
     QObject::connect(&thread, &QThread::started, server, &VirtualRobotServer::start);
     QObject::connect(&thread, &QThread::finished, server, &QObject::deleteLater);
     thread.start();
-    ASSERT_TRUE(listening.wait(5000));
+    // The server emits from its own thread, so the spy may have recorded `listening` before
+    // the test gets here; QSignalSpy::wait() would then wait for a second one that never comes.
+    ASSERT_EVENTUALLY(listening.count() > 0, 5000);
     const auto port = listening.at(0).at(1).value<quint16>();
     EXPECT_NE(port, 0);
     EXPECT_EQ(listening.at(0).at(0).value<QHostAddress>(), QHostAddress(QHostAddress::LocalHost));

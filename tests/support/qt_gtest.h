@@ -6,6 +6,10 @@
 /// failure never reaches GoogleTest — the test just returns and passes. These macros run the
 /// event loop (QTest::qWaitFor, no sleeping) until the condition holds, and fail through
 /// GoogleTest when it does not within the timeout.
+///
+/// For a signal emitted from another thread, wait with ASSERT_EVENTUALLY(spy.count() > 0, ms)
+/// rather than spy.wait(ms): the spy records the emission directly in the emitting thread, and
+/// wait() only counts emissions that happen after it was called.
 
 #include <QTest>
 #include <gtest/gtest.h>
