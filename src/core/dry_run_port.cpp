@@ -5,24 +5,6 @@
 
 namespace deltalab::core {
 
-namespace {
-
-const char* signalName(IoSignal s) {
-    switch (s) {
-    case IoSignal::RI:
-        return "RI";
-    case IoSignal::DI:
-        return "DI";
-    case IoSignal::RO:
-        return "RO";
-    case IoSignal::DO:
-        return "DO";
-    }
-    return "?";
-}
-
-} // namespace
-
 DryRunPort::DryRunPort()
     : DryRunPort(Options{}) {}
 
@@ -90,7 +72,7 @@ void DryRunPort::sendJointTarget(const JointAngles& targetDeg, const Eigen::Vect
     }
 }
 
-void DryRunPort::setOutput(IoSignal signal, int index, bool on) {
+void DryRunPort::setOutput(IoSignal signal, int index, bool on, std::uint32_t write) {
     m_signals[{signal, index}] = on;
     DryRunRecord r;
     r.kind = DryRunRecord::Kind::Output;
@@ -99,6 +81,9 @@ void DryRunPort::setOutput(IoSignal signal, int index, bool on) {
     r.index = index;
     r.on = on;
     m_log.push_back(r);
+    if (m_runner) {
+        m_runner->onOutputWritten(write, true, {}); // no robot: acknowledged at once
+    }
 }
 
 bool DryRunPort::readSignal(IoSignal signal, int index) const {
@@ -118,7 +103,7 @@ std::vector<std::string> DryRunPort::outputLog() const {
     std::vector<std::string> out;
     for (const DryRunRecord& r : m_log) {
         if (r.kind == DryRunRecord::Kind::Output) {
-            out.push_back(std::string(signalName(r.signal)) + "[" + std::to_string(r.index) +
+            out.push_back(std::string(toString(r.signal)) + "[" + std::to_string(r.index) +
                           "]=" + (r.on ? "ON" : "OFF"));
         }
     }

@@ -46,6 +46,57 @@ IoSignal signalOf(RefKind kind) {
 /// Signals in one group: GI[n]/GO[n] are DI/DO[8(n−1)+1 … 8n] (docs/program-language.md).
 constexpr int kGroupBits = 8;
 
+/// The signal an I/O reference of kind `kind` reads or writes (a group: its bits'); nullopt for
+/// registers, flags, arguments and timers.
+std::optional<IoSignal> ioSignalOf(RefKind kind) {
+    switch (kind) {
+    case RefKind::RI:
+    case RefKind::DI:
+    case RefKind::RO:
+    case RefKind::DO:
+    case RefKind::GI:
+    case RefKind::GO:
+        return signalOf(kind);
+    case RefKind::R:
+    case RefKind::PR:
+    case RefKind::F:
+    case RefKind::AR:
+    case RefKind::TIMER:
+        return std::nullopt;
+    }
+    return std::nullopt;
+}
+
+/// The expressions a statement evaluates (conditions, values, FOR bounds, CALL arguments).
+std::vector<const Expr*> expressionsOf(const Statement& s) {
+    return std::visit(
+        Overloaded{
+            [](const ins::Call& i) {
+                std::vector<const Expr*> out;
+                for (const Expr& a : i.args) {
+                    out.push_back(&a);
+                }
+                return out;
+            },
+            [](const ins::Output& i) { return std::vector<const Expr*>{&i.expr}; },
+            [](const ins::RegisterAssign& i) { return std::vector<const Expr*>{&i.value}; },
+            [](const ins::PosRegElement& i) { return std::vector<const Expr*>{&i.value}; },
+            [](const ins::If& i) { return std::vector<const Expr*>{&i.condition}; },
+            [](const ins::Select& i) { return std::vector<const Expr*>{&i.value}; },
+            [](const ins::SelectCase& i) { return std::vector<const Expr*>{&i.value}; },
+            [](const ins::For& i) {
+                return std::vector<const Expr*>{&i.start, &i.end};
+            },
+            [](const ins::IfThen& i) { return std::vector<const Expr*>{&i.condition}; },
+            [](const ins::SkipCondition& i) { return std::vector<const Expr*>{&i.condition}; },
+            [](const ins::WaitCondition& i) { return std::vector<const Expr*>{&i.condition}; },
+            // No expression in the others. A new kind with one that is missing here is still
+            // checked when its expression is evaluated (eval asks signalProblem too).
+            [](const auto&) { return std::vector<const Expr*>{}; },
+        },
+        s.instruction);
+}
+
 std::string mm3(const Position& p) {
     return "(" + TpPrinter::number(std::round(p.x() * 1000) / 1000) + ", " +
            TpPrinter::number(std::round(p.y() * 1000) / 1000) + ", " +
@@ -144,6 +195,7 @@ RunResult ProgramRunner::start(const Program& program, const PointList& points,
     m_stack.clear();
     m_forEnd.clear();
     m_pulses.clear();
+    m_outputs.clear();
     m_timers.clear();
     m_skipCondition.reset();
     m_wait = Wait{};
@@ -160,6 +212,7 @@ RunResult ProgramRunner::start(const Program& program, const PointList& points,
     m_stack.push_back({0, 0, {}});
     m_currentProgram = 0;
     m_current = program.lines.empty() ? SourcePos{} : program.lines[0].statement.pos;
+    m_startProblem = missingSignal(program);
     m_state = startPaused ? RunState::Paused : RunState::Running;
     m_pausedAt = m_now;
     return RunResult::Ok;
@@ -227,11 +280,32 @@ void ProgramRunner::onReached(std::uint16_t sequence) {
     }
 }
 
+void ProgramRunner::onOutputWritten(std::uint32_t write, bool ok, const std::string& reason) {
+    const auto it = std::find_if(m_outputs.begin(), m_outputs.end(),
+                                 [write](const PendingOutput& o) { return o.write == write; });
+    if (it == m_outputs.end()) {
+        return; // not one of this run's (an earlier run's late answer)
+    }
+    const PendingOutput output = *it;
+    m_outputs.erase(it);
+    if (!ok && active()) {
+        failAt(output.program, output.pos,
+               output.text + " was not acknowledged by the robot: " + reason);
+    }
+}
+
 void ProgramRunner::onLinkLost() {
     m_linkUp = false;
-    if (active()) {
-        fail("link lost");
+    if (!active()) {
+        return;
     }
+    if (!m_outputs.empty()) {
+        // The oldest thing unanswered is an output: its line is where the program failed.
+        const PendingOutput& output = m_outputs.front();
+        failAt(output.program, output.pos, output.text + " was not acknowledged: link lost");
+        return;
+    }
+    fail("link lost");
 }
 
 void ProgramRunner::onLinkRestored() {
@@ -249,6 +323,47 @@ void ProgramRunner::notify(RunEventType type, std::string message, std::uint16_t
     e.sequence = sequence;
     e.message = std::move(message);
     m_listener(e);
+}
+
+void ProgramRunner::failAt(std::size_t program, SourcePos pos, const std::string& message) {
+    m_currentProgram = program;
+    m_current = pos;
+    fail(message);
+}
+
+void ProgramRunner::writeOutput(IoSignal signal, int index, bool on, std::size_t program,
+                                SourcePos pos, std::string text) {
+    const std::uint32_t write = m_nextWrite;
+    m_nextWrite = m_nextWrite == UINT32_MAX ? 1 : m_nextWrite + 1;
+    m_outputs.push_back({write, program, pos, std::move(text)});
+    m_port.setOutput(signal, index, on, write); // may answer at once (onOutputWritten)
+}
+
+std::optional<std::pair<SourcePos, std::string>>
+ProgramRunner::missingSignal(const Program& program) const {
+    for (const ProgramLine& line : program.lines) {
+        const Statement& s = line.statement;
+        if (const auto* o = s.as<ins::Output>()) {
+            if (auto problem = refProblem(o->io, o->index)) {
+                return std::make_pair(s.pos, std::move(*problem));
+            }
+        }
+        // Every expression of the statement, without recursion (expressions may nest deeply).
+        std::vector<const Expr*> todo = expressionsOf(s);
+        while (!todo.empty()) {
+            const Expr* e = todo.back();
+            todo.pop_back();
+            if (e->kind == ExprKind::Ref) {
+                if (auto problem = refProblem(e->ref, e->index)) {
+                    return std::make_pair(e->pos.line != 0 ? e->pos : s.pos, std::move(*problem));
+                }
+            }
+            for (const Expr& operand : e->operands) {
+                todo.push_back(&operand);
+            }
+        }
+    }
+    return std::nullopt;
 }
 
 void ProgramRunner::fail(const std::string& message) {
@@ -276,8 +391,11 @@ void ProgramRunner::tick(double nowS) {
     // Pulses end on time whatever the state.
     for (auto it = m_pulses.begin(); it != m_pulses.end();) {
         if (nowS >= it->offS) {
-            m_port.setOutput(it->signal, it->index, false);
+            const Pulse pulse = *it;
             it = m_pulses.erase(it);
+            writeOutput(pulse.signal, pulse.index, false, pulse.program, pulse.pos,
+                        std::string(toString(pulse.signal)) + "[" + std::to_string(pulse.index) +
+                            "]=OFF (end of PULSE)");
         } else {
             ++it;
         }
@@ -299,6 +417,13 @@ void ProgramRunner::finishStatement() {
 }
 
 void ProgramRunner::run() {
+    if (m_startProblem) {
+        // Nothing has been sent yet: the program fails at the first line it could not run.
+        const auto [pos, message] = *m_startProblem;
+        m_startProblem.reset();
+        failAt(0, pos, message);
+        return;
+    }
     std::size_t budget = m_options.maxStatementsPerTick;
     while (m_state == RunState::Running) {
         if (m_wait.kind != WaitKind::None) {
@@ -313,6 +438,9 @@ void ProgramRunner::run() {
             continue;
         }
         if (m_stack.empty()) {
+            if (!m_outputs.empty() || !m_pulses.empty()) {
+                return; // finished only once the robot has every output (and pulses are over)
+            }
             m_state = RunState::Finished;
             notify(RunEventType::Finished);
             return;
@@ -392,6 +520,10 @@ bool ProgramRunner::call(const std::string& name, std::size_t returnLine,
         l.index();
         m_programs.push_back(std::move(l));
         found = m_programs.size() - 1;
+        if (const auto problem = missingSignal(m_programs[found].program)) {
+            failAt(found, problem->first, problem->second);
+            return false;
+        }
     }
     m_stack.back().pc = returnLine;
     m_stack.push_back({found, 0, std::move(values)});
@@ -409,6 +541,10 @@ std::optional<double> ProgramRunner::argument(int index) {
 }
 
 std::optional<double> ProgramRunner::groupValue(RefKind kind, int index) {
+    if (const auto problem = groupProblem(kind, index)) {
+        fail(*problem);
+        return std::nullopt;
+    }
     double value = 0;
     for (int bit = 0; bit < kGroupBits; ++bit) {
         if (m_port.readSignal(signalOf(kind), (index - 1) * kGroupBits + bit + 1)) {
@@ -418,7 +554,32 @@ std::optional<double> ProgramRunner::groupValue(RefKind kind, int index) {
     return value;
 }
 
+std::optional<std::string> ProgramRunner::groupProblem(RefKind kind, int index) const {
+    for (int bit = 0; bit < kGroupBits; ++bit) {
+        if (auto problem =
+                m_port.signalProblem(signalOf(kind), (index - 1) * kGroupBits + bit + 1)) {
+            return std::string(toString(kind)) + "[" + std::to_string(index) + "]: " + *problem;
+        }
+    }
+    return std::nullopt;
+}
+
+std::optional<std::string> ProgramRunner::refProblem(RefKind kind, int index) const {
+    if (kind == RefKind::GI || kind == RefKind::GO) {
+        return groupProblem(kind, index);
+    }
+    if (const auto signal = ioSignalOf(kind)) {
+        return m_port.signalProblem(*signal, index);
+    }
+    return std::nullopt;
+}
+
 void ProgramRunner::setOutputs(const ins::Output& o) {
+    if (const auto problem = refProblem(o.io, o.index)) {
+        fail(*problem);
+        return;
+    }
+    const std::string text = TpPrinter::statement(Statement{{}, o});
     if (o.value == OutputValue::Expression) {
         const auto v = eval(o.expr);
         if (!v) {
@@ -431,16 +592,18 @@ void ProgramRunner::setOutputs(const ins::Output& o) {
                 return;
             }
             const auto bits = static_cast<unsigned>(*v);
-            for (int bit = 0; bit < kGroupBits; ++bit) {
-                m_port.setOutput(IoSignal::DO, (o.index - 1) * kGroupBits + bit + 1,
-                                 ((bits >> bit) & 1u) != 0);
+            for (int bit = 0; bit < kGroupBits && !m_failed; ++bit) {
+                writeOutput(IoSignal::DO, (o.index - 1) * kGroupBits + bit + 1,
+                            ((bits >> bit) & 1u) != 0, m_currentProgram, m_current, text);
             }
         } else if (o.io == RefKind::F) {
             m_flags[o.index] = *v != 0;
         } else {
-            m_port.setOutput(signalOf(o.io), o.index, *v != 0);
+            writeOutput(signalOf(o.io), o.index, *v != 0, m_currentProgram, m_current, text);
         }
-        notify(RunEventType::OutputSet, TpPrinter::statement(Statement{{}, o}));
+        if (!m_failed) {
+            notify(RunEventType::OutputSet, text);
+        }
         return;
     }
     const bool on = o.value != OutputValue::Off;
@@ -449,11 +612,15 @@ void ProgramRunner::setOutputs(const ins::Output& o) {
         return;
     }
     const IoSignal signal = signalOf(o.io);
-    m_port.setOutput(signal, o.index, on);
-    if (o.value == OutputValue::Pulse) {
-        m_pulses.push_back({signal, o.index, m_now + o.pulseS.value_or(m_options.defaultPulseS)});
+    writeOutput(signal, o.index, on, m_currentProgram, m_current, text);
+    if (m_failed) {
+        return; // refused at once
     }
-    notify(RunEventType::OutputSet, TpPrinter::statement(Statement{{}, o}));
+    if (o.value == OutputValue::Pulse) {
+        m_pulses.push_back({signal, o.index, m_now + o.pulseS.value_or(m_options.defaultPulseS),
+                            m_currentProgram, m_current});
+    }
+    notify(RunEventType::OutputSet, text);
 }
 
 void ProgramRunner::executeTimer(const ins::Timer& t) {
@@ -520,6 +687,10 @@ std::optional<double> ProgramRunner::eval(const Expr& e) {
         case RefKind::DI:
         case RefKind::RO:
         case RefKind::DO:
+            if (const auto problem = m_port.signalProblem(signalOf(e.ref), e.index)) {
+                fail(*problem);
+                return std::nullopt;
+            }
             return m_port.readSignal(signalOf(e.ref), e.index) ? 1.0 : 0.0;
         }
         return std::nullopt;

@@ -52,28 +52,36 @@ ProgramDriver::ProgramDriver(RobotLink& link, const core::DeltaKinematics& kinem
                         s, QStringLiteral("exception %1 (%2)").arg(code).arg(reason).toStdString());
                 }
             });
+    // The link's events reach the runner at once, and the runner goes on at once (a tick), so
+    // that the next statement's command follows the answer without waiting for the tick timer.
     connect(&m_link, &RobotLink::positionReached, this, [this](quint16 sequence) {
         if (sequence == m_lastLinkSequence) {
             m_moving = false;
             m_motionTimer.stop();
         }
-        // Passed on with the feedback of the same poll, which the link emits right after:
-        // the next move must start from the pose read with the reached flag, not the one
-        // cached from the poll before.
+        // lastFeedback() already holds the poll that showed the move reached (the link emits
+        // that feedback first), so the next move starts from the pose read with the flag.
         if (const std::uint16_t s = runnerSequence(sequence)) {
-            m_reachedPending.push_back(s);
-        }
-    });
-    connect(&m_link, &RobotLink::feedbackReceived, this, [this](const RobotFeedback&) {
-        const std::vector<std::uint16_t> reached = std::move(m_reachedPending);
-        m_reachedPending.clear();
-        for (const std::uint16_t s : reached) {
             m_runner->onReached(s);
+            tickNow();
         }
     });
+    connect(&m_link, &RobotLink::feedbackReceived, this,
+            [this](const RobotFeedback&) { tickNow(); }); // a WAIT on an input goes on at once
     connect(&m_link, &RobotLink::coilWritten, this,
-            [this](int address, bool, bool, const QString&) {
-                m_writtenCoils.erase(address); // from now on the polled value is the truth
+            [this](int address, bool, bool ok, const QString& error, quint64 requestId) {
+                const auto written = m_writtenCoils.find(address);
+                if (written != m_writtenCoils.end() && written->second.requestId == requestId) {
+                    m_writtenCoils.erase(written); // from now on the polled value is the truth
+                }
+                const auto write = m_outputWrites.find(requestId);
+                if (write == m_outputWrites.end()) {
+                    return; // not the runner's (the I/O window's, say)
+                }
+                const std::uint32_t runnerWrite = write->second;
+                m_outputWrites.erase(write);
+                m_runner->onOutputWritten(runnerWrite, ok, error.toStdString());
+                tickNow();
             });
     connect(&m_link, &RobotLink::stateChanged, this,
             [this](LinkState state, const QString&) { onLinkStateChanged(state); });
@@ -123,7 +131,7 @@ RunResult ProgramDriver::start(const core::tp::Program& program, const core::Poi
         m_linkSequence = completed;
     }
     m_sequences.clear();
-    m_reachedPending.clear();
+    m_outputWrites.clear();
     m_moving = false;
     m_pendingReason = EndReason::None;
     m_pendingMessage.clear();
@@ -161,6 +169,12 @@ RunResult ProgramDriver::step() {
 
 RunResult ProgramDriver::abort() {
     return m_runner->abort(); // the Aborted event ends the run
+}
+
+void ProgramDriver::tickNow() {
+    if (m_tick.isActive()) {
+        onTick();
+    }
 }
 
 void ProgramDriver::onTick() {
@@ -209,13 +223,31 @@ int ProgramDriver::coilAddress(core::IoSignal signal, int index) {
     return -1;
 }
 
-void ProgramDriver::setOutput(core::IoSignal signal, int index, bool on) {
+void ProgramDriver::setOutput(core::IoSignal signal, int index, bool on, std::uint32_t write) {
     const int address = coilAddress(signal, index);
     if (address < 0) {
+        // The runner asks signalProblem() first, so this is not reached; answered all the same.
+        m_runner->onOutputWritten(write, false, "not an output of the register map");
         return;
     }
-    m_writtenCoils[address] = on;
-    m_link.writeCoil(address, on);
+    const quint64 requestId = m_link.writeCoil(address, on);
+    m_writtenCoils[address] = WrittenCoil{on, requestId};
+    m_outputWrites[requestId] = write;
+}
+
+std::optional<std::string> ProgramDriver::signalProblem(core::IoSignal signal, int index) const {
+    if (m_link.mapSupport() != MapSupport::Original) {
+        return ProgramRobotPort::signalProblem(signal, index);
+    }
+    // The original lab robot's block: the effector (coil 0) and its sensor (coil 2) only.
+    const bool present =
+        index == 1 && (signal == core::IoSignal::RO || signal == core::IoSignal::RI);
+    if (present) {
+        return std::nullopt;
+    }
+    return std::string(core::toString(signal)) + "[" + std::to_string(index) +
+           "]: the robot has only the original register block, whose only signals are RO[1] "
+           "(the effector) and RI[1] (its sensor)";
 }
 
 bool ProgramDriver::readSignal(core::IoSignal signal, int index) const {
@@ -233,7 +265,7 @@ bool ProgramDriver::readSignal(core::IoSignal signal, int index) const {
     case core::IoSignal::DO: {
         const auto written = m_writtenCoils.find(coilAddress(signal, index));
         if (written != m_writtenCoils.end()) {
-            return written->second;
+            return written->second.on;
         }
         if (signal == core::IoSignal::RO) {
             return i < f.robotOutputs.size() && f.robotOutputs[i];

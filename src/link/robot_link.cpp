@@ -86,9 +86,12 @@ void RobotLink::setOverride(int percent) {
         m_worker, [w = m_worker, percent] { w->setOverride(percent); }, Qt::QueuedConnection);
 }
 
-void RobotLink::writeCoil(int address, bool on) {
+quint64 RobotLink::writeCoil(int address, bool on) {
+    const quint64 id = m_nextReadId++;
     QMetaObject::invokeMethod(
-        m_worker, [w = m_worker, address, on] { w->writeCoil(address, on); }, Qt::QueuedConnection);
+        m_worker, [w = m_worker, address, on, id] { w->writeCoil(address, on, id); },
+        Qt::QueuedConnection);
+    return id;
 }
 
 quint64 RobotLink::readHoldingRegisters(int address, int count) {

@@ -52,6 +52,13 @@ QString exceptionText(int code) {
     return name.isEmpty() ? QStringLiteral("exception %1").arg(code) : name;
 }
 
+/// "exception 02 (illegal data address)".
+QString exceptionSentence(int code) {
+    return QStringLiteral("exception %1 (%2)")
+        .arg(QStringLiteral("%1").arg(code, 2, 16, QLatin1Char('0')).toUpper(),
+             exceptionText(code));
+}
+
 } // namespace
 
 QString modbusExceptionName(int code) {
@@ -119,6 +126,9 @@ void RobotLinkWorker::start(const LinkSettings& settings) {
         m_reconnectTimer = new QTimer(this);
         m_reconnectTimer->setSingleShot(true);
         connect(m_reconnectTimer, &QTimer::timeout, this, &RobotLinkWorker::openConnection);
+        m_holdTimer = new QTimer(this);
+        m_holdTimer->setSingleShot(true);
+        connect(m_holdTimer, &QTimer::timeout, this, &RobotLinkWorker::pump);
         m_connectTimer = new QTimer(this);
         m_connectTimer->setSingleShot(true);
         connect(m_connectTimer, &QTimer::timeout, this, [this] {
@@ -142,10 +152,7 @@ void RobotLinkWorker::start(const LinkSettings& settings) {
 
 void RobotLinkWorker::stop() {
     m_userStopped = true;
-    m_pendingTarget.reset();
-    m_pendingCoils.clear();
-    failPendingReads(QStringLiteral("disconnected"));
-    failPendingWrites(QStringLiteral("disconnected"));
+    failQueuedCommands(QStringLiteral("disconnected"));
     m_await.reset();
     if (m_reconnectTimer) {
         m_reconnectTimer->stop();
@@ -198,26 +205,30 @@ void RobotLinkWorker::onDeviceStateChanged(QModbusDevice::State state) {
             m_inFlight->reply->disconnect(this);
             m_inFlight->reply->deleteLater();
         }
-        if (m_inFlight && m_inFlight->kind == RequestKind::ReadHolding) {
-            emit holdingRegistersRead(m_inFlight->readId, {}, false,
-                                      QStringLiteral("connection closed"));
-        }
-        if (m_inFlight && m_inFlight->kind == RequestKind::WriteHolding) {
-            emit holdingRegistersWritten(m_inFlight->readId, false, 0,
-                                         QStringLiteral("connection closed"));
+        // The fate of anything not acknowledged is unknown: its sender decides what to resend.
+        // Everything queued goes too, so that nothing issued after a lost command overtakes it
+        // once the link is back. The state change goes out first: a sender hears that the
+        // link dropped before it hears that its commands were lost with it.
+        std::optional<Command> inFlight;
+        if (m_inFlight) {
+            inFlight = m_inFlight->command;
         }
         m_inFlight.reset();
-        failPendingReads(QStringLiteral("connection closed"));
-        failPendingWrites(QStringLiteral("connection closed"));
+        std::deque<Command> queued;
+        queued.swap(m_commands);
         m_pollStages.clear();
-        // The fate of anything not acknowledged is unknown: its sender decides what to resend.
-        m_pendingTarget.reset();
         m_await.reset();
         if (m_userStopped) {
-            m_pendingCoils.clear();
             setState(LinkState::Disconnected, {});
         } else {
             scheduleReconnect();
+        }
+        const QString reason = QStringLiteral("connection closed");
+        if (inFlight) {
+            failCommand(*inFlight, reason);
+        }
+        for (const Command& c : queued) {
+            failCommand(c, reason);
         }
     }
 }
@@ -268,8 +279,17 @@ void RobotLinkWorker::sendTarget(const core::JointAngles& targetDeg,
         // before the sender even knows the link is back — while a replay is paused, say.
         return;
     }
-    m_pendingTarget = Target{targetDeg, speedsDegPerS, sequence};
-    m_targetHeldUntilMs = 0;
+    const Target target{targetDeg, speedsDegPerS, sequence};
+    if (!m_commands.empty() && m_commands.back().kind == Command::Kind::Target) {
+        // Directly after another target not yet sent: it replaces it (jogging, latest wins).
+        m_commands.back().target = target;
+        m_commands.back().heldUntilMs = 0;
+    } else {
+        Command c;
+        c.kind = Command::Kind::Target;
+        c.target = target;
+        m_commands.push_back(c);
+    }
     pump();
 }
 
@@ -277,16 +297,19 @@ void RobotLinkWorker::setOverride(int percent) {
     m_overridePercent = std::clamp(percent, 1, 100);
 }
 
-void RobotLinkWorker::writeCoil(int address, bool on) {
-    // A second write to the same coil before the first went out replaces it.
-    for (auto& c : m_pendingCoils) {
-        if (c.first == address) {
-            c.second = on;
-            pump();
-            return;
-        }
+void RobotLinkWorker::writeCoil(int address, bool on, quint64 requestId) {
+    Command c;
+    c.kind = Command::Kind::Coil;
+    c.address = address;
+    c.on = on;
+    c.id = requestId;
+    if (m_state != LinkState::Connected) {
+        failCommand(c, QStringLiteral("not connected"));
+        return;
     }
-    m_pendingCoils.emplace_back(address, on);
+    // Never merged with an earlier write of the same coil: a program's ON then OFF (a pulse)
+    // must both reach the robot, in their place among the other commands.
+    m_commands.push_back(c);
     pump();
 }
 
@@ -301,7 +324,12 @@ void RobotLinkWorker::readHoldingRegisters(int address, int count, quint64 reque
         emit holdingRegistersRead(requestId, {}, false, QStringLiteral("not connected"));
         return;
     }
-    m_pendingReads.push_back(PendingRead{requestId, address, count});
+    Command c;
+    c.kind = Command::Kind::ReadHolding;
+    c.address = address;
+    c.count = count;
+    c.id = requestId;
+    m_commands.push_back(c);
     pump();
 }
 
@@ -318,23 +346,45 @@ void RobotLinkWorker::writeHoldingRegisters(int address, const QVector<quint16>&
         emit holdingRegistersWritten(requestId, false, 0, QStringLiteral("not connected"));
         return;
     }
-    m_pendingWrites.push_back(PendingWrite{requestId, address, values});
+    Command c;
+    c.kind = Command::Kind::WriteHolding;
+    c.address = address;
+    c.values = values;
+    c.id = requestId;
+    m_commands.push_back(c);
     pump();
 }
 
-void RobotLinkWorker::failPendingWrites(const QString& reason) {
-    while (!m_pendingWrites.empty()) {
-        const quint64 id = m_pendingWrites.front().id;
-        m_pendingWrites.pop_front();
-        emit holdingRegistersWritten(id, false, 0, reason);
+void RobotLinkWorker::retryFirst(Command command, qint64 heldUntilMs) {
+    if (command.kind == Command::Kind::Target && !m_commands.empty() &&
+        m_commands.front().kind == Command::Kind::Target) {
+        return; // a newer target was issued right after it: that one replaces it
+    }
+    command.heldUntilMs = heldUntilMs;
+    m_commands.push_front(std::move(command));
+}
+
+void RobotLinkWorker::failCommand(const Command& c, const QString& reason) {
+    switch (c.kind) {
+    case Command::Kind::Target:
+        break; // its sender learns of the drop from stateChanged and decides
+    case Command::Kind::Coil:
+        emit coilWritten(c.address, c.on, false, reason, c.id);
+        break;
+    case Command::Kind::WriteHolding:
+        emit holdingRegistersWritten(c.id, false, 0, reason);
+        break;
+    case Command::Kind::ReadHolding:
+        emit holdingRegistersRead(c.id, {}, false, reason);
+        break;
     }
 }
 
-void RobotLinkWorker::failPendingReads(const QString& reason) {
-    while (!m_pendingReads.empty()) {
-        const quint64 id = m_pendingReads.front().id;
-        m_pendingReads.pop_front();
-        emit holdingRegistersRead(id, {}, false, reason);
+void RobotLinkWorker::failQueuedCommands(const QString& reason) {
+    std::deque<Command> dropped;
+    dropped.swap(m_commands); // a slot reacting to the failure may queue new commands
+    for (const Command& c : dropped) {
+        failCommand(c, reason);
     }
 }
 
@@ -384,46 +434,19 @@ void RobotLinkWorker::pump() {
         m_support == MapSupport::Unknown) {
         return;
     }
-    // Outgoing work leaves its queue only once its request is really on the wire.
-    if (m_pendingTarget && nowMs() >= m_targetHeldUntilMs) {
-        if (issue(RequestKind::WriteTarget, targetUnit(*m_pendingTarget), true)) {
-            m_inFlight->target = m_pendingTarget;
-            m_pendingTarget.reset();
+    // Commands go before the next poll stage, strictly in the order they were issued; one
+    // leaves the queue only once its request is really on the wire.
+    if (!m_commands.empty()) {
+        const qint64 heldFor = m_commands.front().heldUntilMs - nowMs();
+        if (heldFor <= 0) {
+            issueFirstCommand();
+            return;
         }
-        return;
-    }
-    if (!m_pendingCoils.empty()) {
-        const auto [address, on] = m_pendingCoils.front();
-        QModbusDataUnit unit(QModbusDataUnit::Coils, static_cast<int>(address), 1);
-        unit.setValue(0, on ? 1 : 0);
-        if (issue(RequestKind::WriteCoil, unit, true)) {
-            m_inFlight->coilAddress = address;
-            m_inFlight->coilValue = on;
-            m_pendingCoils.pop_front();
+        // Held (the server was busy): nothing issued after it may overtake it, but the poll
+        // goes on meanwhile.
+        if (!m_holdTimer->isActive()) {
+            m_holdTimer->start(static_cast<int>(heldFor));
         }
-        return;
-    }
-    if (!m_pendingWrites.empty()) {
-        // Before the one-off reads, so that a read asked for after a write sees its effect.
-        const PendingWrite& write = m_pendingWrites.front();
-        QModbusDataUnit unit(QModbusDataUnit::HoldingRegisters, write.address, write.values);
-        if (issue(RequestKind::WriteHolding, unit, true)) {
-            m_inFlight->readId = write.id;
-            m_pendingWrites.pop_front();
-        }
-        return;
-    }
-    if (!m_pendingReads.empty()) {
-        // One-off reads go before the next poll stage: they are rare and someone is waiting.
-        const PendingRead read = m_pendingReads.front();
-        if (issue(RequestKind::ReadHolding,
-                  QModbusDataUnit(QModbusDataUnit::HoldingRegisters, read.address,
-                                  static_cast<quint16>(read.count)),
-                  false)) {
-            m_inFlight->readId = read.id;
-            m_pendingReads.pop_front();
-        }
-        return;
     }
     if (!m_pollStages.empty()) {
         const RequestKind kind = m_pollStages.front();
@@ -452,6 +475,38 @@ void RobotLinkWorker::pump() {
             break;
         }
     }
+}
+
+bool RobotLinkWorker::issueFirstCommand() {
+    const Command& c = m_commands.front();
+    bool sent = false;
+    switch (c.kind) {
+    case Command::Kind::Target:
+        sent = issue(RequestKind::WriteTarget, targetUnit(c.target), true);
+        break;
+    case Command::Kind::Coil: {
+        QModbusDataUnit unit(QModbusDataUnit::Coils, c.address, 1);
+        unit.setValue(0, c.on ? 1 : 0);
+        sent = issue(RequestKind::WriteCoil, unit, true);
+        break;
+    }
+    case Command::Kind::WriteHolding:
+        sent = issue(RequestKind::WriteHolding,
+                     QModbusDataUnit(QModbusDataUnit::HoldingRegisters, c.address, c.values), true);
+        break;
+    case Command::Kind::ReadHolding:
+        sent = issue(RequestKind::ReadHolding,
+                     QModbusDataUnit(QModbusDataUnit::HoldingRegisters, c.address,
+                                     static_cast<quint16>(c.count)),
+                     false);
+        break;
+    }
+    if (sent) {
+        m_inFlight->command = c;
+        m_inFlight->command->heldUntilMs = 0;
+        m_commands.pop_front();
+    }
+    return sent;
 }
 
 bool RobotLinkWorker::issue(RequestKind kind, const QModbusDataUnit& unit, bool write) {
@@ -558,17 +613,17 @@ void RobotLinkWorker::finishInFlight(QModbusReply* reply, bool timedOut) {
         m_consecutiveTimeouts = 0;
         switch (f.kind) {
         case RequestKind::WriteTarget:
-            m_await = AwaitReached{f.target->sequence, f.id, nowMs()};
-            emit targetAccepted(f.target->sequence);
+            m_await = AwaitReached{f.command->target.sequence, f.id, nowMs()};
+            emit targetAccepted(f.command->target.sequence);
             break;
         case RequestKind::WriteCoil:
-            emit coilWritten(f.coilAddress, f.coilValue, true, {});
+            emit coilWritten(f.command->address, f.command->on, true, {}, f.command->id);
             break;
         case RequestKind::ReadHolding:
-            emit holdingRegistersRead(f.readId, entry.values, true, {});
+            emit holdingRegistersRead(f.command->id, entry.values, true, {});
             break;
         case RequestKind::WriteHolding:
-            emit holdingRegistersWritten(f.readId, true, 0, {});
+            emit holdingRegistersWritten(f.command->id, true, 0, {});
             break;
         default:
             handleRead(f, result);
@@ -609,32 +664,33 @@ void RobotLinkWorker::handleRequestFailure(const InFlight& f, QModbusReply* repl
         if (exception && (code == kExceptionServerFailure || code == kExceptionServerBusy)) {
             // Not a verdict on the target: the server did not take it (DESIGN.md §4 refuses a
             // bad target with 03). Sent again a poll later, unless a newer target replaces it.
-            if (!m_pendingTarget) {
-                m_pendingTarget = f.target;
-                m_targetHeldUntilMs = nowMs() + m_settings.pollIntervalMs;
-            }
+            retryFirst(*f.command, nowMs() + m_settings.pollIntervalMs);
             return;
         }
         if (exception) {
-            emit targetRefused(f.target->sequence, code, exceptionText(code));
+            emit targetRefused(f.command->target.sequence, code, exceptionText(code));
             return;
         }
         // Unknown whether it landed: send it again unless a newer target replaced it.
-        if (!m_pendingTarget) {
-            m_pendingTarget = f.target;
-        }
+        retryFirst(*f.command, 0);
         break;
     case RequestKind::WriteCoil:
-        if (exception) {
-            emit coilWritten(f.coilAddress, f.coilValue, false, exceptionText(code));
+        if (exception && (code == kExceptionServerFailure || code == kExceptionServerBusy)) {
+            // As for a target: not taken, and nothing issued after it may go first.
+            retryFirst(*f.command, nowMs() + m_settings.pollIntervalMs);
             return;
         }
-        m_pendingCoils.emplace_front(f.coilAddress, f.coilValue);
+        if (exception) {
+            emit coilWritten(f.command->address, f.command->on, false, exceptionSentence(code),
+                             f.command->id);
+            return;
+        }
+        retryFirst(*f.command, 0); // before anything issued after it
         break;
     case RequestKind::ReadHolding:
         // Not retried: the caller asked once and decides whether to ask again.
         emit holdingRegistersRead(
-            f.readId, {}, false,
+            f.command->id, {}, false,
             exception  ? exceptionText(code)
             : timedOut ? QStringLiteral("no reply")
                        : (reply ? reply->errorString() : QStringLiteral("request not sent")));
@@ -645,7 +701,7 @@ void RobotLinkWorker::handleRequestFailure(const InFlight& f, QModbusReply* repl
     case RequestKind::WriteHolding:
         // Not retried either: after a timeout it may or may not have landed; the caller reads.
         emit holdingRegistersWritten(
-            f.readId, false, code,
+            f.command->id, false, code,
             exception  ? exceptionText(code)
             : timedOut ? QStringLiteral("no reply")
                        : (reply ? reply->errorString() : QStringLiteral("request not sent")));

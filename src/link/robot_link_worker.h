@@ -35,7 +35,7 @@ public:
     void sendTarget(const core::JointAngles& targetDeg, const Eigen::Vector3d& speedsDegPerS,
                     quint16 sequence);
     void setOverride(int percent);
-    void writeCoil(int address, bool on);
+    void writeCoil(int address, bool on, quint64 requestId);
     void setPollInterval(int milliseconds);
     void readHoldingRegisters(int address, int count, quint64 requestId);
     void writeHoldingRegisters(int address, const QVector<quint16>& values, quint64 requestId);
@@ -47,7 +47,7 @@ signals:
     void targetAccepted(quint16 sequence);
     void targetRefused(quint16 sequence, int exceptionCode, const QString& reason);
     void positionReached(quint16 sequence);
-    void coilWritten(int address, bool on, bool ok, const QString& error);
+    void coilWritten(int address, bool on, bool ok, const QString& error, quint64 requestId);
     void holdingRegistersRead(quint64 requestId, const QVector<quint16>& values, bool ok,
                               const QString& error);
     void holdingRegistersWritten(quint64 requestId, bool ok, int exceptionCode,
@@ -67,9 +67,26 @@ private:
     };
 
     struct Target {
-        core::JointAngles angles;
-        Eigen::Vector3d speeds;
+        core::JointAngles angles = core::JointAngles::Zero();
+        Eigen::Vector3d speeds = Eigen::Vector3d::Zero();
         quint16 sequence = 0;
+    };
+
+    /// One caller's command not yet on the wire (or sent again after a failure). Commands go
+    /// out strictly in the order they were issued; only a target that directly follows
+    /// another target replaces it (jogging: latest wins).
+    struct Command {
+        enum class Kind { Target, Coil, WriteHolding, ReadHolding };
+        Kind kind = Kind::Target;
+        Target target;           ///< Target
+        int address = 0;         ///< Coil, WriteHolding, ReadHolding
+        bool on = false;         ///< Coil
+        QVector<quint16> values; ///< WriteHolding
+        int count = 0;           ///< ReadHolding
+        quint64 id = 0;          ///< the caller's request id (Coil, WriteHolding, ReadHolding)
+        /// A target the server answered busy / failure waits until then before it goes
+        /// again [ms], and so does everything issued after it.
+        qint64 heldUntilMs = 0;
     };
 
     struct InFlight {
@@ -79,24 +96,7 @@ private:
         qint64 sentMs = 0;
         qint64 sentNs = 0; ///< same instant [ns], for the round-trip time
         QModbusDataUnit unit;
-        std::optional<Target> target; ///< for WriteTarget
-        int coilAddress = -1;         ///< for WriteCoil
-        bool coilValue = false;
-        quint64 readId = 0; ///< for ReadHolding / WriteHolding: the caller's request id
-    };
-
-    /// A readHoldingRegisters() not yet on the wire.
-    struct PendingRead {
-        quint64 id = 0;
-        int address = 0;
-        int count = 0;
-    };
-
-    /// A writeHoldingRegisters() not yet on the wire.
-    struct PendingWrite {
-        quint64 id = 0;
-        int address = 0;
-        QVector<quint16> values;
+        std::optional<Command> command; ///< the caller's command it carries, if any
     };
 
     /// The move whose "reached" we wait for.
@@ -118,10 +118,16 @@ private:
     void handleRead(const InFlight& f, const QModbusDataUnit& result);
     void handleRequestFailure(const InFlight& f, QModbusReply* reply, bool timedOut);
     void connectionLost(const QString& reason);
-    /// Answers every read not yet answered with ok = false (the connection went away).
-    void failPendingReads(const QString& reason);
-    /// Same for the register writes not yet answered.
-    void failPendingWrites(const QString& reason);
+    /// Answers a command that will not reach the robot: ok = false with `reason` (a target is
+    /// dropped silently: its sender learns of the drop from stateChanged).
+    void failCommand(const Command& command, const QString& reason);
+    /// failCommand() for every command still queued; the queue is empty afterwards.
+    void failQueuedCommands(const QString& reason);
+    /// Puts a command whose request failed back at the front of the queue, to go again first
+    /// (not before `heldUntilMs`); a target is dropped instead when a newer one follows it.
+    void retryFirst(Command command, qint64 heldUntilMs);
+    /// Sends the queue's first command when its turn has come; true when it went out.
+    bool issueFirstCommand();
     void setState(LinkState state, const QString& reason);
     void scheduleReconnect();
     QModbusDataUnit targetUnit(const Target& target) const;
@@ -146,12 +152,9 @@ private:
 
     std::optional<InFlight> m_inFlight;
     quint64 m_nextRequestId = 1;
-    std::optional<Target> m_pendingTarget;
-    /// A target the server answered busy / failure waits until then before it goes again [ms].
-    qint64 m_targetHeldUntilMs = 0;
-    std::deque<std::pair<int, bool>> m_pendingCoils;
-    std::deque<PendingRead> m_pendingReads;
-    std::deque<PendingWrite> m_pendingWrites;
+    /// The callers' commands, in the order they were issued (see Command).
+    std::deque<Command> m_commands;
+    QTimer* m_holdTimer = nullptr; ///< pumps again when a held target's wait is over
     std::optional<AwaitReached> m_await;
     int m_overridePercent = 100;
 

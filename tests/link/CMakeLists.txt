@@ -2,7 +2,8 @@
 file(GLOB DELTALAB_LINK_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 list(REMOVE_ITEM DELTALAB_LINK_TESTS ${CMAKE_CURRENT_SOURCE_DIR}/test_link_deltasim.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/test_program_driver.cpp
-    ${CMAKE_CURRENT_SOURCE_DIR}/test_fault_campaign.cpp)
+    ${CMAKE_CURRENT_SOURCE_DIR}/test_fault_campaign.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/test_wire_order.cpp)
 add_executable(deltalab_link_tests ${DELTALAB_LINK_TESTS})
 target_link_libraries(deltalab_link_tests PRIVATE deltalab::link deltalab::test_support
     deltalab_qt_test_main Qt6::Test GTest::gtest deltalab::warnings)
@@ -11,7 +12,8 @@ gtest_discover_tests(deltalab_link_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT
 # deltalab::link against DeltaLab's own virtual robot: embedded, and the deltasim program.
 # Only when the sim module is part of the build (DELTALAB_MODULES).
 if(TARGET deltalab::sim AND TARGET deltasim)
-    add_executable(deltalab_link_deltasim_tests test_link_deltasim.cpp test_program_driver.cpp)
+    add_executable(deltalab_link_deltasim_tests test_link_deltasim.cpp test_program_driver.cpp
+        test_wire_order.cpp)
     target_link_libraries(deltalab_link_deltasim_tests PRIVATE deltalab::link deltalab::sim
         deltalab::test_support deltalab_qt_test_main Qt6::Test GTest::gtest deltalab::warnings)
     target_compile_definitions(deltalab_link_deltasim_tests PRIVATE

@@ -175,6 +175,43 @@ TEST_F(LinkAgainstPeer, JogTargetsCoalesceAndTheLatestWins) {
     EXPECT_EQ(core::regs::decodeFloat(last[0].toUShort(), last[1].toUShort()), 50.0f);
 }
 
+TEST_F(LinkAgainstPeer, CoilWritesAndTargetsReachTheWireInTheOrderIssued) {
+    // RO[1]=ON; RO[2]=OFF; RO[3]=ON; J …; DO[1]=ON; J …; J …: the robot must see the writes
+    // in that order. Only the last two targets, issued back to back, may coalesce.
+    ASSERT_TRUE(startPeer()) << peer.log().toStdString();
+    ASSERT_TRUE(connectLink(settingsFor(peer.port())));
+    QSignalSpy written(&link, &RobotLink::coilWritten);
+    QSignalSpy reached(&link, &RobotLink::positionReached);
+    link.writeCoil(core::regs::kCoilEffector, true);
+    link.writeCoil(core::regs::kCoilRobotOutputs, false);
+    link.writeCoil(core::regs::kCoilRobotOutputs + 1, true);
+    link.sendJointTarget({10, 0, 0}, {0, 0, 0}, 1);
+    link.writeCoil(core::regs::kCoilDigitalOutputs, true);
+    link.sendJointTarget({20, 0, 0}, {0, 0, 0}, 2);
+    link.sendJointTarget({30, 0, 0}, {0, 0, 0}, 3);
+    ASSERT_EVENTUALLY(written.count() == 4 && !reached.isEmpty() &&
+                          reached.last().first().value<quint16>() == 3,
+                      5000);
+    for (const auto& w : written) {
+        EXPECT_TRUE(w.at(2).toBool()) << w.at(3).toString().toStdString();
+    }
+    QStringList order;
+    for (const QString& line : logLines(QString())) {
+        if (line.startsWith(QStringLiteral("co "))) {
+            order << line;
+        } else if (line.startsWith(QStringLiteral("hr 0 "))) {
+            const QStringList words = line.split(' ').mid(2);
+            order << QStringLiteral("target %1")
+                         .arg(static_cast<double>(
+                             core::regs::decodeFloat(words[0].toUShort(), words[1].toUShort())));
+        }
+    }
+    order.removeAll(QStringLiteral("target 20")); // it may or may not have gone before 30
+    EXPECT_EQ(order,
+              (QStringList{"co 0 1", "co 3 0", "co 4 1", "target 10", "co 16 1", "target 30"}))
+        << order.join(QStringLiteral(", ")).toStdString();
+}
+
 TEST_F(LinkAgainstPeer, ServerAbsentAtConnectIsRetriedUntilItAppears) {
     const quint16 port = test::freeLoopbackPort();
     QSignalSpy states(&link, &RobotLink::stateChanged);

@@ -223,6 +223,7 @@ void FaultProxy::handleRequest(const std::shared_ptr<Pair>& pair, const QByteArr
         if (size >= 5) {
             r.address = be16(pdu, 1);
             r.count = 1;
+            r.registers = {be16(pdu, 3)}; // 0xFF00 on, 0x0000 off
         }
         break;
     case 6:
@@ -278,6 +279,7 @@ void FaultProxy::handleRequest(const std::shared_ptr<Pair>& pair, const QByteArr
         return;
     }
     m_requests[index].forwarded = true;
+    pair->forwarded[r.transaction] = index;
     if (fault != Fault::None) {
         pair->replyFaults[r.transaction] = fault;
     }
@@ -315,6 +317,14 @@ void FaultProxy::onServerData(const std::shared_ptr<Pair>& pair) {
         if (it != pair->replyFaults.end()) {
             pair->replyFaults.erase(it);
         }
+        std::ptrdiff_t requestIndex = -1; // the request whose reply this is, when unchanged
+        const auto request = pair->forwarded.find(be16(frame, 0));
+        if (request != pair->forwarded.end()) {
+            if (fault == Fault::None) {
+                requestIndex = static_cast<std::ptrdiff_t>(request->second);
+            }
+            pair->forwarded.erase(request);
+        }
         // Half, but never less than the MBAP header and the function code: a client that has
         // the header knows the transaction and waits for the rest (QModbusTcpClient even stops
         // its timer then, DESIGN.md §9); one with less than a header only sees silence.
@@ -341,21 +351,25 @@ void FaultProxy::onServerData(const std::shared_ptr<Pair>& pair) {
             sendToClient(pair, frame + QByteArray("\xde\xad\xbe\xef\x00\x01\x02", 7));
             break;
         default:
-            sendToClient(pair, frame);
+            sendToClient(pair, frame, false, requestIndex);
             break;
         }
     }
 }
 
 void FaultProxy::sendToClient(const std::shared_ptr<Pair>& pair, const QByteArray& bytes,
-                              bool closeAfter) {
+                              bool closeAfter, std::ptrdiff_t requestIndex) {
     const std::weak_ptr<Pair> weak = pair;
-    auto send = [this, weak, bytes, closeAfter] {
+    auto send = [this, weak, bytes, closeAfter, requestIndex] {
         auto p = weak.lock();
-        if (!p || !p->client) {
+        if (!p || !p->client || p->client->state() != QAbstractSocket::ConnectedState) {
             return;
         }
         p->client->write(bytes);
+        if (requestIndex >= 0) {
+            m_requests[static_cast<std::size_t>(requestIndex)].replyFunctionCode =
+                static_cast<quint8>(bytes[7]);
+        }
         if (closeAfter) {
             p->client->flush();
             drop(p);

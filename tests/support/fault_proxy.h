@@ -61,9 +61,12 @@ public:
         int functionCode = 0;       ///< -1 for a frame that is no Modbus request (bad MBAP)
         int address = -1;           ///< start address (FC 01–06, 15, 16), else -1
         int count = 0;              ///< quantity (FC 01–04, 15, 16), 1 for FC 05/06
-        QVector<quint16> registers; ///< values written (FC 06, 16)
+        QVector<quint16> registers; ///< values written (FC 06, 16; FC 05: 0xFF00 or 0)
         Fault fault = Fault::None;  ///< what the proxy did to it
         bool forwarded = false;     ///< it reached the server
+        /// The function code of the server's reply as handed to the client while it was still
+        /// connected (with 0x80 for an exception); 0 while none was.
+        int replyFunctionCode = 0;
     };
 
     /// Called for every request, after it was recorded and before its fate is decided: the hook
@@ -117,15 +120,17 @@ private:
         QByteArray fromServer;
         QByteArray toServerBacklog;           ///< client bytes until the upstream connection is up
         std::map<quint16, Fault> replyFaults; ///< transaction → fault for its reply
-        bool mute = false;                    ///< after a Truncate: nothing more goes to the client
+        std::map<quint16, std::size_t> forwarded; ///< transaction → index in requests()
+        bool mute = false; ///< after a Truncate: nothing more goes to the client
     };
 
     void onNewConnection();
     void onClientData(const std::shared_ptr<Pair>& pair);
     void onServerData(const std::shared_ptr<Pair>& pair);
     void handleRequest(const std::shared_ptr<Pair>& pair, const QByteArray& frame);
+    /// `requestIndex`: the request (in requests()) whose unchanged reply `bytes` is, or -1.
     void sendToClient(const std::shared_ptr<Pair>& pair, const QByteArray& bytes,
-                      bool closeAfter = false);
+                      bool closeAfter = false, std::ptrdiff_t requestIndex = -1);
     void drop(const std::shared_ptr<Pair>& pair);
 
     quint16 m_upstreamPort = 0;

@@ -2,7 +2,8 @@
 
 /// A ProgramRobotPort with no robot (DESIGN.md §7; `deltactl run --dry-run`, the runner tests):
 /// every joint target is accepted at once and reached after the time its slowest joint needs at
-/// the commanded speed (or at once with Options::instant); outputs are stored and read back;
+/// the commanded speed (or at once with Options::instant); outputs are acknowledged at once,
+/// stored and read back;
 /// inputs are set by the owner, now or at a scheduled time. Everything sent is logged.
 ///
 /// Drive it with the runner from one clock: `port.advance(t); runner.tick(t);` or use
@@ -57,7 +58,7 @@ public:
 
     void sendJointTarget(const JointAngles& targetDeg, const Eigen::Vector3d& speedsDegPerS,
                          std::uint16_t sequence) override;
-    void setOutput(IoSignal signal, int index, bool on) override;
+    void setOutput(IoSignal signal, int index, bool on, std::uint32_t write) override;
     bool readSignal(IoSignal signal, int index) const override;
     /// Interpolated linearly along the move in flight.
     JointAngles currentAngles() const override;

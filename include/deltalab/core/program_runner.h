@@ -11,7 +11,7 @@
 ///     Running --pause() / PAUSE----> Paused (a move in flight finishes; nothing new is sent)
 ///     Paused  --resume()-----------> Running        Paused --step()--> one statement, Paused
 ///     Running/Paused --abort() / ABORT--> Aborted (nothing more is sent)
-///     Running --END of the main program or its last line--> Finished
+///     Running --END of the main program or its last line, every output acknowledged--> Finished
 ///     Running/Paused --run-time error or onLinkLost()--> Failed; error() has the line
 ///
 /// One tick executes statements until one has to wait (a move, a WAIT) or until
@@ -30,6 +30,17 @@
 ///   the target is reached or (1 − k/200) of the move's planned time has passed, so the next
 ///   motion supersedes the end of this one (a blend by early switching, no corner geometry).
 ///
+/// Outputs (RO/DO, and the end of a PULSE) do not hold the program up: it goes on at once and
+/// the robot receives them in program order with the targets (the port's contract). But the
+/// program is finished only when every output it wrote was acknowledged (and every PULSE is
+/// over); an output refused or lost (onOutputWritten with ok = false, or the link lost while it
+/// was unanswered) is a run-time error at the output's own line.
+///
+/// Signals the robot does not have (ProgramRobotPort::signalProblem: the original register block
+/// has only RO[1] and RI[1]) are a run-time error at the line that uses them, raised before
+/// anything of the program is sent: start() looks through the whole program (a CALLed program
+/// when it is loaded) and the first tick fails at the first such line.
+///
 /// Sequence numbers: every target carries a fresh one (1…65535, 0 skipped); events of other
 /// numbers are stale and ignored. Re-entrancy: event inputs only record what happened, so the
 /// port (a synchronous fake) and the listener may call them at any time; tick() called from
@@ -38,6 +49,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <deque>
 #include <functional>
 #include <map>
 #include <optional>
@@ -142,6 +154,9 @@ public:
     void onTargetAccepted(std::uint16_t sequence);
     void onTargetRefused(std::uint16_t sequence, const std::string& reason);
     void onReached(std::uint16_t sequence);
+    /// The answer to ProgramRobotPort::setOutput's `write`: acknowledged (ok), or refused or
+    /// lost (`reason` says why), which fails the program at the output's line.
+    void onOutputWritten(std::uint32_t write, bool ok, const std::string& reason);
     void onLinkLost();
     void onLinkRestored();
     /// Inputs changed: nothing to do now, the next tick re-evaluates a WAIT (kept for symmetry).
@@ -168,6 +183,8 @@ public:
     int userTool() const { return m_userTool; }
     /// Statements completed since start().
     std::size_t statementsExecuted() const { return m_executed; }
+    /// Outputs written and not yet acknowledged by the robot.
+    std::size_t outputsUnacknowledged() const { return m_outputs.size(); }
 
 private:
     /// A program with its labels and FOR/ENDFOR pairs resolved.
@@ -213,6 +230,15 @@ private:
         IoSignal signal;
         int index;
         double offS;
+        std::size_t program; ///< where the PULSE was written (for an error of its end)
+        SourcePos pos;
+    };
+    /// An output written and not yet acknowledged.
+    struct PendingOutput {
+        std::uint32_t write = 0;
+        std::size_t program = 0;
+        SourcePos pos;
+        std::string text; ///< "RO[1]=ON"
     };
 
     void run();
@@ -222,6 +248,15 @@ private:
     void sendSegment();
     void finishStatement();
     void fail(const std::string& message);
+    /// fail() at another statement than the current one (an output answered late).
+    void failAt(std::size_t program, SourcePos pos, const std::string& message);
+    /// Writes an output the robot has: the port call, remembered until it is acknowledged as
+    /// written at `program`/`pos`.
+    void writeOutput(IoSignal signal, int index, bool on, std::size_t program, SourcePos pos,
+                     std::string text);
+    /// The first statement of `program` that uses a signal the robot does not have, with the
+    /// reason; nullopt when every signal it uses exists.
+    std::optional<std::pair<SourcePos, std::string>> missingSignal(const Program& program) const;
     void notify(RunEventType type, std::string message = {}, std::uint16_t sequence = 0);
     std::optional<double> eval(const Expr& e);
     void takeBranch(const Branch& b, std::size_t returnLine);
@@ -229,6 +264,10 @@ private:
     bool call(const std::string& name, std::size_t returnLine, const std::vector<Expr>& args);
     std::optional<double> argument(int index);
     std::optional<double> groupValue(RefKind kind, int index);
+    /// Why the robot cannot read or write GI/GO[index] (one of its 8 bits is missing), or nullopt.
+    std::optional<std::string> groupProblem(RefKind kind, int index) const;
+    /// The same for any I/O reference (RI/DI/RO/DO/GI/GO); nullopt for registers, flags, …
+    std::optional<std::string> refProblem(RefKind kind, int index) const;
     void setOutputs(const ins::Output& o);
     void executeTimer(const ins::Timer& t);
     bool resolveTarget(const MotionStatement& m, JointAngles* angles);
@@ -264,6 +303,10 @@ private:
     std::map<int, PositionRegister> m_posRegisters;
     Wait m_wait;
     std::vector<Pulse> m_pulses;
+    std::deque<PendingOutput> m_outputs; ///< written, not yet acknowledged, oldest first
+    std::uint32_t m_nextWrite = 1;
+    /// A signal the robot does not have, found by start(): the first tick fails there.
+    std::optional<std::pair<SourcePos, std::string>> m_startProblem;
     JointAngles m_pose = JointAngles::Zero(); ///< last commanded target [deg]
     int m_override = 100;
     int m_userFrame = 0;

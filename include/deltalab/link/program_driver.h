@@ -5,9 +5,14 @@
 /// RobotLink::sendJointTarget, RO/DO to RobotLink::writeCoil at the addresses of
 /// core::regs, signals and the current pose come from RobotLink::lastFeedback() — and it feeds
 /// the runner the link's events (accepted, refused, reached by sequence; link lost / restored
-/// from stateChanged). While a program is active a QTimer calls the runner's step function
-/// every tickInterval with a QElapsedTimer clock. It adds what a step function without a
-/// robot cannot have: a motion timeout (a target not reached in time stops the program).
+/// from stateChanged; coilWritten for the outputs). While a program is active a QTimer calls the
+/// runner's step function every tickInterval with a QElapsedTimer clock, and every answer of
+/// the robot (reached, an output acknowledged, new feedback) calls it at once, so the next
+/// command goes out right after the answer that allows it. It adds what a step function
+/// without a robot cannot have: a motion timeout (a target not reached in time stops the
+/// program). The robot gets outputs and targets in program order (the link keeps the order
+/// of its commands), and the program ends at END only once the robot acknowledged every
+/// output; against the original register block only RO[1] and RI[1] exist (signalProblem).
 ///
 /// Sequence numbers: the runner numbers its targets from 1 in every driver; the link gets
 /// numbers continuing after the robot's last completed move (taken at start()), mapped back to
@@ -95,13 +100,16 @@ private:
     // core::ProgramRobotPort
     void sendJointTarget(const core::JointAngles& targetDeg, const Eigen::Vector3d& speedsDegPerS,
                          std::uint16_t sequence) override;
-    void setOutput(core::IoSignal signal, int index, bool on) override;
+    void setOutput(core::IoSignal signal, int index, bool on, std::uint32_t write) override;
+    std::optional<std::string> signalProblem(core::IoSignal signal, int index) const override;
     bool readSignal(core::IoSignal signal, int index) const override;
     core::JointAngles currentAngles() const override;
 
     void makeRunner(const core::DeltaKinematics& kinematics);
     void onRunnerEvent(const core::tp::RunEvent& event);
     void onTick();
+    /// onTick() now, while a program is active.
+    void tickNow();
     void onLinkStateChanged(LinkState state);
     void onMotionTimeout();
     void holdRobot();
@@ -125,8 +133,13 @@ private:
     quint16 m_linkSequence = 0;                   ///< last link sequence used
     quint16 m_lastLinkSequence = 0;               ///< of the target in flight
     std::map<quint16, std::uint16_t> m_sequences; ///< link → runner, recent targets only
-    std::vector<std::uint16_t> m_reachedPending;  ///< runner sequences reached, until feedback
-    std::map<int, bool> m_writtenCoils;           ///< coil → value until the write is done
+    /// The last write of a coil, until the robot answered it.
+    struct WrittenCoil {
+        bool on = false;
+        quint64 requestId = 0;
+    };
+    std::map<int, WrittenCoil> m_writtenCoils;       ///< coil address → its last write
+    std::map<quint64, std::uint32_t> m_outputWrites; ///< link request id → the runner's write
     core::JointAngles m_commanded = core::JointAngles::Zero(); ///< last target sent [deg]
 };
 

@@ -10,7 +10,9 @@
 /// getters (state(), lastFeedback()) are updated from those signals, so they are read and
 /// written only in the RobotLink's thread.
 ///
-/// Behaviour (DESIGN.md §4, §9): at most one request in flight; targets coalesce (latest wins);
+/// Behaviour (DESIGN.md §4, §9): at most one request in flight; commands (targets, coil and
+/// register writes, register reads) reach the wire in the order they were issued, and only a
+/// target issued directly after another one not yet sent replaces it (jogging: latest wins);
 /// feedback polled on a timer; on connect it detects whether the server has the DeltaLab
 /// extension or only the original block and works with both; "position reached" is trusted
 /// only from a read sent after the target was acknowledged that also shows the move's
@@ -47,13 +49,17 @@ public:
     void disconnectFrom();
 
     /// Commands a joint move: target θ [deg], joint speed limits [deg/s] (0 = robot default),
-    /// sequence number. Replaces a target not yet sent (jogging: latest wins).
+    /// sequence number. Replaces the target issued just before it if that one is not yet sent
+    /// and nothing was issued in between (jogging: latest wins).
     void sendJointTarget(const core::JointAngles& targetDeg, const Eigen::Vector3d& speedsDegPerS,
                          quint16 sequence);
     /// Speed override [%] (1–100) written with every following move.
     void setOverride(int percent);
-    /// Writes one coil (effector, RO, DO): address from core::regs.
-    void writeCoil(int address, bool on);
+    /// Writes one coil (effector, RO, DO): address from core::regs. Goes to the robot in its
+    /// place among the targets and register writes issued before and after it, and is never
+    /// merged with another write. Returns the request id that coilWritten will carry; the
+    /// answer always comes (ok = false when not Connected or lost with the connection).
+    quint64 writeCoil(int address, bool on);
     /// Feedback poll period [ms].
     void setPollInterval(int milliseconds);
     /// Reads `count` (1–125) holding registers from `address` (FC03), e.g. the virtual robot's
@@ -90,7 +96,9 @@ signals:
     /// for 04 or 06, which the link answers by sending the target again.
     void targetRefused(quint16 sequence, int exceptionCode, const QString& reason);
     void positionReached(quint16 sequence);
-    void coilWritten(int address, bool on, bool ok, const QString& error);
+    /// The answer to writeCoil(): acknowledged by the robot (ok), or refused / lost with a
+    /// one-line `error`.
+    void coilWritten(int address, bool on, bool ok, const QString& error, quint64 requestId);
     /// The answer to readHoldingRegisters(): `values` has the requested count when ok, and is
     /// empty with a one-line `error` (exception, timeout, not connected) otherwise.
     void holdingRegistersRead(quint64 requestId, const QVector<quint16>& values, bool ok,

@@ -1,0 +1,44 @@
+#include <deltalab/core/program_robot_port.h>
+#include <deltalab/core/register_map.h>
+
+namespace deltalab::core {
+
+const char* toString(IoSignal signal) {
+    switch (signal) {
+    case IoSignal::RI:
+        return "RI";
+    case IoSignal::DI:
+        return "DI";
+    case IoSignal::RO:
+        return "RO";
+    case IoSignal::DO:
+        return "DO";
+    }
+    return "?";
+}
+
+int signalCountInMap(IoSignal signal) {
+    switch (signal) {
+    case IoSignal::RI:
+        return 1; // the effector sensor, coil 2
+    case IoSignal::DI:
+        return regs::kDigitalInputCount;
+    case IoSignal::RO:
+        return regs::kRobotOutputCount;
+    case IoSignal::DO:
+        return regs::kDigitalOutputCount;
+    }
+    return 0;
+}
+
+std::optional<std::string> ProgramRobotPort::signalProblem(IoSignal signal, int index) const {
+    const int count = signalCountInMap(signal);
+    if (index >= 1 && index <= count) {
+        return std::nullopt;
+    }
+    const std::string name = toString(signal);
+    return name + "[" + std::to_string(index) + "] is not in the register map (" + name +
+           (count == 1 ? "[1] only" : "[1.." + std::to_string(count) + "]") + ")";
+}
+
+} // namespace deltalab::core
