@@ -2,7 +2,8 @@
 #   deltalab::sim_model  pure C++17, no Qt: the robot's physics, its register map and the
 #                        Modbus TCP protocol engine (bytes in → bytes out; unit-tested, fuzzable)
 #   deltalab::sim        Qt Core + Network: the TCP transport, real-time clock, config file,
-#                        fault injection — VirtualRobotServer, embeddable by the GUI
+#                        fault injection — VirtualRobotServer, embeddable by the GUI, and
+#                        LabServer, a lab's robots over worker threads
 #   deltasim             the program (DESIGN.md §8)
 add_library(deltalab_sim_model
     robot_model.cpp
@@ -16,6 +17,7 @@ target_link_libraries(deltalab_sim_model PUBLIC deltalab::core PRIVATE deltalab:
 add_library(deltalab_sim
     sim_config.cpp
     virtual_robot_server.cpp
+    lab_server.cpp
     ${PROJECT_SOURCE_DIR}/include/deltalab/sim/virtual_robot_server.h)
 add_library(deltalab::sim ALIAS deltalab_sim)
 set_target_properties(deltalab_sim PROPERTIES AUTOMOC ON)
@@ -24,7 +26,7 @@ target_link_libraries(deltalab_sim
     PRIVATE deltalab::warnings)
 
 # The command line lives in a library so that tests parse arguments without a process.
-add_library(deltalab_sim_app app/sim_options.cpp)
+add_library(deltalab_sim_app app/sim_options.cpp app/lab_setup.cpp)
 add_library(deltalab::sim_app ALIAS deltalab_sim_app)
 target_include_directories(deltalab_sim_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/app)
 target_link_libraries(deltalab_sim_app PUBLIC deltalab::sim PRIVATE deltalab::warnings)

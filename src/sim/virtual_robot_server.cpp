@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <deque>
+#include <sys/socket.h>
 #include <utility>
 
 #include <QPointer>
@@ -40,7 +41,7 @@ public:
         delayTimer.setSingleShot(true);
         unreadTimer.setSingleShot(true);
         delayClock.start();
-        sinceRequest.start();
+        quiet.start();
     }
 
     /// The protocol engine's view of this connection: observers may only read.
@@ -65,16 +66,14 @@ public:
     bool paused = false;
     /// Closes the connection when its current incomplete frame is frameTimeoutMs old.
     QTimer frameTimer;
-    /// Closes the connection when no (first) request comes in time…
+    /// Closes the connection when no (first) request comes in time.
     QTimer idleTimer;
-    /// …saying this.
-    QString idleReason;
     /// Closes a paused connection when none of its replies leaves for unreadTimeoutMs.
     QTimer unreadTimer;
     QTimer delayTimer;
     QElapsedTimer delayClock;
-    /// Since the last complete request (or the connection, before the first one).
-    QElapsedTimer sinceRequest;
+    /// Since the last complete request or held-back reply (or the connection, before either).
+    QElapsedTimer quiet;
     std::deque<std::pair<qint64, QByteArray>> delayed; ///< (due [ms of delayClock], reply)
     qint64 delayedBytes = 0;                           ///< bytes in `delayed`
 };
@@ -102,6 +101,15 @@ QTcpServer* VirtualRobotServer::openPort(const QHostAddress& address, std::uint1
     auto* server = new QTcpServer(this);
     connect(server, &QTcpServer::newConnection, this,
             [this, server, readOnly] { onNewConnection(server, readOnly); });
+    // Qt stops accepting on a port after an error such as EMFILE; the clients already
+    // connected are served on, and the port listens again once descriptors may be free.
+    connect(server, &QTcpServer::acceptError, this, [this, server](QAbstractSocket::SocketError) {
+        emit warning(QString("cannot accept a connection on port %1: %2; trying again in %3 ms")
+                         .arg(server->serverPort())
+                         .arg(server->errorString())
+                         .arg(kAcceptRetryMs));
+        QTimer::singleShot(kAcceptRetryMs, server, [server] { server->resumeAccepting(); });
+    });
     if (!server->listen(address, port)) {
         m_error = QString("cannot listen on %1:%2: %3")
                       .arg(address.toString())
@@ -221,7 +229,7 @@ void VirtualRobotServer::onNewConnection(QTcpServer* server, bool readOnly) {
                 // likely a real client than the one that has said nothing.
                 closeConnection(idle,
                                 QString("made room for a new connection (idle for %1 ms)")
-                                    .arg(idle->sinceRequest.elapsed()),
+                                    .arg(idle->quiet.elapsed()),
                                 true);
             } else {
                 // The cap: refuse politely (FIN) and let the socket go when the peer has gone.
@@ -250,16 +258,13 @@ void VirtualRobotServer::onNewConnection(QTcpServer* server, bool readOnly) {
                 [this, c] { closeConnection(c, "closed by the client", false); });
         connect(&c->frameTimer, &QTimer::timeout, this,
                 [this, c] { closeConnection(c, "incomplete frame timed out", true); });
-        connect(&c->idleTimer, &QTimer::timeout, this, [this, c] {
-            const QString reason = c->idleReason; // a copy: closing deletes `c`
-            closeConnection(c, reason, false);
-        });
+        connect(&c->idleTimer, &QTimer::timeout, this, [this, c] { onIdleTimeout(c); });
         connect(&c->unreadTimer, &QTimer::timeout, this, [this, c] {
             closeConnection(c, QString("replies unread for %1 ms").arg(m_config.unreadTimeoutMs),
                             true);
         });
         connect(&c->delayTimer, &QTimer::timeout, this, [this, c] { onDelayedRepliesDue(c); });
-        restartIdleTimer(c);
+        armIdleTimer(c);
         emit clientConnected(c->peer);
         if (socket->bytesAvailable() > 0) {
             onReadyRead(c);
@@ -274,7 +279,7 @@ VirtualRobotServer::Connection* VirtualRobotServer::evictionCandidate(bool readO
         if (c->readOnly != readOnly) {
             continue;
         }
-        const qint64 idleMs = c->sinceRequest.elapsed();
+        const qint64 idleMs = c->quiet.elapsed();
         // A client that polls (the pendant, deltactl) keeps its place; one that has said
         // nothing yet, or nothing for as long as a newcomer gets for its first request, does
         // not.
@@ -305,6 +310,10 @@ bool VirtualRobotServer::injectException() {
 void VirtualRobotServer::onReadyRead(Connection* c) {
     if (c->paused) {
         return; // the bytes wait in the (bounded) socket buffer and the kernel
+    }
+    if (m_clock.isActive()) {
+        // The steps owed since the last tick first: a reply shows the robot as it is now.
+        onClockTick();
     }
     const std::uint64_t requestsBefore = c->requests;
     std::size_t offset = 0;
@@ -345,8 +354,10 @@ void VirtualRobotServer::onReadyRead(Connection* c) {
     c->buffer.erase(c->buffer.begin(), c->buffer.begin() + static_cast<std::ptrdiff_t>(offset));
     const bool frameCompleted = c->requests != requestsBefore;
     if (frameCompleted) {
-        c->sinceRequest.restart();
-        restartIdleTimer(c);
+        c->quiet.restart();
+        if (requestsBefore == 0) {
+            armIdleTimer(c); // from the first-request limit to the idle one
+        }
     }
     if (c->paused || c->buffer.empty()) {
         // Paused, the buffer holds whole frames we have not read yet: our wait, not the
@@ -403,7 +414,7 @@ void VirtualRobotServer::sendReply(Connection* c, std::vector<std::uint8_t> repl
                      static_cast<qsizetype>(reply.size()));
     const int delay = c->takesTransportFaults() ? m_config.transport.replyDelayMs : 0;
     if (delay <= 0) {
-        c->socket->write(bytes);
+        writeOut(c, bytes);
         return;
     }
     // Delayed replies keep their order: one queue per connection, one timer for its head.
@@ -414,30 +425,73 @@ void VirtualRobotServer::sendReply(Connection* c, std::vector<std::uint8_t> repl
     }
 }
 
+void VirtualRobotServer::writeOut(Connection* c, const QByteArray& bytes) {
+    const char* data = bytes.constData();
+    qsizetype size = bytes.size();
+    if (c->socket->bytesToWrite() == 0) {
+        // Straight to the kernel when nothing waits before it: through Qt's buffer every reply
+        // would cost a write notifier turned on and off and one more event-loop pass, which
+        // with a lab of robots in one loop is most of a request's cost. What the kernel does
+        // not take, and any error, goes the Qt way (order kept, errors reported there).
+        const ssize_t n = ::send(static_cast<int>(c->socket->socketDescriptor()), data,
+                                 static_cast<std::size_t>(size), MSG_NOSIGNAL | MSG_DONTWAIT);
+        if (n == size) {
+            return;
+        }
+        if (n > 0) {
+            data += n;
+            size -= n;
+        }
+    }
+    c->socket->write(data, size);
+}
+
 void VirtualRobotServer::onDelayedRepliesDue(Connection* c) {
     const qint64 now = c->delayClock.elapsed();
     while (!c->delayed.empty() && c->delayed.front().first <= now) {
         c->delayedBytes -= c->delayed.front().second.size();
-        c->socket->write(c->delayed.front().second);
+        writeOut(c, c->delayed.front().second);
         c->delayed.pop_front();
     }
     if (!c->delayed.empty()) {
         c->delayTimer.start(static_cast<int>(std::max<qint64>(1, c->delayed.front().first - now)));
     }
     // A client waiting for a reply we held back is not idle: count from the reply.
-    restartIdleTimer(c);
+    c->quiet.restart();
 }
 
-void VirtualRobotServer::restartIdleTimer(Connection* c) {
+int VirtualRobotServer::idleLimitMs(const Connection* c, QString* reason) const {
     const int idleMs = m_config.idleTimeoutMs;
     const int firstMs = m_config.firstRequestTimeoutMs;
     // Before the first request, the shorter of the two applies.
     if (c->requests == 0 && firstMs > 0 && (idleMs == 0 || firstMs < idleMs)) {
-        c->idleReason = QString("no request within %1 ms").arg(firstMs);
-        c->idleTimer.start(firstMs);
-    } else if (idleMs > 0) {
-        c->idleReason = QString("idle for %1 ms").arg(idleMs);
-        c->idleTimer.start(idleMs);
+        *reason = QString("no request within %1 ms").arg(firstMs);
+        return firstMs;
+    }
+    *reason = QString("idle for %1 ms").arg(idleMs);
+    return idleMs;
+}
+
+void VirtualRobotServer::armIdleTimer(Connection* c) {
+    QString reason;
+    const int limitMs = idleLimitMs(c, &reason);
+    if (limitMs <= 0) {
+        c->idleTimer.stop();
+        return;
+    }
+    // Not restarted by every request (a timer restart per request costs more than the
+    // request): it fires at the deadline the last activity it saw gave, and looks again.
+    const qint64 leftMs = limitMs - c->quiet.elapsed();
+    c->idleTimer.start(static_cast<int>(std::max<qint64>(1, leftMs)));
+}
+
+void VirtualRobotServer::onIdleTimeout(Connection* c) {
+    QString reason;
+    const int limitMs = idleLimitMs(c, &reason);
+    if (limitMs > 0 && c->quiet.elapsed() >= limitMs) {
+        closeConnection(c, reason, false);
+    } else {
+        armIdleTimer(c);
     }
 }
 

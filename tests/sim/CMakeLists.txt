@@ -23,6 +23,7 @@ add_executable(deltalab_sim_server_tests
     test_sim_server.cpp
     test_sim_peers.cpp
     test_sim_memory.cpp
+    test_lab_server.cpp
     test_deltasim_program.cpp)
 target_link_libraries(deltalab_sim_server_tests
     PRIVATE deltalab::sim deltalab::sim_app deltalab::test_support deltalab::warnings Qt6::Test

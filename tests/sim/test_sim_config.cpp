@@ -174,6 +174,11 @@ TEST(SimOptions, FlagsSetTheConfig) {
     EXPECT_EQ(o.config.robot.faults.stuckSensor, deltalab::sim::ModelFaults::StuckSensor::StuckOff);
     EXPECT_EQ(o.config.wordOrder, deltalab::core::regs::WordOrder::CDAB);
     EXPECT_DOUBLE_EQ(parseSimOptions({"--instant"}).config.timeFactor, 0.0);
+    const auto lab = parseSimOptions({"--port", "0", "--robots", "1000", "--threads", "2"});
+    ASSERT_TRUE(lab.ok()) << lab.error.toStdString();
+    EXPECT_EQ(lab.robots, 1000);
+    EXPECT_EQ(lab.threads, 2);
+    EXPECT_EQ(parseSimOptions({}).threads, 0) << "0 = one per core";
 }
 
 struct BadArgs {
@@ -195,6 +200,8 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         // A negative number is the option's value (and then judged), never an option.
         BadArgs{"NegativePort", {"--port", "-1"}, "--port -1: expected a port"},
+        BadArgs{"TooManyRobots", {"--robots", "1001"}, "--robots 1001: expected 1 to 1000 robots"},
+        BadArgs{"NoThreads", {"--threads", "0"}, "--threads 0: expected 1 to 256 threads"},
         BadArgs{"NegativeNoise", {"--encoder-noise", "-0.5"}, "--encoder-noise -0.5"},
         BadArgs{"NegativeSpeed", {"--speed", "-2"}, "--speed -2"},
         BadArgs{"Unknown", {"--fast"}, "unknown argument '--fast'"},

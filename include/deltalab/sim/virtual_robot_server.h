@@ -62,6 +62,9 @@ public:
     /// At most this many received bytes are buffered per connection by Qt [bytes]; beyond it
     /// the kernel's receive window holds the rest.
     static constexpr qint64 kReadBufferBytes = 4 * 1024;
+    /// After a failed accept (e.g. no file descriptor left) the port listens again this much
+    /// later [ms].
+    static constexpr int kAcceptRetryMs = 1000;
 
     explicit VirtualRobotServer(const SimConfig& config = SimConfig::labDefaults(),
                                 QObject* parent = nullptr);
@@ -108,6 +111,9 @@ signals:
     /// "idle for N ms", "no request within N ms", "replies unread for N ms", "made room for
     /// a new connection"). An observer's `peer` ends in " (observer)".
     void clientDisconnected(const QString& peer, const QString& reason);
+    /// Something went wrong that the server gets over by itself, e.g. a connection it could
+    /// not accept (too many open files); it tries again kAcceptRetryMs later.
+    void warning(const QString& message);
 
 private:
     class Connection;
@@ -126,7 +132,13 @@ private:
     void removeConnection(Connection* connection);
     void sendReply(Connection* connection, std::vector<std::uint8_t> reply);
     void onDelayedRepliesDue(Connection* connection);
-    void restartIdleTimer(Connection* connection);
+    /// Writes a reply out, in order behind anything Qt still buffers.
+    void writeOut(Connection* connection, const QByteArray& bytes);
+    /// The idle limit that applies now (first request, or idle) [ms], 0 = none, and the
+    /// reason a close for it gives.
+    int idleLimitMs(const Connection* connection, QString* reason) const;
+    void armIdleTimer(Connection* connection);
+    void onIdleTimeout(Connection* connection);
     bool injectException();
 
     SimConfig m_config;

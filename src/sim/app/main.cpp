@@ -1,19 +1,19 @@
 // deltasim: the virtual delta robot as a program (DESIGN.md §5, §8). One process, N robots,
 // each a VirtualRobotServer on its own port (and its own read-only observer port when asked),
-// all driven by this thread's event loop.
+// spread over worker threads by a LabServer; this thread only starts them, prints, and stops.
 
 #include <csignal>
 #include <cstdio>
-#include <memory>
 #include <sys/socket.h>
 #include <unistd.h>
-#include <vector>
 
 #include <QCoreApplication>
 #include <QSocketNotifier>
 
+#include <deltalab/sim/lab_server.h>
 #include <deltalab/sim/virtual_robot_server.h>
 
+#include "lab_setup.h"
 #include "sim_options.h"
 
 namespace {
@@ -65,49 +65,32 @@ int main(int argc, char* argv[]) {
         QCoreApplication::quit();
     });
 
-    std::vector<std::unique_ptr<deltalab::sim::VirtualRobotServer>> robots;
+    QString limitError;
+    if (!deltalab::sim::raiseFileLimit(options, &limitError)) {
+        std::fprintf(stderr, "error: %s\n", limitError.toUtf8().constData());
+        return 3;
+    }
+    deltalab::sim::LabServer lab(options.threads);
     for (int i = 0; i < options.robots; ++i) {
-        deltalab::sim::SimConfig config = options.config;
-        if (config.port != 0) {
-            config.port = static_cast<std::uint16_t>(config.port + i);
-        }
-        if (config.observerPort && *config.observerPort != 0) {
-            config.observerPort = static_cast<std::uint16_t>(*config.observerPort + i);
-        }
-        auto robot = std::make_unique<deltalab::sim::VirtualRobotServer>(config);
-        if (options.verbose) {
-            const int number = i + 1;
-            QObject::connect(robot.get(), &deltalab::sim::VirtualRobotServer::clientConnected, &app,
-                             [number](const QString& peer) {
-                                 std::fprintf(stderr, "robot %d: %s connected\n", number,
-                                              peer.toUtf8().constData());
-                             });
-            QObject::connect(robot.get(), &deltalab::sim::VirtualRobotServer::clientDisconnected,
-                             &app, [number](const QString& peer, const QString& reason) {
-                                 std::fprintf(stderr, "robot %d: %s disconnected: %s\n", number,
-                                              peer.toUtf8().constData(),
-                                              reason.toUtf8().constData());
-                             });
-        }
+        const int number = i + 1;
+        const deltalab::sim::LabServer::Ports ports = lab.addRobot(
+            deltalab::sim::robotConfig(options, i), [&](deltalab::sim::VirtualRobotServer& robot) {
+                deltalab::sim::logRobot(robot, number, options.verbose);
+            });
         // Both ports are bound before either line is printed: a line means "connect now".
-        if (!robot->listen(config.bind, config.port) ||
-            (config.observerPort && !robot->listenObserver(config.bind, *config.observerPort))) {
-            std::fprintf(stderr, "error: %s\n", robot->errorString().toUtf8().constData());
+        if (!ports.ok()) {
+            std::fprintf(stderr, "error: %s\n", ports.error.toUtf8().constData());
             return 3;
         }
-        std::printf("deltasim listening on %s:%u\n",
-                    robot->serverAddress().toString().toUtf8().constData(),
-                    unsigned{robot->serverPort()});
-        if (robot->isObserving()) {
+        std::printf("deltasim listening on %s:%u\n", ports.address.toString().toUtf8().constData(),
+                    unsigned{ports.port});
+        if (ports.observerPort != 0) {
             std::printf("deltasim observer on %s:%u\n",
-                        robot->observerAddress().toString().toUtf8().constData(),
-                        unsigned{robot->observerPort()});
+                        ports.address.toString().toUtf8().constData(),
+                        unsigned{ports.observerPort});
         }
         std::fflush(stdout);
-        robots.push_back(std::move(robot));
     }
 
-    const int rc = QCoreApplication::exec();
-    robots.clear(); // closes every connection before the application goes
-    return rc;
+    return QCoreApplication::exec(); // ~LabServer closes every connection before the app goes
 }

@@ -34,7 +34,7 @@ QString simUsage() {
     return QStringLiteral(
         "usage: deltasim [--bind ADDR] [--port P|0] [--observer-port P|0] [--unit U]\n"
         "                [--speed F | --instant] [--config FILE.json] [--robots N]\n"
-        "                [--max-connections N] [--idle-timeout-ms N] [timeouts] [fault flags]\n"
+        "                [--threads N] [--max-connections N] [timeouts] [fault flags]\n"
         "\n"
         "A virtual delta robot serving the DeltaLab register map over Modbus TCP.\n"
         "Prints \"deltasim listening on ADDR:PORT\" (one line per robot) once it accepts\n"
@@ -50,14 +50,17 @@ QString simUsage() {
         "  --speed F              simulated seconds per real second (default 1)\n"
         "  --instant              no dynamics: every target is reached at once\n"
         "  --config FILE.json     robot, server and fault settings (docs/register-map.md)\n"
-        "  --robots N             N independent robots on ports P, P+1, ... (default 1)\n"
+        "  --robots N             N independent robots on ports P, P+1, ... (default 1,\n"
+        "                         at most 1000, as the file-descriptor limit allows)\n"
+        "  --threads N            serve them from N worker threads (default: one per\n"
+        "                         core); each robot stays in one thread\n"
         "  --max-connections N    clients per robot and port (default 16); more are refused\n"
         "  --frame-timeout-ms N   close a client whose current incomplete frame is N ms\n"
         "                         old (default 2000)\n"
         "  --idle-timeout-ms N    close a client that sends no request for N ms\n"
         "                         (default 300000 = 5 min; 0 = never)\n"
         "  --first-request-timeout-ms N\n"
-        "                         close a client that sends no complete request within N ms\n"
+        "                         close a client that sends no whole request within N ms\n"
         "                         of connecting (default 5000; 0 = never); at the cap a\n"
         "                         newcomer replaces the longest-idle such client\n"
         "  --unread-timeout-ms N  stop reading from a client with more than 16 KiB of\n"
@@ -88,6 +91,7 @@ SimOptions parseSimOptions(const QStringList& arguments) {
                                 "--speed",
                                 "--config",
                                 "--robots",
+                                "--threads",
                                 "--max-connections",
                                 "--frame-timeout-ms",
                                 "--idle-timeout-ms",
@@ -191,11 +195,17 @@ SimOptions parseSimOptions(const QStringList& arguments) {
         } else if (name == "--instant") {
             c.timeFactor = 0;
         } else if (name == "--robots") {
-            if (!toInteger(value, 1, 256, &n)) {
-                bad("expected 1 to 256 robots");
+            if (!toInteger(value, 1, kMaxRobots, &n)) {
+                bad(QString("expected 1 to %1 robots").arg(kMaxRobots));
                 return o;
             }
             o.robots = static_cast<int>(n);
+        } else if (name == "--threads") {
+            if (!toInteger(value, 1, kMaxThreads, &n)) {
+                bad(QString("expected 1 to %1 threads").arg(kMaxThreads));
+                return o;
+            }
+            o.threads = static_cast<int>(n);
         } else if (name == "--max-connections") {
             if (!toInteger(value, 1, 1024, &n)) {
                 bad("expected 1 to 1024");

@@ -3,6 +3,11 @@
 /// deltasim's command line (DESIGN.md §8): defaults < --config FILE.json < flags.
 /// An option that takes a value always takes the next token, so negative numbers are values.
 
+/// The most robots one deltasim serves (each needs file descriptors: see lab_setup.h).
+constexpr int kMaxRobots = 1000;
+/// The most worker threads it serves them from.
+constexpr int kMaxThreads = 256;
+
 #include <QString>
 #include <QStringList>
 
@@ -13,6 +18,7 @@ namespace deltalab::sim {
 struct SimOptions {
     SimConfig config = SimConfig::labDefaults();
     int robots = 1;       ///< robots on consecutive ports (or each on a free port for --port 0)
+    int threads = 0;      ///< worker threads serving the robots; 0 = one per core
     bool verbose = false; ///< log connections to stderr
     bool help = false;
     QString error; ///< empty when the command line is usable
