@@ -10,6 +10,7 @@
 #include <deltalab/app/dimensions_window.h>
 #include <deltalab/app/robot_session.h>
 #include <deltalab/core/register_map.h>
+#include <deltalab/core/register_table.h>
 
 #include "background_task.h"
 #include "ui_dimensions_window.h"
@@ -26,11 +27,12 @@ namespace {
 
 namespace regs = core::regs;
 
-/// The robot's geometry block: f, e, rf, re then min, max per joint (floats, 2 registers each).
-constexpr int kRobotGeometryFirst = regs::kParGeometry;
-constexpr int kRobotGeometryCount =
-    regs::kParLimits + 3 * regs::kParLimitsStride - kRobotGeometryFirst;
-static_assert(kRobotGeometryCount == 20, "holding 142–161");
+/// The robot's geometry block (f, e, rf, re, the joint limits): the register table's rows of
+/// its Geometry page, one span read and written whole (the robot validates it whole).
+regs::Span geometrySpan() {
+    const std::vector<regs::Span> spans = regs::spansOf(regs::rowsOf(regs::Page::Geometry), 0);
+    return spans.size() == 1 ? spans.front() : regs::Span{};
+}
 
 /// Cells across the robot's reach when sampling the workspace: ~1 % volume accuracy, a few
 /// tens of milliseconds for any size of robot (the cell grows with the robot).
@@ -345,7 +347,8 @@ void DimensionsWindow::requestRobotGeometry() {
         robotLink.mapSupport() != link::MapSupport::Extended) {
         return;
     }
-    m_robotReadId = m_session.link().readHoldingRegisters(kRobotGeometryFirst, kRobotGeometryCount);
+    const regs::Span span = geometrySpan();
+    m_robotReadId = m_session.link().readHoldingRegisters(span.first, span.count);
 }
 
 void DimensionsWindow::onHoldingRegistersRead(quint64 requestId, const QVector<quint16>& values,
@@ -354,32 +357,26 @@ void DimensionsWindow::onHoldingRegistersRead(quint64 requestId, const QVector<q
         return; // someone else's read, or one this window no longer waits for
     }
     m_robotReadId = 0;
-    if (!ok || values.size() != kRobotGeometryCount) {
+    const regs::Span span = geometrySpan();
+    if (!ok || values.size() != span.count) {
         m_robotGeometry.reset();
         m_robotStatus = tr("Could not read the robot's dimensions: %1.").arg(error);
         showRobotReport();
         return;
     }
     const regs::WordOrder order = m_session.link().settings().wordOrder;
-    auto floatAt = [&](int address) {
-        const auto i = static_cast<qsizetype>(address - kRobotGeometryFirst);
-        return static_cast<double>(regs::decodeFloat(values[i], values[i + 1], order));
-    };
-    core::DeltaGeometry g;
-    g.f = floatAt(regs::kParGeometry);
-    g.e = floatAt(regs::kParGeometry + 2);
-    g.rf = floatAt(regs::kParGeometry + 4);
-    g.re = floatAt(regs::kParGeometry + 6);
-    for (int k = 0; k < 3; ++k) {
-        const int base = regs::kParLimits + k * regs::kParLimitsStride;
-        g.limits[idx(k)] = {floatAt(base), floatAt(base + 2)};
+    core::RobotParameters robot;
+    for (const regs::RegisterInfo* row : regs::rowsOf(regs::Page::Geometry)) {
+        const auto i = static_cast<qsizetype>(row->address - span.first);
+        row->set(robot, static_cast<double>(regs::decodeFloat(values[i], values[i + 1], order)));
     }
+    const core::DeltaGeometry& g = robot.geometry;
     if (g.f == 0.0 && g.e == 0.0 && g.rf == 0.0 && g.re == 0.0) {
         // A server with the extension map but no parameter block of ours (registers unused).
         m_robotGeometry.reset();
         m_robotStatus = tr("The robot does not report its dimensions (registers %1–%2 are zero).")
-                            .arg(kRobotGeometryFirst)
-                            .arg(kRobotGeometryFirst + kRobotGeometryCount - 1);
+                            .arg(span.first)
+                            .arg(span.first + span.count - 1);
     } else {
         m_robotGeometry = g;
     }
@@ -392,19 +389,19 @@ bool DimensionsWindow::sendToRobot() {
         robotLink.state() != link::LinkState::Connected) {
         return false;
     }
-    const core::DeltaGeometry& g = m_session.geometry();
-    std::array<double, kRobotGeometryCount / 2> floats{g.f, g.e, g.rf, g.re};
-    for (int k = 0; k < 3; ++k) {
-        floats[idx(4 + 2 * k)] = g.limits[idx(k)].minDeg;
-        floats[idx(5 + 2 * k)] = g.limits[idx(k)].maxDeg;
-    }
-    QVector<quint16> values;
-    for (const double v : floats) {
-        const auto words = regs::encodeFloat(static_cast<float>(v), robotLink.settings().wordOrder);
-        values << words[0] << words[1];
+    core::RobotParameters robot;
+    robot.geometry = m_session.geometry();
+    const regs::Span span = geometrySpan();
+    QVector<quint16> values(span.count);
+    for (const regs::RegisterInfo* row : regs::rowsOf(regs::Page::Geometry)) {
+        const auto words =
+            regs::encodeFloat(static_cast<float>(row->get(robot)), robotLink.settings().wordOrder);
+        const auto i = static_cast<qsizetype>(row->address - span.first);
+        values[i] = words[0];
+        values[i + 1] = words[1];
     }
     m_robotWriteError.clear();
-    m_robotWriteId = m_session.link().writeHoldingRegisters(kRobotGeometryFirst, values);
+    m_robotWriteId = m_session.link().writeHoldingRegisters(span.first, values);
     showRobotReport();
     return true;
 }

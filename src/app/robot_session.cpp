@@ -1,4 +1,6 @@
+#include <QCoreApplication>
 #include <QMetaObject>
+#include <QPointer>
 
 #include <deltalab/app/point_table_model.h>
 #include <deltalab/app/robot_session.h>
@@ -87,6 +89,34 @@ void RobotSession::disconnectRobot() {
 
 void RobotSession::setEmbeddedConfig(const sim::SimConfig& config) {
     m_embeddedConfig = config;
+}
+
+quint64
+RobotSession::setEmbeddedValues(const std::vector<std::pair<std::uint16_t, double>>& values) {
+    if (!m_embedded) {
+        return 0;
+    }
+    const quint64 id = m_nextEmbeddedRequest++;
+    sim::VirtualRobotServer* server = m_embedded;
+    QPointer<RobotSession> self(this);
+    // Runs in the robot's thread; the answer is queued back to this (GUI) thread. A call posted
+    // to a server deleted meanwhile is discarded with it.
+    QMetaObject::invokeMethod(
+        server,
+        [server, values, id, self] {
+            const QString why = QString::fromStdString(
+                server->registers().setValues(core::regs::Writer::Instructor, values));
+            QMetaObject::invokeMethod(
+                QCoreApplication::instance(),
+                [self, id, why] {
+                    if (self) {
+                        emit self->embeddedRequestFinished(id, why);
+                    }
+                },
+                Qt::QueuedConnection);
+        },
+        Qt::QueuedConnection);
+    return id;
 }
 
 void RobotSession::setGeometry(const core::DeltaGeometry& geometry) {

@@ -3,19 +3,15 @@
 
 #include <QCheckBox>
 #include <QComboBox>
-#include <QCoreApplication>
 #include <QDoubleSpinBox>
 #include <QGridLayout>
 #include <QLabel>
-#include <QMetaObject>
-#include <QPointer>
 #include <QPushButton>
 #include <QTime>
 
 #include <deltalab/app/robot_session.h>
 #include <deltalab/app/virtual_robot_window.h>
 #include <deltalab/core/register_map.h>
-#include <deltalab/sim/virtual_robot_server.h>
 
 #include "ui_virtual_robot_window.h"
 
@@ -24,12 +20,6 @@ namespace deltalab::app {
 namespace regs = core::regs;
 
 namespace {
-
-/// The parameter registers, read in two FC03 requests (the gap 182–189 is reserved).
-constexpr int kParamsFirst = regs::kParPid;                                       // 100
-constexpr int kParamsCount = regs::kParDriveEnable + 2 - regs::kParPid;           // 100–181
-constexpr int kFaultsFirst = regs::kParFaultDropAfter;                            // 190
-constexpr int kFaultsCount = regs::kHoldParametersEnd - regs::kParFaultDropAfter; // 190–201
 
 /// The editors take any number: the robot decides what it accepts.
 constexpr double kEditorLimit = 1e6;
@@ -58,6 +48,46 @@ QString refusalText(int exceptionCode, const QString& error) {
     }
 }
 
+QString text(const char* utf8) {
+    return QString::fromUtf8(utf8);
+}
+
+/// A row's meaning as a tooltip: a sentence.
+QString tooltipOf(const regs::RegisterInfo& row) {
+    QString tip = text(row.meaning);
+    if (!tip.isEmpty()) {
+        tip[0] = tip[0].toUpper();
+    }
+    return tip;
+}
+
+/// How a value the panel does not edit reads: its choice, what 0 means, or number and unit.
+QString format(const regs::RegisterInfo& row, double value) {
+    const double whole = std::round(value);
+    if (whole == value && std::abs(value) < 65536) {
+        const std::string name = row.choice(static_cast<int>(whole));
+        if (!name.empty()) {
+            return QString::fromStdString(name);
+        }
+    }
+    const QString number = QString::number(value, 'g', std::max(row.decimals, 4));
+    return *row.unit ? QStringLiteral("%1 %2").arg(number, text(row.unit)) : number;
+}
+
+/// Bits a register of flags has: enough for its largest value.
+int bitCount(const regs::RegisterInfo& row) {
+    int bits = 0;
+    while (bits < 16 && static_cast<double>(1 << bits) <= row.limits.hi) {
+        ++bits;
+    }
+    return bits;
+}
+
+/// A uint16 that is only off or on is a check box.
+bool isOnOff(const regs::RegisterInfo& row) {
+    return row.type == regs::Type::UInt16 && row.limits.lo == 0 && row.limits.hi == 1;
+}
+
 void addHeaderRow(QGridLayout* grid, int row) {
     for (int k = 0; k < 3; ++k) {
         auto* label = new QLabel(QObject::tr("Joint %1").arg(k + 1));
@@ -66,10 +96,10 @@ void addHeaderRow(QGridLayout* grid, int row) {
     }
 }
 
-void addLabels(QGridLayout* grid, int row, const QString& text, const QString& unit) {
-    grid->addWidget(new QLabel(text), row, kLabelColumn);
-    if (!unit.isEmpty()) {
-        grid->addWidget(new QLabel(unit), row, kUnitColumn);
+void addLabels(QGridLayout* grid, int row, const regs::RegisterInfo& info) {
+    grid->addWidget(new QLabel(text(info.name)), row, kLabelColumn);
+    if (*info.unit) {
+        grid->addWidget(new QLabel(text(info.unit)), row, kUnitColumn);
     }
 }
 
@@ -80,11 +110,28 @@ VirtualRobotWindow::VirtualRobotWindow(RobotSession& session, QWidget* parent)
     , m_session(session)
     , m_ui(std::make_unique<::Ui::VirtualRobotWindow>()) {
     m_ui->setupUi(this);
-    buildPages();
+    const std::pair<regs::Page, QGridLayout*> pages[] = {
+        {regs::Page::Status, m_ui->statusGrid}, {regs::Page::Mass, m_ui->massGrid},
+        {regs::Page::Motor, m_ui->motorGrid},   {regs::Page::Pid, m_ui->pidGrid},
+        {regs::Page::Faults, m_ui->faultsGrid},
+    };
+    std::vector<const regs::RegisterInfo*> shown;
+    for (const auto& [page, grid] : pages) {
+        buildPage(page, grid);
+        const auto rows = regs::rowsOf(page);
+        shown.insert(shown.end(), rows.begin(), rows.end());
+    }
+    // Reads do not cross a reserved block: a robot without the later ones still shows the rest.
+    m_spans = regs::spansOf(shown, 2);
+    buildInstructorControls();
 
     connect(m_ui->reloadButton, &QPushButton::clicked, this, &VirtualRobotWindow::reload);
     connect(m_ui->revertButton, &QPushButton::clicked, this, &VirtualRobotWindow::revert);
     connect(m_ui->applyButton, &QPushButton::clicked, this, &VirtualRobotWindow::apply);
+    connect(m_ui->applyFaultsButton, &QPushButton::clicked, this,
+            &VirtualRobotWindow::applyEmbeddedFaults);
+    connect(&m_session, &RobotSession::embeddedRequestFinished, this,
+            &VirtualRobotWindow::onEmbeddedRequestFinished);
 
     link::RobotLink& robotLink = m_session.link();
     connect(&robotLink, &link::RobotLink::stateChanged, this,
@@ -98,236 +145,130 @@ VirtualRobotWindow::VirtualRobotWindow(RobotSession& session, QWidget* parent)
 
 VirtualRobotWindow::~VirtualRobotWindow() = default;
 
-// ---- the pages ----
+// ---- the pages, from the register table ----
 
-void VirtualRobotWindow::buildPages() {
-    m_fields.reserve(64); // editors are found by address; this only avoids reallocations
-
-    // Status
-    QGridLayout* status = m_ui->statusGrid;
-    int row = 0;
-    addReadOnly(status, row++, tr("Time factor"), regs::kParTimeFactor, true,
-                tr("Simulated seconds per real second: 1 real time, more is faster, 0 instant "
-                   "(no dynamics). Read-only: deltasim --speed F or --instant."));
-    addHeaderRow(status, row++);
-    {
-        std::vector<QCheckBox*> drives;
-        for (int k = 0; k < 3; ++k) {
-            auto* box = new QCheckBox(tr("on"));
-            box->setObjectName(QStringLiteral("drive%1").arg(k + 1));
-            status->addWidget(box, row, kValueColumn + k);
-            drives.push_back(box);
+void VirtualRobotWindow::buildPage(regs::Page page, QGridLayout* grid) {
+    const std::vector<const regs::RegisterInfo*> rows = regs::rowsOf(page);
+    auto editable = [](const regs::RegisterInfo* r) {
+        return r->writable(regs::Writer::Student);
+    };
+    int gridRow = 0;
+    // What the robot reports (or an instructor sets) first, then the editors.
+    for (const regs::RegisterInfo* r : rows) {
+        if (!editable(r)) {
+            addReadOnly(grid, gridRow++, *r);
         }
-        addLabels(status, row++, tr("Drive powered"), {});
-        addWord(regs::kParDriveEnable, tr("drive enable"), drives);
     }
-    {
-        auto* gravity = new QCheckBox(tr("on"));
-        gravity->setObjectName(QStringLiteral("gravity"));
-        status->addWidget(gravity, row, kValueColumn);
-        addLabels(status, row++, tr("Gravity"), {});
-        addWord(regs::kParGravityEnable, tr("gravity"), {gravity});
+    const bool perJoint = std::any_of(rows.begin(), rows.end(), [&](const regs::RegisterInfo* r) {
+        return editable(r) && (r->joint != 0 || r->type == regs::Type::Bits);
+    });
+    if (perJoint) {
+        addHeaderRow(grid, gridRow++);
     }
-    struct Single {
-        int address;
-        const char* label;
-        const char* unit;
-        int decimals;
-        const char* tip;
-    };
-    const Single statusRows[] = {
-        {regs::kParTolerance, "Reached tolerance", "deg", 3,
-         "Every joint this close to its target counts as reached"},
-        {regs::kParSettleSpeed, "Settled below", "deg/s", 3,
-         "…and slower than this, for the settle time"},
-        {regs::kParSettleTime, "Settle time", "s", 3, "…for this long"},
-    };
-    for (const Single& s : statusRows) {
-        addFloat(status, row, kValueColumn, s.address, tr(s.label), s.decimals, tr(s.tip));
-        addLabels(status, row++, tr(s.label), QString::fromUtf8(s.unit));
-    }
-    struct PerJoint {
-        int address;
-        int stride;
-        const char* label;
-        const char* unit;
-        int decimals;
-        const char* tip;
-    };
-    const PerJoint statusJointRows[] = {
-        {regs::kParDefaultSpeed, 2, "Default speed", "deg/s", 2,
-         "Joint speed of a move sent with speed 0"},
-        {regs::kParAcceleration, 2, "Acceleration", "deg/s²", 1,
-         "Acceleration limit of the move profile"},
-    };
-    auto addJointRow = [this](QGridLayout* grid, int r, const PerJoint& p) {
-        for (int k = 0; k < 3; ++k) {
-            addFloat(grid, r, kValueColumn + k, p.address + k * p.stride,
-                     tr("%1, joint %2").arg(tr(p.label)).arg(k + 1), p.decimals, tr(p.tip));
+    // The joints of one per-joint value share a grid row, a column each.
+    std::map<std::string, int> rowOfName;
+    for (const regs::RegisterInfo* r : rows) {
+        if (!editable(r)) {
+            continue;
         }
-        addLabels(grid, r, tr(p.label), QString::fromUtf8(p.unit));
-    };
-    for (const PerJoint& p : statusJointRows) {
-        addJointRow(status, row++, p);
+        int at = gridRow;
+        const auto known = rowOfName.find(r->name);
+        if (r->joint != 0 && known != rowOfName.end()) {
+            at = known->second;
+        } else {
+            rowOfName[r->name] = at;
+            addLabels(grid, at, *r);
+            ++gridRow;
+        }
+        addEditor(grid, at, kValueColumn + std::max(r->joint, 1) - 1, *r);
     }
-
-    // Mass
-    const Single massRows[] = {
-        {regs::kParMassUpperArm, "Upper arm (each)", "kg", 3, "Mass of each upper arm"},
-        {regs::kParMassForearm, "Forearm (each)", "kg", 3, "Mass of each parallelogram forearm"},
-        {regs::kParMassPlatform, "Platform", "kg", 3, "Moving platform with its payload"},
-    };
-    row = 0;
-    for (const Single& s : massRows) {
-        addFloat(m_ui->massGrid, row, kValueColumn, s.address, tr(s.label), s.decimals, tr(s.tip));
-        addLabels(m_ui->massGrid, row++, tr(s.label), QString::fromUtf8(s.unit));
-    }
-
-    // Motor
-    const Single motorRows[] = {
-        {regs::kParMotorInertia, "J rotor inertia", "kg·m²", 7, "Inertia of the motor's rotor"},
-        {regs::kParMotorKm, "Km back-EMF constant", "V·s/rad", 4, "Voltage per motor speed"},
-        {regs::kParMotorKt, "Kt torque constant", "N·m/A", 4, "Torque per armature current"},
-        {regs::kParMotorL, "L inductance", "H", 6, "Winding inductance"},
-        {regs::kParMotorR, "R resistance", "Ω", 3, "Winding resistance"},
-        {regs::kParMotorMaxTorque, "Max torque", "N·m", 3, "Motor torque limit"},
-        {regs::kParMotorVoltage, "Voltage", "V", 2, "Supply voltage; the drive saturates here"},
-        {regs::kParMotorFriction, "Bm viscous friction", "N·m/krpm", 5, "Friction per speed"},
-        {regs::kParGearRatio, "Gear ratio", ": 1", 1, "Motor turns per joint turn"},
-    };
-    row = 0;
-    for (const Single& s : motorRows) {
-        addFloat(m_ui->motorGrid, row, kValueColumn, s.address, tr(s.label), s.decimals, tr(s.tip));
-        addLabels(m_ui->motorGrid, row++, tr(s.label), QString::fromUtf8(s.unit));
-    }
-
-    // PID: a row per gain, a column per joint.
-    const PerJoint pidRows[] = {
-        {regs::kParPid, regs::kParPidStride, "Kp", "V/deg", 3, "Proportional gain"},
-        {regs::kParPid + 2, regs::kParPidStride, "Ki", "V/(deg·s)", 3, "Integral gain"},
-        {regs::kParPid + 4, regs::kParPidStride, "Kd", "V·s/deg", 4, "Derivative gain"},
-    };
-    row = 0;
-    addHeaderRow(m_ui->pidGrid, row++);
-    for (const PerJoint& p : pidRows) {
-        addJointRow(m_ui->pidGrid, row++, p);
-    }
-
-    // Faults: what the robot reports, read-only.
-    QGridLayout* faults = m_ui->faultsGrid;
-    row = 0;
-    addReadOnly(faults, row++, tr("Drop the connection"), regs::kParFaultDropAfter, false,
-                tr("The robot closes a connection instead of answering request N+1"));
-    addReadOnly(faults, row++, tr("Reply delay"), regs::kParFaultDelayMs, false,
-                tr("Every reply leaves this much later"));
-    addReadOnly(faults, row++, tr("Exceptions"), regs::kParFaultExceptionPermille, false,
-                tr("This share of requests is answered with an exception"));
-    addReadOnly(faults, row++, tr("Exception code"), regs::kParFaultExceptionCode, false,
-                tr("The exception sent instead of an answer"));
-    addReadOnly(faults, row++, tr("Stalled motor"), regs::kParFaultStalledMotor, false,
-                tr("A jammed joint does not move"));
-    addReadOnly(faults, row++, tr("Stuck sensor"), regs::kParFaultStuckSensor, false,
-                tr("The effector sensor ignores the objects on the table"));
-    addReadOnly(faults, row++, tr("Encoder noise"), regs::kParFaultEncoderNoise, true,
-                tr("Uniform noise on every measured angle"));
-    m_ui->faultsHelp->setText(
-        tr("Faults are read-only over Modbus (holding 190–196), so that a pendant cannot switch "
-           "an exercise off. Set them when the robot starts: deltasim --drop-after N --delay-ms "
-           "MS --exception-rate F --exception-code C --stall-motor K --encoder-noise DEG "
-           "--stuck-sensor on|off, or the \"faults\" section of deltasim --config FILE.json "
-           "(docs/register-map.md)."));
-
-    // The embedded robot's model faults, for the instructor.
-    QGridLayout* embedded = m_ui->embeddedFaultsGrid;
-    m_stallCombo = new QComboBox;
-    m_stallCombo->setObjectName(QStringLiteral("stallCombo"));
-    m_stallCombo->addItems({tr("none"), tr("joint 1"), tr("joint 2"), tr("joint 3")});
-    m_stuckCombo = new QComboBox;
-    m_stuckCombo->setObjectName(QStringLiteral("stuckCombo"));
-    m_stuckCombo->addItems({tr("no"), tr("stuck off"), tr("stuck on")});
-    m_noiseSpin = new QDoubleSpinBox;
-    m_noiseSpin->setObjectName(QStringLiteral("noiseSpin"));
-    m_noiseSpin->setRange(0.0, 10.0);
-    m_noiseSpin->setDecimals(3);
-    m_noiseSpin->setSingleStep(0.01);
-    m_noiseSpin->setSuffix(QStringLiteral(" deg"));
-    auto* applyFaults = new QPushButton(tr("Apply to the embedded robot"));
-    applyFaults->setObjectName(QStringLiteral("applyFaultsButton"));
-    connect(applyFaults, &QPushButton::clicked, this, &VirtualRobotWindow::applyEmbeddedFaults);
-    auto* embeddedNote = new QLabel(
-        tr("Sets these three now. The connection faults (drop, delay, exceptions) are fixed "
-           "when the robot starts."));
-    embeddedNote->setWordWrap(true);
-    embedded->addWidget(new QLabel(tr("Stalled motor")), 0, 0);
-    embedded->addWidget(m_stallCombo, 0, 1);
-    embedded->addWidget(new QLabel(tr("Stuck sensor")), 1, 0);
-    embedded->addWidget(m_stuckCombo, 1, 1);
-    embedded->addWidget(new QLabel(tr("Encoder noise ±")), 2, 0);
-    embedded->addWidget(m_noiseSpin, 2, 1);
-    embedded->addWidget(applyFaults, 3, 0, 1, 2);
-    embedded->addWidget(embeddedNote, 4, 0, 1, 2);
-    embedded->setRowStretch(5, 1);
-
-    for (QGridLayout* grid : {status, m_ui->massGrid, m_ui->motorGrid, m_ui->pidGrid, faults}) {
-        grid->setColumnStretch(kUnitColumn + 1, 1);
-    }
+    grid->setColumnStretch(kUnitColumn + 1, 1);
 }
 
-VirtualRobotWindow::Field& VirtualRobotWindow::addFloat(QGridLayout* grid, int row, int column,
-                                                        int address, const QString& name,
-                                                        int decimals, const QString& tooltip) {
-    auto* spin = new QDoubleSpinBox;
-    spin->setObjectName(QStringLiteral("par%1").arg(address));
-    spin->setDecimals(decimals);
-    spin->setRange(-kEditorLimit, kEditorLimit);
-    spin->setStepType(QAbstractSpinBox::AdaptiveDecimalStepType);
-    spin->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
-    spin->setToolTip(tooltip);
-    grid->addWidget(spin, row, column);
+void VirtualRobotWindow::addEditor(QGridLayout* grid, int row, int column,
+                                   const regs::RegisterInfo& info) {
     Field f;
-    f.address = address;
-    f.isFloat = true;
-    f.name = name;
-    f.tooltip = tooltip;
-    f.spin = spin;
-    m_fields.push_back(f);
-    connect(spin, &QDoubleSpinBox::valueChanged, this, [this, address] {
+    f.row = &info;
+    const int address = info.address;
+    const QString tip = tooltipOf(info);
+    auto edited = [this, address] {
         if (Field* field = fieldAt(address)) {
             onEdited(*field);
         }
-    });
-    return m_fields.back();
-}
-
-void VirtualRobotWindow::addWord(int address, const QString& name, std::vector<QCheckBox*> bits) {
-    Field f;
-    f.address = address;
-    f.isFloat = false;
-    f.name = name;
-    f.bits = std::move(bits);
-    for (QCheckBox* box : f.bits) {
-        connect(box, &QCheckBox::toggled, this, [this, address] {
-            if (Field* field = fieldAt(address)) {
-                onEdited(*field);
-            }
-        });
+    };
+    if (info.type == regs::Type::Bits || isOnOff(info)) {
+        const int bits = info.type == regs::Type::Bits ? bitCount(info) : 1;
+        for (int k = 0; k < bits; ++k) {
+            auto* box = new QCheckBox(tr("on"));
+            box->setObjectName(bits == 1 ? QStringLiteral("par%1").arg(address)
+                                         : QStringLiteral("par%1_%2").arg(address).arg(k + 1));
+            box->setToolTip(tip);
+            grid->addWidget(box, row, column + k);
+            connect(box, &QCheckBox::toggled, this, edited);
+            f.bits.push_back(box);
+        }
+    } else {
+        auto* spin = new QDoubleSpinBox;
+        spin->setObjectName(QStringLiteral("par%1").arg(address));
+        spin->setDecimals(info.type == regs::Type::Float ? info.decimals : 0);
+        spin->setRange(-kEditorLimit, kEditorLimit);
+        spin->setStepType(QAbstractSpinBox::AdaptiveDecimalStepType);
+        spin->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
+        spin->setToolTip(tip);
+        grid->addWidget(spin, row, column);
+        connect(spin, &QDoubleSpinBox::valueChanged, this, edited);
+        f.spin = spin;
     }
     m_fields.push_back(std::move(f));
 }
 
-void VirtualRobotWindow::addReadOnly(QGridLayout* grid, int row, const QString& label, int address,
-                                     bool isFloat, const QString& tooltip) {
+void VirtualRobotWindow::addReadOnly(QGridLayout* grid, int row, const regs::RegisterInfo& info) {
     auto* value = new QLabel(QStringLiteral("—"));
-    value->setObjectName(QStringLiteral("par%1").arg(address));
-    value->setToolTip(tooltip);
-    grid->addWidget(new QLabel(label), row, kLabelColumn);
+    value->setObjectName(QStringLiteral("par%1").arg(info.address));
+    value->setToolTip(tooltipOf(info));
+    grid->addWidget(new QLabel(text(info.name)), row, kLabelColumn);
     grid->addWidget(value, row, kValueColumn, 1, 3);
-    m_readOnly.push_back(ReadOnly{address, isFloat, value});
+    m_readOnly.push_back(ReadOnly{&info, value});
+}
+
+void VirtualRobotWindow::buildInstructorControls() {
+    // The instructor may set, on the embedded robot, the fault rows the model holds.
+    QGridLayout* grid = m_ui->embeddedFaultsGrid;
+    int gridRow = 0;
+    for (const regs::RegisterInfo* r : regs::rowsOf(regs::Page::Faults)) {
+        if (r->writer != regs::Writer::Instructor || !r->set) {
+            continue;
+        }
+        InstructorField f;
+        f.row = r;
+        QWidget* editor = nullptr;
+        if (r->choices) {
+            f.combo = new QComboBox;
+            for (int v = 0; v <= static_cast<int>(r->limits.hi); ++v) {
+                f.combo->addItem(QString::fromStdString(r->choice(v)));
+            }
+            editor = f.combo;
+        } else {
+            f.spin = new QDoubleSpinBox;
+            f.spin->setRange(std::max(r->limits.lo, 0.0), std::min(r->limits.hi, 10.0));
+            f.spin->setDecimals(r->decimals);
+            f.spin->setSingleStep(0.01);
+            if (*r->unit) {
+                f.spin->setSuffix(QStringLiteral(" %1").arg(text(r->unit)));
+            }
+            editor = f.spin;
+        }
+        editor->setObjectName(QStringLiteral("instructor%1").arg(r->address));
+        editor->setToolTip(tooltipOf(*r));
+        grid->addWidget(new QLabel(text(r->name)), gridRow, 0);
+        grid->addWidget(editor, gridRow++, 1);
+        m_instructor.push_back(f);
+    }
 }
 
 VirtualRobotWindow::Field* VirtualRobotWindow::fieldAt(int address) {
     for (Field& f : m_fields) {
-        if (f.address == address) {
+        if (f.row->address == address) {
             return &f;
         }
     }
@@ -341,7 +282,7 @@ const VirtualRobotWindow::Field* VirtualRobotWindow::fieldAt(int address) const 
 // ---- editors ----
 
 double VirtualRobotWindow::editorValue(const Field& f) const {
-    if (f.isFloat) {
+    if (f.spin) {
         return f.spin->value();
     }
     int word = 0;
@@ -354,7 +295,7 @@ double VirtualRobotWindow::editorValue(const Field& f) const {
 void VirtualRobotWindow::setEditor(Field& f, double value) {
     const bool wasLoading = m_loading;
     m_loading = true;
-    if (f.isFloat) {
+    if (f.spin) {
         f.spin->setValue(value);
     } else {
         const auto word = static_cast<int>(std::lround(value));
@@ -369,7 +310,7 @@ bool VirtualRobotWindow::isChanged(const Field& f) const {
     if (!f.robot || !f.edited) {
         return false;
     }
-    if (f.isFloat) {
+    if (f.row->type == regs::Type::Float) {
         // Compared as the float the robot holds: a value the editor only rounded is unchanged.
         return static_cast<float>(editorValue(f)) != static_cast<float>(*f.robot);
     }
@@ -398,8 +339,8 @@ void VirtualRobotWindow::markField(const Field& f) {
     const QString style = !f.refused.isEmpty() ? kRefusedStyle
                           : isChanged(f)       ? kChangedStyle
                                                : QString();
-    const QString tip = f.refused.isEmpty() ? f.tooltip : tr("Refused: %1").arg(f.refused);
-    if (f.isFloat) {
+    const QString tip = f.refused.isEmpty() ? tooltipOf(*f.row) : tr("Refused: %1").arg(f.refused);
+    if (f.spin) {
         f.spin->setStyleSheet(style.isEmpty() ? QString()
                                               : QStringLiteral("QDoubleSpinBox { %1 }").arg(style));
         f.spin->setToolTip(tip);
@@ -412,27 +353,30 @@ void VirtualRobotWindow::markField(const Field& f) {
     }
 }
 
+std::optional<double> VirtualRobotWindow::registerValue(const regs::RegisterInfo& row) const {
+    const auto first = m_registers.find(row.address);
+    if (first == m_registers.end()) {
+        return std::nullopt;
+    }
+    if (row.type != regs::Type::Float) {
+        return first->second;
+    }
+    const auto second = m_registers.find(row.address + 1);
+    if (second == m_registers.end()) {
+        return std::nullopt;
+    }
+    return static_cast<double>(
+        regs::decodeFloat(first->second, second->second, m_session.link().settings().wordOrder));
+}
+
 std::optional<double> VirtualRobotWindow::robotValue(int address) const {
     if (const Field* f = fieldAt(address)) {
         return f->robot;
     }
     for (const ReadOnly& r : m_readOnly) {
-        if (r.address != address) {
-            continue;
+        if (r.row->address == address) {
+            return registerValue(*r.row);
         }
-        const auto first = m_registers.find(address);
-        if (first == m_registers.end()) {
-            return std::nullopt;
-        }
-        if (!r.isFloat) {
-            return first->second;
-        }
-        const auto second = m_registers.find(address + 1);
-        if (second == m_registers.end()) {
-            return std::nullopt;
-        }
-        return static_cast<double>(regs::decodeFloat(first->second, second->second,
-                                                     m_session.link().settings().wordOrder));
     }
     return std::nullopt;
 }
@@ -461,7 +405,7 @@ void VirtualRobotWindow::onLinkStateChanged(link::LinkState state) {
     m_reads.clear();
     m_writes.clear();
     m_chunks.clear();
-    m_embeddedFaultsPending = false;
+    m_embeddedRequest = 0;
     setAvailability(Availability::NotConnected,
                     tr("Not connected: connect to the embedded robot or a deltasim "
                        "(Communication)."));
@@ -474,10 +418,10 @@ void VirtualRobotWindow::reload() {
         return;
     }
     m_chunks.clear();
-    m_readError.clear();
-    m_faultsReadError.clear();
-    m_reads[robotLink.readHoldingRegisters(kParamsFirst, kParamsCount)] = kParamsFirst;
-    m_reads[robotLink.readHoldingRegisters(kFaultsFirst, kFaultsCount)] = kFaultsFirst;
+    m_readErrors.clear();
+    for (const regs::Span& span : m_spans) {
+        m_reads[robotLink.readHoldingRegisters(span.first, span.count)] = span.first;
+    }
     if (m_availability != Availability::Available) {
         setAvailability(Availability::Reading, tr("Reading the robot's parameters…"));
     }
@@ -494,10 +438,8 @@ void VirtualRobotWindow::onHoldingRegistersRead(quint64 requestId, const QVector
     m_reads.erase(it);
     if (ok) {
         m_chunks[first] = values;
-    } else if (first == kParamsFirst) {
-        m_readError = error;
     } else {
-        m_faultsReadError = error;
+        m_readErrors[first] = error;
     }
     if (m_reads.empty()) {
         finishRead();
@@ -505,13 +447,19 @@ void VirtualRobotWindow::onHoldingRegistersRead(quint64 requestId, const QVector
 }
 
 void VirtualRobotWindow::finishRead() {
-    const auto params = m_chunks.find(kParamsFirst);
-    if (params == m_chunks.end() || params->second.size() != kParamsCount) {
-        setAvailability(
-            Availability::Unavailable,
-            tr("Unavailable: this robot has no virtual-robot parameters at holding 100–181 "
-               "(%1). The panel works with the embedded robot and any deltasim.")
-                .arg(m_readError.isEmpty() ? tr("short answer") : m_readError));
+    // The first span (the PID gains, the motor…) must be there; the others may be missing on a
+    // robot with a smaller block.
+    const regs::Span& required = m_spans.front();
+    const auto params = m_chunks.find(required.first);
+    if (params == m_chunks.end() || params->second.size() != required.count) {
+        const QString why = m_readErrors.count(required.first) != 0 ? m_readErrors[required.first]
+                                                                    : tr("short answer");
+        setAvailability(Availability::Unavailable,
+                        tr("Unavailable: this robot has no virtual-robot parameters at holding "
+                           "%1–%2 (%3). The panel works with the embedded robot and any deltasim.")
+                            .arg(required.first)
+                            .arg(required.first + required.count - 1)
+                            .arg(why));
         return;
     }
     m_registers.clear();
@@ -523,26 +471,21 @@ void VirtualRobotWindow::finishRead() {
     // A server with the extension map whose registers 100… are not ours reads all zero there;
     // a DeltaLab robot's motor constants are positive.
     bool allZero = true;
-    for (int a = regs::kParMotorInertia; a < regs::kParMassUpperArm; ++a) {
-        allZero = allZero && m_registers[a] == 0;
+    for (const regs::RegisterInfo* r : regs::rowsOf(regs::Page::Motor)) {
+        const std::optional<double> v = registerValue(*r);
+        allZero = allZero && (!v || *v == 0.0);
     }
     if (allZero) {
         setAvailability(Availability::Unavailable,
-                        tr("Unavailable: holding 118–135 (the motor constants) read as zero, so "
-                           "registers 100… of this robot are not a DeltaLab parameter block."));
+                        tr("Unavailable: the motor constants read as zero, so registers 100… of "
+                           "this robot are not a DeltaLab parameter block."));
         return;
     }
 
-    const regs::WordOrder order = m_session.link().settings().wordOrder;
     for (Field& f : m_fields) {
-        if (f.isFloat) {
-            f.robot = static_cast<double>(
-                regs::decodeFloat(m_registers[f.address], m_registers[f.address + 1], order));
-        } else {
-            f.robot = m_registers[f.address];
-        }
+        f.robot = registerValue(*f.row);
         // A refused entry stays where the user can see and correct it.
-        if (f.refused.isEmpty()) {
+        if (f.robot && f.refused.isEmpty()) {
             setEditor(f, *f.robot);
             f.edited = false;
         }
@@ -560,62 +503,28 @@ void VirtualRobotWindow::finishRead() {
 }
 
 void VirtualRobotWindow::showReadOnly() {
-    const regs::WordOrder order = m_session.link().settings().wordOrder;
+    QString why = tr("short answer");
+    if (!m_readErrors.empty()) {
+        why = m_readErrors.begin()->second;
+    }
     for (const ReadOnly& r : m_readOnly) {
-        if (m_registers.find(r.address) == m_registers.end()) {
-            r.label->setText(
-                tr("— (not reported: %1)")
-                    .arg(m_faultsReadError.isEmpty() ? tr("short answer") : m_faultsReadError));
-            continue;
-        }
-        const quint16 word = m_registers[r.address];
-        const double value =
-            r.isFloat
-                ? static_cast<double>(regs::decodeFloat(word, m_registers[r.address + 1], order))
-                : word;
-        QString text;
-        switch (r.address) {
-        case regs::kParTimeFactor:
-            text = value == 0.0   ? tr("instant (no dynamics)")
-                   : value == 1.0 ? tr("1 (real time)")
-                                  : tr("%1 × real time").arg(value, 0, 'g', 4);
-            break;
-        case regs::kParFaultDropAfter:
-            text = word == 0 ? tr("never") : tr("after %1 requests").arg(word);
-            break;
-        case regs::kParFaultDelayMs:
-            text = tr("%1 ms").arg(word);
-            break;
-        case regs::kParFaultExceptionPermille:
-            text = word == 0 ? tr("none") : tr("%1 ‰ of requests").arg(word);
-            break;
-        case regs::kParFaultExceptionCode:
-            text = QStringLiteral("%1").arg(word, 2, 10, QLatin1Char('0'));
-            break;
-        case regs::kParFaultStalledMotor:
-            text = word == 0 ? tr("none") : tr("joint %1 jammed").arg(word);
-            break;
-        case regs::kParFaultStuckSensor:
-            text = word == 1 ? tr("stuck off") : word == 2 ? tr("stuck on") : tr("no");
-            break;
-        case regs::kParFaultEncoderNoise:
-            text = value == 0.0 ? tr("none") : tr("± %1 deg").arg(value, 0, 'f', 3);
-            break;
-        default:
-            text = QString::number(value);
-            break;
-        }
-        r.label->setText(text);
+        const std::optional<double> v = registerValue(*r.row);
+        r.label->setText(v ? format(*r.row, *v) : tr("— (not reported: %1)").arg(why));
     }
     // The instructor's controls start from what the robot has.
-    if (!m_embeddedFaultsPending && m_registers.count(regs::kParFaultStalledMotor) != 0) {
-        m_stallCombo->setCurrentIndex(
-            std::min<int>(m_registers[regs::kParFaultStalledMotor], m_stallCombo->count() - 1));
-        m_stuckCombo->setCurrentIndex(
-            std::min<int>(m_registers[regs::kParFaultStuckSensor], m_stuckCombo->count() - 1));
-        m_noiseSpin->setValue(static_cast<double>(
-            regs::decodeFloat(m_registers[regs::kParFaultEncoderNoise],
-                              m_registers[regs::kParFaultEncoderNoise + 1], order)));
+    if (m_embeddedRequest == 0) {
+        for (const InstructorField& f : m_instructor) {
+            const std::optional<double> v = registerValue(*f.row);
+            if (!v) {
+                continue;
+            }
+            if (f.combo) {
+                f.combo->setCurrentIndex(
+                    std::clamp(static_cast<int>(std::lround(*v)), 0, f.combo->count() - 1));
+            } else {
+                f.spin->setValue(*v);
+            }
+        }
     }
 }
 
@@ -634,14 +543,14 @@ void VirtualRobotWindow::apply() {
             continue;
         }
         QVector<quint16> words;
-        if (f.isFloat) {
+        if (f.row->type == regs::Type::Float) {
             const auto w = regs::encodeFloat(static_cast<float>(editorValue(f)), order);
             words = {w[0], w[1]};
         } else {
             words = {static_cast<quint16>(std::lround(editorValue(f)))};
         }
         f.refused.clear();
-        m_writes[robotLink.writeHoldingRegisters(f.address, words)] = f.address;
+        m_writes[robotLink.writeHoldingRegisters(f.row->address, words)] = f.row->address;
     }
     if (m_writes.empty()) {
         setStatus(tr("Nothing to apply: no field differs from the robot."));
@@ -677,7 +586,7 @@ void VirtualRobotWindow::onHoldingRegistersWritten(quint64 requestId, bool ok, i
         QStringList why;
         for (const Field& field : m_fields) {
             if (!field.refused.isEmpty()) {
-                why << tr("%1: %2").arg(field.name, field.refused);
+                why << tr("%1: %2").arg(QString::fromStdString(field.row->label()), field.refused);
             }
         }
         setStatus(tr("%1 of %2 refused. %3")
@@ -704,50 +613,32 @@ void VirtualRobotWindow::revert() {
 }
 
 void VirtualRobotWindow::applyEmbeddedFaults() {
-    sim::VirtualRobotServer* server = m_session.embeddedServer();
-    if (!server || !m_session.usingEmbedded()) {
+    if (!m_session.hasEmbeddedRobot() || !m_session.usingEmbedded()) {
         setStatus(tr("Faults can be changed here only on the embedded robot; start a deltasim "
                      "with the fault flags instead."),
                   true);
         return;
     }
-    const int stalled = m_stallCombo->currentIndex();
-    const auto stuck = static_cast<sim::ModelFaults::StuckSensor>(m_stuckCombo->currentIndex());
-    const double noise = m_noiseSpin->value();
-    m_embeddedFaultsPending = true;
+    std::vector<std::pair<std::uint16_t, double>> values;
+    for (const InstructorField& f : m_instructor) {
+        values.emplace_back(f.row->address, f.combo ? static_cast<double>(f.combo->currentIndex())
+                                                    : f.spin->value());
+    }
+    m_embeddedRequest = m_session.setEmbeddedValues(values);
     updateControls();
-    // Runs in the robot's thread; the answer comes back queued to the GUI thread, to this
-    // window if it still exists. (A call posted to a server deleted meanwhile is discarded.)
-    QPointer<VirtualRobotWindow> self(this);
-    QMetaObject::invokeMethod(
-        server,
-        [server, stalled, stuck, noise, self] {
-            sim::RobotModel& model = server->registers().model();
-            sim::RobotParameters p = model.parameters();
-            p.faults.stalledJoint = stalled;
-            p.faults.stuckSensor = stuck;
-            p.faults.encoderNoiseDeg = noise;
-            const QString why = QString::fromStdString(model.setParameters(p));
-            QMetaObject::invokeMethod(
-                QCoreApplication::instance(),
-                [self, why] {
-                    if (self) {
-                        self->onEmbeddedFaultsApplied(why);
-                    }
-                },
-                Qt::QueuedConnection);
-        },
-        Qt::QueuedConnection);
 }
 
-void VirtualRobotWindow::onEmbeddedFaultsApplied(const QString& error) {
-    m_embeddedFaultsPending = false;
+void VirtualRobotWindow::onEmbeddedRequestFinished(quint64 requestId, const QString& error) {
+    if (requestId != m_embeddedRequest) {
+        return;
+    }
+    m_embeddedRequest = 0;
     if (error.isEmpty()) {
         setStatus(tr("Faults of the embedded robot set."));
     } else {
         setStatus(tr("The embedded robot refused the faults: %1").arg(error), true);
     }
-    reload(); // the registers 194–196 show what the robot has now
+    reload(); // the fault registers show what the robot has now
     updateControls();
 }
 
@@ -777,8 +668,7 @@ void VirtualRobotWindow::updateControls() {
                                    m_session.link().mapSupport() == link::MapSupport::Extended &&
                                    m_reads.empty());
     m_ui->embeddedFaultsGroup->setEnabled(available && m_session.usingEmbedded() &&
-                                          m_session.embeddedServer() != nullptr &&
-                                          !m_embeddedFaultsPending);
+                                          m_session.hasEmbeddedRobot() && m_embeddedRequest == 0);
     m_ui->applyButton->setText(changed > 0 ? tr("Apply (%1)").arg(changed) : tr("Apply"));
 }
 

@@ -1,6 +1,5 @@
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
 #include <deltalab/sim/robot_model.h>
 
@@ -27,81 +26,6 @@ std::size_t idx(int i) {
 }
 
 } // namespace
-
-/// Longest settle time accepted [s]: a robot that must sit still longer is never "reached".
-constexpr double kMaxSettleTimeS = 60.0;
-
-std::string validateParameters(const RobotParameters& p) {
-    std::ostringstream why;
-    const core::GeometryCheck g = core::validateGeometry(p.geometry);
-    if (!g.ok()) {
-        return g.message;
-    }
-    const MotorParameters& m = p.motor;
-    const std::pair<const char*, double> positive[] = {
-        {"motor inertia", m.inertia},
-        {"motor Km", m.km},
-        {"motor Kt", m.kt},
-        {"motor inductance", m.inductance},
-        {"motor resistance", m.resistance},
-        {"motor max torque", m.maxTorque},
-        {"motor voltage", m.voltage},
-        {"gear ratio", m.gearRatio},
-        {"tolerance", p.motion.toleranceDeg},
-        {"settle speed", p.motion.settleSpeedDegPerS},
-        {"following error", p.motion.followingErrorDeg},
-    };
-    for (const auto& [name, value] : positive) {
-        if (!finite(value) || value <= 0) {
-            why << name << " must be a positive number (got " << value << ")";
-            return why.str();
-        }
-    }
-    const std::pair<const char*, double> nonNegative[] = {
-        {"motor friction", m.friction},     {"upper-arm mass", p.masses.upperArm},
-        {"forearm mass", p.masses.forearm}, {"platform mass", p.masses.platform},
-        {"sensor range", p.sensorRangeMm},  {"encoder noise", p.faults.encoderNoiseDeg},
-    };
-    for (const auto& [name, value] : nonNegative) {
-        if (!finite(value) || value < 0) {
-            why << name << " must be a number ≥ 0 (got " << value << ")";
-            return why.str();
-        }
-    }
-    // Found by fuzz/fuzz_modbus_frames: an enormous settle time overflowed the step count.
-    if (!finite(p.motion.settleTimeS) || p.motion.settleTimeS < 0 ||
-        p.motion.settleTimeS > kMaxSettleTimeS) {
-        why << "settle time must be 0 to " << kMaxSettleTimeS << " s (got " << p.motion.settleTimeS
-            << ")";
-        return why.str();
-    }
-    for (int k = 0; k < 3; ++k) {
-        const PidGains& g3 = p.pid[idx(k)];
-        if (!finite(g3.kp) || !finite(g3.ki) || !finite(g3.kd) || g3.kp < 0 || g3.ki < 0 ||
-            g3.kd < 0) {
-            why << "PID gains of joint " << k + 1 << " must be numbers ≥ 0";
-            return why.str();
-        }
-        const double v = p.motion.defaultSpeedDegPerS[idx(k)];
-        const double a = p.motion.accelerationDegPerS2[idx(k)];
-        if (!finite(v) || v <= 0 || !finite(a) || a <= 0) {
-            why << "default speed and acceleration of joint " << k + 1 << " must be positive";
-            return why.str();
-        }
-    }
-    if (p.driveEnableMask > 7) {
-        return "drive enable mask must be 0–7";
-    }
-    if (p.faults.stalledJoint < 0 || p.faults.stalledJoint > 3) {
-        return "stalled motor must be 0 (none) or 1–3";
-    }
-    for (const TableObject& o : p.objects) {
-        if (!finite(o.x) || !finite(o.y) || !finite(o.z) || !finite(o.radius) || o.radius <= 0) {
-            return "table object '" + o.name + "' needs finite x, y, z and a positive radius";
-        }
-    }
-    return {};
-}
 
 RobotModel::RobotModel(const RobotParameters& parameters)
     : m_p(parameters)

@@ -1,6 +1,7 @@
 #include <cmath>
 #include <cstddef>
 
+#include <deltalab/core/register_table.h>
 #include <deltalab/sim/robot_registers.h>
 
 namespace deltalab::sim {
@@ -15,121 +16,6 @@ constexpr std::size_t kParamCount = regs::kHoldParametersEnd - regs::kHoldParame
 
 std::size_t idx(int i) {
     return static_cast<std::size_t>(i);
-}
-
-/// One parameter register (or register pair for a float) of holding 100….
-struct ParamField {
-    std::uint16_t address;
-    bool isFloat;
-    double (*get)(const RobotParameters&);
-    /// False when the value is not acceptable for this field on its own.
-    bool (*set)(RobotParameters&, double);
-};
-
-template <std::size_t K>
-struct Joint {
-    static double kp(const RobotParameters& p) { return p.pid[K].kp; }
-    static double ki(const RobotParameters& p) { return p.pid[K].ki; }
-    static double kd(const RobotParameters& p) { return p.pid[K].kd; }
-    static bool setKp(RobotParameters& p, double v) { return p.pid[K].kp = v, true; }
-    static bool setKi(RobotParameters& p, double v) { return p.pid[K].ki = v, true; }
-    static bool setKd(RobotParameters& p, double v) { return p.pid[K].kd = v, true; }
-    static double min(const RobotParameters& p) { return p.geometry.limits[K].minDeg; }
-    static double max(const RobotParameters& p) { return p.geometry.limits[K].maxDeg; }
-    static bool setMin(RobotParameters& p, double v) {
-        return p.geometry.limits[K].minDeg = v, true;
-    }
-    static bool setMax(RobotParameters& p, double v) {
-        return p.geometry.limits[K].maxDeg = v, true;
-    }
-    static double speed(const RobotParameters& p) { return p.motion.defaultSpeedDegPerS[K]; }
-    static bool setSpeed(RobotParameters& p, double v) {
-        return p.motion.defaultSpeedDegPerS[K] = v, true;
-    }
-    static double accel(const RobotParameters& p) { return p.motion.accelerationDegPerS2[K]; }
-    static bool setAccel(RobotParameters& p, double v) {
-        return p.motion.accelerationDegPerS2[K] = v, true;
-    }
-};
-
-#define DELTALAB_FIELD(expr)                                                                       \
-    [](const RobotParameters& p) -> double { return p.expr; },                                     \
-        [](RobotParameters& p, double v) -> bool {                                                 \
-            return p.expr = v, true;                                                               \
-        }
-
-bool setGravity(RobotParameters& p, double v) {
-    if (v != 0 && v != 1) {
-        return false;
-    }
-    p.gravity = v == 1;
-    return true;
-}
-
-bool setDriveMask(RobotParameters& p, double v) {
-    if (v < 0 || v > 7) {
-        return false;
-    }
-    p.driveEnableMask = static_cast<std::uint16_t>(v);
-    return true;
-}
-
-const ParamField kFields[] = {
-    {regs::kParPid + 0, true, Joint<0>::kp, Joint<0>::setKp},
-    {regs::kParPid + 2, true, Joint<0>::ki, Joint<0>::setKi},
-    {regs::kParPid + 4, true, Joint<0>::kd, Joint<0>::setKd},
-    {regs::kParPid + 6, true, Joint<1>::kp, Joint<1>::setKp},
-    {regs::kParPid + 8, true, Joint<1>::ki, Joint<1>::setKi},
-    {regs::kParPid + 10, true, Joint<1>::kd, Joint<1>::setKd},
-    {regs::kParPid + 12, true, Joint<2>::kp, Joint<2>::setKp},
-    {regs::kParPid + 14, true, Joint<2>::ki, Joint<2>::setKi},
-    {regs::kParPid + 16, true, Joint<2>::kd, Joint<2>::setKd},
-    {regs::kParMotorInertia, true, DELTALAB_FIELD(motor.inertia)},
-    {regs::kParMotorKm, true, DELTALAB_FIELD(motor.km)},
-    {regs::kParMotorKt, true, DELTALAB_FIELD(motor.kt)},
-    {regs::kParMotorL, true, DELTALAB_FIELD(motor.inductance)},
-    {regs::kParMotorR, true, DELTALAB_FIELD(motor.resistance)},
-    {regs::kParMotorMaxTorque, true, DELTALAB_FIELD(motor.maxTorque)},
-    {regs::kParMotorVoltage, true, DELTALAB_FIELD(motor.voltage)},
-    {regs::kParMotorFriction, true, DELTALAB_FIELD(motor.friction)},
-    {regs::kParGearRatio, true, DELTALAB_FIELD(motor.gearRatio)},
-    {regs::kParMassUpperArm, true, DELTALAB_FIELD(masses.upperArm)},
-    {regs::kParMassForearm, true, DELTALAB_FIELD(masses.forearm)},
-    {regs::kParMassPlatform, true, DELTALAB_FIELD(masses.platform)},
-    {regs::kParGeometry + 0, true, DELTALAB_FIELD(geometry.f)},
-    {regs::kParGeometry + 2, true, DELTALAB_FIELD(geometry.e)},
-    {regs::kParGeometry + 4, true, DELTALAB_FIELD(geometry.rf)},
-    {regs::kParGeometry + 6, true, DELTALAB_FIELD(geometry.re)},
-    {regs::kParLimits + 0, true, Joint<0>::min, Joint<0>::setMin},
-    {regs::kParLimits + 2, true, Joint<0>::max, Joint<0>::setMax},
-    {regs::kParLimits + 4, true, Joint<1>::min, Joint<1>::setMin},
-    {regs::kParLimits + 6, true, Joint<1>::max, Joint<1>::setMax},
-    {regs::kParLimits + 8, true, Joint<2>::min, Joint<2>::setMin},
-    {regs::kParLimits + 10, true, Joint<2>::max, Joint<2>::setMax},
-    {regs::kParTolerance, true, DELTALAB_FIELD(motion.toleranceDeg)},
-    {regs::kParSettleSpeed, true, DELTALAB_FIELD(motion.settleSpeedDegPerS)},
-    {regs::kParSettleTime, true, DELTALAB_FIELD(motion.settleTimeS)},
-    {regs::kParDefaultSpeed + 0, true, Joint<0>::speed, Joint<0>::setSpeed},
-    {regs::kParDefaultSpeed + 2, true, Joint<1>::speed, Joint<1>::setSpeed},
-    {regs::kParDefaultSpeed + 4, true, Joint<2>::speed, Joint<2>::setSpeed},
-    {regs::kParAcceleration + 0, true, Joint<0>::accel, Joint<0>::setAccel},
-    {regs::kParAcceleration + 2, true, Joint<1>::accel, Joint<1>::setAccel},
-    {regs::kParAcceleration + 4, true, Joint<2>::accel, Joint<2>::setAccel},
-    {regs::kParDriveEnable, false,
-     [](const RobotParameters& p) -> double { return p.driveEnableMask; }, setDriveMask},
-    {regs::kParGravityEnable, false,
-     [](const RobotParameters& p) -> double { return p.gravity ? 1.0 : 0.0; }, setGravity},
-};
-
-#undef DELTALAB_FIELD
-
-const ParamField* fieldAt(std::uint16_t address) {
-    for (const ParamField& f : kFields) {
-        if (f.address == address) {
-            return &f;
-        }
-    }
-    return nullptr;
 }
 
 void putFloat(std::uint16_t* out, double value, regs::WordOrder order) {
@@ -212,29 +98,38 @@ ExceptionCode RobotRegisters::readDiscreteInputs(std::uint16_t address, std::uin
     return ExceptionCode::None;
 }
 
+double RobotRegisters::serverValue(std::uint16_t address) const {
+    switch (address) {
+    case regs::kParFaultDropAfter:
+        return m_transport.dropAfterRequests;
+    case regs::kParFaultDelayMs:
+        return m_transport.replyDelayMs;
+    case regs::kParFaultExceptionPermille:
+        return m_transport.exceptionFraction * 1000.0;
+    case regs::kParFaultExceptionCode:
+        return m_transport.exceptionCode;
+    case regs::kParTimeFactor:
+        return m_timeFactor;
+    default:
+        return 0;
+    }
+}
+
 std::array<std::uint16_t, kParamCount> RobotRegisters::parameterImage() const {
     std::array<std::uint16_t, kParamCount> image{};
     const RobotParameters& p = m_model.parameters();
-    for (const ParamField& f : kFields) {
-        std::uint16_t* at = &image[f.address - regs::kHoldParameters];
-        if (f.isFloat) {
-            putFloat(at, f.get(p), m_order);
+    for (const regs::RegisterInfo* f : regs::rowsOf(regs::Table::HoldingRegisters)) {
+        if (f->address < regs::kHoldParameters || f->end() > regs::kHoldParametersEnd) {
+            continue;
+        }
+        const double v = f->get ? f->get(p) : serverValue(f->address);
+        std::uint16_t* at = &image[f->address - regs::kHoldParameters];
+        if (f->type == regs::Type::Float) {
+            putFloat(at, v, m_order);
         } else {
-            *at = toU16(f.get(p));
+            *at = toU16(v);
         }
     }
-    auto put = [&](std::uint16_t address, std::uint16_t v) {
-        image[address - regs::kHoldParameters] = v;
-    };
-    put(regs::kParFaultDropAfter, m_transport.dropAfterRequests);
-    put(regs::kParFaultDelayMs, m_transport.replyDelayMs);
-    put(regs::kParFaultExceptionPermille, toU16(m_transport.exceptionFraction * 1000.0));
-    put(regs::kParFaultExceptionCode, m_transport.exceptionCode);
-    put(regs::kParFaultStalledMotor, static_cast<std::uint16_t>(p.faults.stalledJoint));
-    put(regs::kParFaultStuckSensor, static_cast<std::uint16_t>(p.faults.stuckSensor));
-    putFloat(&image[regs::kParFaultEncoderNoise - regs::kHoldParameters], p.faults.encoderNoiseDeg,
-             m_order);
-    putFloat(&image[regs::kParTimeFactor - regs::kHoldParameters], m_timeFactor, m_order);
     return image;
 }
 
@@ -369,22 +264,48 @@ ExceptionCode RobotRegisters::writeMoveBlock(std::uint16_t address,
     return ExceptionCode::None;
 }
 
+std::string RobotRegisters::setValues(regs::Writer who,
+                                      const std::vector<std::pair<std::uint16_t, double>>& values) {
+    RobotParameters p = m_model.parameters();
+    for (const auto& [address, value] : values) {
+        const regs::RegisterInfo* f = regs::find(regs::Table::HoldingRegisters, address);
+        if (f == nullptr || !f->set) {
+            return "holding " + std::to_string(address) + " is not a parameter of the robot";
+        }
+        if (!f->writable(who)) {
+            return f->label() + " is not writable here";
+        }
+        if (!std::isfinite(value) || !f->limits.contains(value)) {
+            return f->label() + " must be " + f->limits.describe();
+        }
+        f->set(p, value);
+    }
+    return m_model.setParameters(p);
+}
+
 ExceptionCode RobotRegisters::writeParameters(std::uint16_t address,
                                               const std::vector<std::uint16_t>& values) {
     const unsigned begin = address;
     const unsigned end = address + static_cast<unsigned>(values.size());
     auto image = parameterImage();
-    // Every register written must belong to a writable field, and floats must be whole.
-    std::vector<const ParamField*> touched;
+    // Every register written must belong to a row this connection may write (the register
+    // table says who may), and floats must be whole.
+    std::vector<const regs::RegisterInfo*> touched;
     for (unsigned a = begin; a < end;) {
-        const ParamField* f = fieldAt(static_cast<std::uint16_t>(a));
+        const regs::RegisterInfo* f =
+            regs::find(regs::Table::HoldingRegisters, static_cast<std::uint16_t>(a));
         if (f == nullptr) {
-            if (a >= regs::kParReadOnlyBegin && a < regs::kHoldParametersEnd) {
+            const regs::RegisterInfo* half =
+                regs::findCovering(regs::Table::HoldingRegisters, static_cast<std::uint16_t>(a));
+            if (half != nullptr && !half->writable(regs::Writer::Student)) {
                 return reject(RejectReason::ReadOnly, ExceptionCode::IllegalDataAddress);
             }
             return ExceptionCode::IllegalDataAddress; // reserved, or the second half of a float
         }
-        const unsigned width = f->isFloat ? 2 : 1;
+        if (!f->writable(regs::Writer::Student) || !f->set) {
+            return reject(RejectReason::ReadOnly, ExceptionCode::IllegalDataAddress);
+        }
+        const unsigned width = f->width();
         if (a + width > end) {
             return ExceptionCode::IllegalDataAddress;
         }
@@ -395,13 +316,15 @@ ExceptionCode RobotRegisters::writeParameters(std::uint16_t address,
         image[a - regs::kHoldParameters] = values[a - begin];
     }
     RobotParameters p = m_model.parameters();
-    for (const ParamField* f : touched) {
+    for (const regs::RegisterInfo* f : touched) {
         const std::uint16_t* at = &image[f->address - regs::kHoldParameters];
-        const double v =
-            f->isFloat ? static_cast<double>(regs::decodeFloat(at[0], at[1], m_order)) : at[0];
-        if (!std::isfinite(v) || !f->set(p, v)) {
+        const double v = f->type == regs::Type::Float
+                             ? static_cast<double>(regs::decodeFloat(at[0], at[1], m_order))
+                             : at[0];
+        if (!std::isfinite(v) || !f->limits.contains(v)) {
             return reject(RejectReason::BadParameter, ExceptionCode::IllegalDataValue);
         }
+        f->set(p, v);
     }
     if (!m_model.setParameters(p).empty()) {
         return reject(RejectReason::BadParameter, ExceptionCode::IllegalDataValue);

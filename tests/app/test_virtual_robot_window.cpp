@@ -143,8 +143,8 @@ TEST_F(VirtualRobotWindowTest, ReadsTheSimsDefaultParameters) {
     EXPECT_DOUBLE_EQ(w.editor(regs::kParMassPlatform)->value(), defaults.masses.platform);
     EXPECT_DOUBLE_EQ(w.editor(regs::kParAcceleration)->value(),
                      defaults.motion.accelerationDegPerS2[0]);
-    EXPECT_TRUE(child<QCheckBox>(w, "gravity")->isChecked());
-    EXPECT_TRUE(child<QCheckBox>(w, "drive3")->isChecked());
+    EXPECT_TRUE(child<QCheckBox>(w, "par181")->isChecked());
+    EXPECT_TRUE(child<QCheckBox>(w, "par180_3")->isChecked());
     // Status and Faults show the read-only registers: the time factor the test asked for.
     EXPECT_DOUBLE_EQ(*w.robotValue(regs::kParTimeFactor), 20.0);
     EXPECT_EQ(child<QLabel>(w, "par200")->text(), QStringLiteral("20 × real time"));
@@ -244,9 +244,9 @@ TEST_F(VirtualRobotWindowTest, InstructorSetsTheEmbeddedRobotsFaults) {
     EXPECT_TRUE(child<QLabel>(w, "faultsHelp")->text().contains(QStringLiteral("--stall-motor")));
     ASSERT_TRUE(child<QWidget>(w, "embeddedFaultsGroup")->isEnabled());
 
-    child<QComboBox>(w, "stallCombo")->setCurrentIndex(2);
-    child<QComboBox>(w, "stuckCombo")->setCurrentIndex(2);
-    child<QDoubleSpinBox>(w, "noiseSpin")->setValue(0.25);
+    child<QComboBox>(w, "instructor194")->setCurrentIndex(2);
+    child<QComboBox>(w, "instructor195")->setCurrentIndex(2);
+    child<QDoubleSpinBox>(w, "instructor196")->setValue(0.25);
     QSignalSpy read(&w, &VirtualRobotWindow::parametersRead);
     QTest::mouseClick(child<QPushButton>(w, "applyFaultsButton"), Qt::LeftButton);
     // Read back over Modbus: the fault registers show what the robot has now.

@@ -8,6 +8,10 @@
 /// the embedded VirtualRobotServer runs in another (m_simThread) and is only ever reached with
 /// queued calls. Nothing here blocks.
 
+#include <cstdint>
+#include <utility>
+#include <vector>
+
 #include <Eigen/Core>
 #include <QObject>
 #include <QThread>
@@ -48,8 +52,18 @@ public:
     bool usingEmbedded() const { return m_usingEmbedded; }
     /// Port of the embedded robot, 0 until it listens.
     quint16 embeddedPort() const { return m_embeddedPort; }
-    /// The embedded robot (lives in its own thread: reach it with queued calls only).
+    /// The embedded robot (lives in its own thread: reach it with queued calls only). Windows
+    /// use the embedded-robot calls below instead.
     sim::VirtualRobotServer* embeddedServer() const { return m_embedded; }
+    bool hasEmbeddedRobot() const { return m_embedded != nullptr; }
+
+    // ---- the embedded robot's own panel (thread-safe: each call is posted into the robot's
+    // thread, and its answer comes back as embeddedRequestFinished in the GUI thread) ----
+    /// Sets parameters of the embedded robot by holding-register address with the instructor's
+    /// rights (its model faults, which Modbus cannot change), with the checks of a Modbus
+    /// write, all or nothing. Returns the request id, or 0 (and no signal) when there is no
+    /// embedded robot.
+    quint64 setEmbeddedValues(const std::vector<std::pair<std::uint16_t, double>>& values);
 
     link::RobotLink& link() { return m_link; }
     link::ReplayDriver& replay() { return m_replay; }
@@ -78,6 +92,8 @@ signals:
     /// A target was refused before sending; `reason` is one sentence.
     void targetRejected(const QString& reason);
     void embeddedListening(quint16 port);
+    /// An embedded-robot call finished: `error` is empty when it was done, else why not.
+    void embeddedRequestFinished(quint64 requestId, const QString& error);
     void errorOccurred(const QString& message);
 
 private:
@@ -96,6 +112,7 @@ private:
     sim::SimConfig m_embeddedConfig = sim::SimConfig::labDefaults();
     bool m_usingEmbedded = false;
     link::LinkSettings m_embeddedSettings;
+    quint64 m_nextEmbeddedRequest = 1;
 };
 
 } // namespace deltalab::app

@@ -1,33 +1,37 @@
 #pragma once
 
-/// VirtualRobotWindow: the virtual robot's lab panel (issue 6), for the embedded robot or any
-/// deltasim, through the parameter registers (holding 100–201, docs/register-map.md) — tabs as
-/// in the original lab: Status (time factor, drive and gravity enable, reached tolerance and
-/// settling, default speeds, accelerations), Mass (upper arm, forearm, platform), Motor (J, Km,
-/// Kt, L, R, max torque, voltage, Bm, gear ratio: one motor type on every joint), PID (Kp, Ki,
-/// Kd per joint), and Faults.
+/// VirtualRobotWindow: the virtual robot's lab panel, for the embedded robot or any deltasim,
+/// through the parameter registers (docs/register-map.md) — tabs as in the original lab:
+/// Status (time factor, reached tolerance and settling, default speeds, accelerations, drive
+/// and gravity enable), Mass, Motor, PID (Kp, Ki, Kd per joint), and Faults.
 ///
-/// Every parameter is read when the link connects (and on Read): holding 100–181 and 190–201,
-/// two FC03 requests. Editing a field marks it; Apply writes each changed field on its own
-/// (a float is two registers, written whole in the link's word order; drive and gravity enable
-/// are one register each), then reads everything again. The robot is the judge of a value: the
-/// editors take any number, and a write the robot refuses (a Modbus exception) stays in its
-/// field, marked red, with the reason in the field's tooltip and the status line.
+/// The pages are generated from the register table (core/register_table.h): every row of a
+/// page becomes a field — an editor for what a student may write (a spin box for a float,
+/// check boxes for a register of bits or an on/off value), a label for what only the robot or
+/// an instructor sets — with the row's name, unit and meaning (tooltip), a column per joint
+/// for per-joint rows; the registers to read are the table's spans of those rows. A parameter
+/// added to the table appears here with no change to this window.
 ///
-/// Faults (holding 190–196) are read-only over Modbus, so that a trainee's pendant cannot
-/// switch an exercise off: the tab shows them and says how to set them (deltasim flags or the
-/// "faults" section of its config file). For the embedded robot only, the model's faults
-/// (stalled motor, stuck sensor, encoder noise) can be changed here: a queued call into the
-/// embedded VirtualRobotServer's thread replaces its RobotModel's parameters (the same checks
-/// as a config file), and the panel reads the registers back. The connection faults (drop,
-/// delay, exceptions) are fixed when a robot starts; the panel says so.
+/// Every parameter is read when the link connects (and on Read): the spans of the pages' rows,
+/// one FC03 each; the first (the PID gains on) must answer, the others may be missing on a
+/// smaller robot. Editing a field marks it; Apply writes each changed field on its own (a
+/// float is two registers, written whole in the link's word order), then reads everything
+/// again. The robot is the judge of a value: the editors take any number, and a write the
+/// robot refuses (a Modbus exception) stays in its field, marked red, with the reason in the
+/// field's tooltip and the status line.
+///
+/// Faults are read-only over Modbus, so that a trainee's pendant cannot switch an exercise
+/// off: the tab shows them and says how to set them (deltasim flags or its config file). For
+/// the embedded robot only, the faults the model holds (stalled motor, stuck sensor, encoder
+/// noise) can be changed in the instructor's box: RobotSession::setEmbeddedValues() sets them
+/// with the instructor's rights, and the panel reads the registers back.
 ///
 /// Against a robot without the parameter block (the original lab robot's map, or a server whose
 /// registers 100… are not DeltaLab's) the panel says it is unavailable and why.
 ///
 /// Threading: GUI thread only. Reads and writes are RobotLink requests answered by its queued
-/// signals; the embedded robot is reached only with queued calls, and its answer comes back
-/// queued to the GUI thread. Nothing here waits.
+/// signals; the embedded robot is reached only through RobotSession's embedded-robot calls,
+/// whose answers come back queued to the GUI thread. Nothing here waits.
 
 #include <map>
 #include <memory>
@@ -38,6 +42,7 @@
 #include <QVector>
 #include <QWidget>
 
+#include <deltalab/core/register_table.h>
 #include <deltalab/link/link_types.h>
 
 class QCheckBox;
@@ -79,7 +84,9 @@ public:
     /// register), or nothing before the first read or when it is not a known parameter.
     std::optional<double> robotValue(int address) const;
     /// The editor of the float parameter at `address` (nullptr for none), e.g. Kp of joint 1
-    /// at core::regs::kParPid. Named "par<address>".
+    /// at core::regs::kParPid. Named "par<address>"; check boxes are "par<address>" (on/off)
+    /// or "par<address>_<bit+1>", read-only labels "par<address>", the instructor's editors
+    /// "instructor<address>".
     QDoubleSpinBox* editor(int address) const;
     /// Parameters edited and different from what the robot holds.
     int changedCount() const;
@@ -91,8 +98,8 @@ public slots:
     void apply();
     /// Puts the robot's values back into every editor.
     void revert();
-    /// Embedded robot only: sets its stalled motor, stuck sensor and encoder noise from the
-    /// Faults tab's instructor controls.
+    /// Embedded robot only: sets the model's faults (stalled motor, stuck sensor, encoder noise)
+    /// from the Faults tab's instructor controls.
     void applyEmbeddedFaults();
 
 signals:
@@ -102,25 +109,31 @@ signals:
     void applyFinished(int written, int refused);
 
 private:
-    /// One parameter: a float (two registers) or a uint16 register with check boxes for bits.
+    /// One parameter a student may write: a float, or a register of bits / an on-off value.
     struct Field {
-        int address = 0;
-        bool isFloat = true;
-        QString name;                   ///< "Kp, joint 1", for messages
-        QString tooltip;                ///< what the field means, before any refusal
-        QDoubleSpinBox* spin = nullptr; ///< float fields
-        std::vector<QCheckBox*> bits;   ///< word fields: bit k of the register
+        const core::regs::RegisterInfo* row = nullptr;
+        QDoubleSpinBox* spin = nullptr; ///< float and number fields
+        std::vector<QCheckBox*> bits;   ///< bit fields: bit k of the register; on/off: one box
         std::optional<double> robot;    ///< as last read
         bool edited = false;            ///< the user changed the editor since the last read
         QString refused;                ///< why the robot refused the last write, or empty
     };
+    /// A value shown, not edited: what the robot reports or the instructor sets.
+    struct ReadOnly {
+        const core::regs::RegisterInfo* row = nullptr;
+        QLabel* label = nullptr;
+    };
+    /// An instructor's editor of the embedded robot (a value Modbus cannot change).
+    struct InstructorField {
+        const core::regs::RegisterInfo* row = nullptr;
+        QComboBox* combo = nullptr;     ///< a value with named choices
+        QDoubleSpinBox* spin = nullptr; ///< otherwise
+    };
 
-    void buildPages();
-    Field& addFloat(QGridLayout* grid, int row, int column, int address, const QString& name,
-                    int decimals, const QString& tooltip);
-    void addWord(int address, const QString& name, std::vector<QCheckBox*> bits);
-    void addReadOnly(QGridLayout* grid, int row, const QString& label, int address, bool isFloat,
-                     const QString& tooltip);
+    void buildPage(core::regs::Page page, QGridLayout* grid);
+    void addEditor(QGridLayout* grid, int row, int column, const core::regs::RegisterInfo& info);
+    void addReadOnly(QGridLayout* grid, int row, const core::regs::RegisterInfo& info);
+    void buildInstructorControls();
     Field* fieldAt(int address);
     const Field* fieldAt(int address) const;
     double editorValue(const Field& f) const;
@@ -128,13 +141,15 @@ private:
     bool isChanged(const Field& f) const;
     void onEdited(Field& f);
     void markField(const Field& f);
+    /// The value of `row` in the last complete read, if it was read.
+    std::optional<double> registerValue(const core::regs::RegisterInfo& row) const;
 
     void onLinkStateChanged(link::LinkState state);
     void onHoldingRegistersRead(quint64 requestId, const QVector<quint16>& values, bool ok,
                                 const QString& error);
     void onHoldingRegistersWritten(quint64 requestId, bool ok, int exceptionCode,
                                    const QString& error);
-    void onEmbeddedFaultsApplied(const QString& error);
+    void onEmbeddedRequestFinished(quint64 requestId, const QString& error);
     void finishRead();
     void setAvailability(Availability availability, const QString& text);
     void showReadOnly();
@@ -143,32 +158,25 @@ private:
 
     RobotSession& m_session;
     std::unique_ptr<::Ui::VirtualRobotWindow> m_ui;
-    std::vector<Field> m_fields; ///< no reallocation after buildPages(): editors point in
-    /// Read-only registers shown as labels (faults, time factor): address → label.
-    struct ReadOnly {
-        int address = 0;
-        bool isFloat = false;
-        QLabel* label = nullptr;
-    };
+    std::vector<Field> m_fields; ///< built once: editors' signals find their field by address
     std::vector<ReadOnly> m_readOnly;
+    std::vector<InstructorField> m_instructor;
+    /// The spans read by reload(), the first one required.
+    std::vector<core::regs::Span> m_spans;
     /// Every register of the last complete read: address → word.
     std::map<int, quint16> m_registers;
-    QComboBox* m_stallCombo = nullptr;
-    QComboBox* m_stuckCombo = nullptr;
-    QDoubleSpinBox* m_noiseSpin = nullptr;
 
     Availability m_availability = Availability::NotConnected;
     bool m_loading = false; ///< filling editors: no "edited" marks
-    /// Outstanding reads: request id → first address of the chunk.
+    /// Outstanding reads: request id → first address of the span.
     std::map<quint64, int> m_reads;
-    std::map<int, QVector<quint16>> m_chunks; ///< answered chunks of this read: first → words
-    QString m_faultsReadError;                ///< why 190–201 could not be read, or empty
-    QString m_readError;                      ///< why 100–181 could not be read, or empty
+    std::map<int, QVector<quint16>> m_chunks; ///< answered spans of this read: first → words
+    std::map<int, QString> m_readErrors;      ///< spans that could not be read: first → why
     /// Outstanding writes of an Apply: request id → field address.
     std::map<quint64, int> m_writes;
     int m_written = 0;
     int m_refused = 0;
-    bool m_embeddedFaultsPending = false;
+    quint64 m_embeddedRequest = 0; ///< the instructor's values on their way, 0 for none
 };
 
 } // namespace deltalab::app

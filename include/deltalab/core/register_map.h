@@ -1,8 +1,10 @@
 #pragma once
 
-/// The Modbus register map of the delta robot (DESIGN.md §4), shared by the virtual robot's
-/// server and the client link: the single place in the code that knows addresses. The table
-/// for people is docs/register-map.md; keep both in step.
+/// The Modbus register map of the delta robot, shared by the virtual robot's server and the
+/// client link: the addresses code refers to by name, the status bits, the reason codes and the
+/// float codec. What every address holds — type, unit, who may write it, default, limits,
+/// meaning — is the register table (register_table.h), which uses these constants and from
+/// which docs/register-map.md's tables are generated.
 ///
 /// The first block (holding 0–5, coils 0–2) is exactly what the original lab robot used;
 /// everything else is DeltaLab's extension, and a client must still work against a server that
@@ -127,25 +129,9 @@ enum class Table { Coils, DiscreteInputs, HoldingRegisters, InputRegisters };
 
 /// True when `address` of `table` is the first of the two registers of a float in this map
 /// (targets, speed limits, actual angles, speeds and x,y,z, and the float parameters); false
-/// for uint16 registers, reserved ones, the second half of a float and bit tables.
-constexpr bool startsFloat(Table table, std::uint16_t address) {
-    switch (table) {
-    case Table::HoldingRegisters:
-        if (address < kHoldSequence) {
-            return address % 2 == 0; // targets 0–5, speed limits 6–11
-        }
-        if (address >= kParPid && address < kParDriveEnable) {
-            return address % 2 == 0; // PID … acceleration, 100–179
-        }
-        return address == kParFaultEncoderNoise || address == kParTimeFactor;
-    case Table::InputRegisters:
-        return address < kInputStatus && address % 2 == 0; // angles, speeds, x,y,z 0–17
-    case Table::Coils:
-    case Table::DiscreteInputs:
-        break;
-    }
-    return false;
-}
+/// for uint16 registers, reserved ones, the second half of a float and bit tables. Read from
+/// the register table (register_table.h).
+bool startsFloat(Table table, std::uint16_t address);
 
 /// How a 32-bit float is laid out in two 16-bit registers. Bytes of the IEEE-754 value in
 /// big-endian order are A B C D; ABCD (high word first) is the default.

@@ -1,94 +1,20 @@
 #pragma once
 
-/// Everything that defines one virtual delta robot (DESIGN.md §5): dimensions, motors, PID
-/// gains, link masses, motion limits, the objects on its table and the model-side faults.
-/// Plain values with the original lab robot's defaults; no Qt.
+/// The virtual robot's parameters are core values (core/robot_parameters.h), because the
+/// register table that the server and the pendant share is laid over them; the simulation
+/// names them as its own.
 
-#include <array>
-#include <cstdint>
-#include <string>
-#include <vector>
-
-#include <deltalab/core/delta_geometry.h>
+#include <deltalab/core/robot_parameters.h>
 
 namespace deltalab::sim {
 
-/// The DC motor of one joint. Defaults: the original lab robot's motor.
-struct MotorParameters {
-    /// Rotor inertia [kg·m²]. The original tool's UI labels this value kg·cm²; taken as
-    /// kg·m² it gives a plausible mechanical time constant (≈ 9 ms) for this motor.
-    double inertia = 0.00005;
-    double km = 0.115;           ///< back-EMF constant [V·s/rad]
-    double kt = 0.115;           ///< torque constant [N·m/A]
-    double inductance = 0.00058; ///< [H]
-    double resistance = 2.3;     ///< [Ω]
-    double maxTorque = 1.4;      ///< motor torque limit [N·m]
-    double voltage = 10.0;       ///< nominal supply voltage; the drive saturates here [V]
-    double friction = 0.0004;    ///< viscous friction Bm [N·m/krpm]
-    double gearRatio = 100.0;    ///< motor turns per joint turn
-};
-
-/// Position loop of one joint: error in joint degrees → motor voltage.
-struct PidGains {
-    double kp = 4.0;  ///< [V/deg]
-    double ki = 40.0; ///< [V/(deg·s)]
-    double kd = 0.02; ///< [V·s/deg]
-};
-
-/// Link masses [kg]; the forearm's mass is split between its knee and its wrist.
-struct LinkMasses {
-    double upperArm = 1.0; ///< each of the three upper arms [kg]
-    double forearm = 1.0;  ///< each of the three forearms [kg]
-    double platform = 1.0; ///< moving platform with its payload [kg]
-};
-
-/// How moves are shaped and when a move counts as reached.
-struct MotionParameters {
-    std::array<double, 3> defaultSpeedDegPerS{40.0, 40.0, 40.0};     ///< when register = 0 [deg/s]
-    std::array<double, 3> accelerationDegPerS2{400.0, 400.0, 400.0}; ///< [deg/s²]
-    double toleranceDeg = 0.05;      ///< every joint this close to its target [deg]
-    double settleSpeedDegPerS = 0.5; ///< …and slower than this [deg/s]
-    double settleTimeS = 0.05;       ///< …for this long [s]
-    /// Beyond this following error (setpoint − actual) the status shows a fault [deg].
-    double followingErrorDeg = 10.0;
-};
-
-/// An object on the table the effector sensor can see: a cylinder standing on the table.
-struct TableObject {
-    std::string name;
-    double x = 0;       ///< centre [mm]
-    double y = 0;       ///< centre [mm]
-    double z = -260;    ///< top surface [mm]
-    double radius = 20; ///< [mm]
-};
-
-/// Faults inside the robot (the transport's faults live with the server).
-struct ModelFaults {
-    int stalledJoint = 0;       ///< 1–3: that joint is jammed and does not move; 0 none
-    double encoderNoiseDeg = 0; ///< uniform noise ± this on every measured angle [deg]
-    enum class StuckSensor : std::uint8_t { None = 0, StuckOff = 1, StuckOn = 2 };
-    StuckSensor stuckSensor = StuckSensor::None;
-    std::uint64_t seed = 0x5eed; ///< the noise is deterministic for a given seed
-};
-
-struct RobotParameters {
-    core::DeltaGeometry geometry = core::DeltaGeometry::labRobot();
-    MotorParameters motor;
-    std::array<PidGains, 3> pid{};
-    LinkMasses masses;
-    MotionParameters motion;
-    std::uint16_t driveEnableMask = 0x7; ///< bit k−1: joint k's drive is powered
-    bool gravity = true;
-    /// The effector sensor sees an object this far above its top surface [mm].
-    double sensorRangeMm = 15.0;
-    std::vector<TableObject> objects;
-    /// DI[n] follows DO[n] (a loopback plug) unless false; then DI = `digitalInputs`.
-    bool inputLoopback = true;
-    std::array<bool, 16> digitalInputs{};
-    ModelFaults faults;
-};
-
-/// Empty when `p` is usable, else a sentence naming the offending value.
-std::string validateParameters(const RobotParameters& p);
+using core::LinkMasses;
+using core::ModelFaults;
+using core::MotionParameters;
+using core::MotorParameters;
+using core::PidGains;
+using core::RobotParameters;
+using core::TableObject;
+using core::validateParameters;
 
 } // namespace deltalab::sim

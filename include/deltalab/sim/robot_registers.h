@@ -1,8 +1,9 @@
 #pragma once
 
-/// The register map of DESIGN.md §4 (addresses in deltalab/core/register_map.h, the table for
-/// people in docs/register-map.md) laid over a RobotModel: a modbus::DataModel the protocol
-/// engine serves. Pure C++17, no Qt.
+/// The register map (core/register_table.h: one row per register; docs/register-map.md is
+/// generated from it) laid over a RobotModel: a modbus::DataModel the protocol engine serves.
+/// The virtual robot's parameters are served through the table's rows; who may write a row is
+/// the row's writer. Pure C++17, no Qt.
 ///
 /// Writes are all-or-nothing: the request's registers are decoded into a copy, checked, and
 /// only then applied; a refused write changes nothing except input register 19 (the reason).
@@ -13,8 +14,12 @@
 
 #include <array>
 #include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include <deltalab/core/register_map.h>
+#include <deltalab/core/register_table.h>
 #include <deltalab/sim/modbus_protocol.h>
 #include <deltalab/sim/robot_model.h>
 
@@ -39,6 +44,13 @@ public:
 
     /// What holding 190–195 and 200 show.
     void setTransportInfo(const TransportFaults& faults, double timeFactor);
+
+    /// Sets parameters by holding-register address with `who`'s rights, as a write would but
+    /// from values instead of registers (the embedded robot's own panel: the instructor's model
+    /// faults, which Modbus cannot change). All or nothing: empty when every value was taken,
+    /// else why not, and nothing changed.
+    std::string setValues(core::regs::Writer who,
+                          const std::vector<std::pair<std::uint16_t, double>>& values);
 
     core::regs::RejectReason lastReject() const { return m_lastReject; }
     /// Number of move commands accepted so far.
@@ -65,6 +77,9 @@ private:
                                           const std::vector<std::uint16_t>& values);
     std::array<std::uint16_t, core::regs::kHoldParametersEnd - core::regs::kHoldParameters>
     parameterImage() const;
+    /// A parameter register the server holds outside RobotParameters (transport faults, time
+    /// factor), by address.
+    double serverValue(std::uint16_t address) const;
 
     RobotModel m_model;
     core::regs::WordOrder m_order;

@@ -1,0 +1,655 @@
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+#include <deltalab/core/register_table.h>
+
+namespace deltalab::core::regs {
+
+namespace {
+
+constexpr double kNoDefault = std::numeric_limits<double>::quiet_NaN();
+
+// ---- how a parameter row reaches its value in RobotParameters ----
+
+void assign(double& field, double v) {
+    field = v;
+}
+void assign(bool& field, double v) {
+    field = v != 0;
+}
+void assign(std::uint16_t& field, double v) {
+    field = static_cast<std::uint16_t>(v);
+}
+void assign(int& field, double v) {
+    field = static_cast<int>(v);
+}
+void assign(ModelFaults::StuckSensor& field, double v) {
+    field = static_cast<ModelFaults::StuckSensor>(static_cast<int>(v));
+}
+
+/// The getter and the setter of `p.expr`, for a row.
+#define DELTALAB_VALUE(expr)                                                                       \
+    [](const RobotParameters& p) -> double { return static_cast<double>(p.expr); },                \
+        [](RobotParameters& p, double v) {                                                         \
+            assign(p.expr, v);                                                                     \
+        }
+
+using Getter = double (*)(const RobotParameters&);
+using Setter = void (*)(RobotParameters&, double);
+
+/// A register that is part of a command (the move block): written by the student, served by
+/// the server's own code.
+RegisterInfo command(std::uint16_t address, Type type, int joint, const char* name,
+                     const char* unit, Limits limits, double defaultValue, const char* meaning) {
+    RegisterInfo r;
+    r.table = Table::HoldingRegisters;
+    r.address = address;
+    r.type = type;
+    r.joint = joint;
+    r.name = name;
+    r.unit = unit;
+    r.writer = Writer::Student;
+    r.limits = limits;
+    r.defaultValue = defaultValue;
+    r.meaning = meaning;
+    return r;
+}
+
+/// A virtual-robot parameter stored in RobotParameters.
+RegisterInfo parameter(std::uint16_t address, Type type, int joint, const char* name,
+                       const char* unit, Writer writer, Limits limits, Page page, int decimals,
+                       const char* meaning, Getter get, Setter set) {
+    RegisterInfo r;
+    r.table = Table::HoldingRegisters;
+    r.address = address;
+    r.type = type;
+    r.joint = joint;
+    r.name = name;
+    r.unit = unit;
+    r.writer = writer;
+    r.limits = limits;
+    r.defaultValue = kNoDefault;
+    r.meaning = meaning;
+    r.page = page;
+    r.decimals = decimals;
+    r.get = get;
+    r.set = set;
+    return r;
+}
+
+/// A float parameter a student may change.
+RegisterInfo tunable(std::uint16_t address, int joint, const char* name, const char* unit,
+                     Limits limits, Page page, int decimals, const char* meaning, Getter get,
+                     Setter set) {
+    return parameter(address, Type::Float, joint, name, unit, Writer::Student, limits, page,
+                     decimals, meaning, get, set);
+}
+
+/// A value the server reports and nobody writes (a reading, a coil, an input).
+RegisterInfo reading(Table table, std::uint16_t address, Type type, std::uint16_t count, int joint,
+                     const char* name, const char* unit, const char* meaning) {
+    RegisterInfo r;
+    r.table = table;
+    r.address = address;
+    r.type = type;
+    r.count = count;
+    r.joint = joint;
+    r.name = name;
+    r.unit = unit;
+    r.writer = Writer::Nobody;
+    r.defaultValue = kNoDefault;
+    r.meaning = meaning;
+    return r;
+}
+
+RegisterInfo withChoices(RegisterInfo r, const char* choices, const char* zeroMeans = nullptr) {
+    r.choices = choices;
+    r.zeroMeans = zeroMeans;
+    return r;
+}
+
+RegisterInfo withDefault(RegisterInfo r, double value) {
+    r.defaultValue = value;
+    return r;
+}
+
+RegisterInfo writableBy(RegisterInfo r, Writer writer) {
+    r.writer = writer;
+    return r;
+}
+
+std::uint16_t at(std::uint16_t base, int index, int stride) {
+    return static_cast<std::uint16_t>(base + index * stride);
+}
+
+std::vector<RegisterInfo> buildTable() {
+    using T = Table;
+    std::vector<RegisterInfo> rows;
+    auto add = [&rows](const RegisterInfo& r) {
+        rows.push_back(r);
+    };
+
+    // ---- holding: the move block 0–13 ----
+    const char* const targetName[] = {"θ1 target", "θ2 target", "θ3 target"};
+    for (int k = 0; k < 3; ++k) {
+        add(command(at(kHoldTarget, k, 2), Type::Float, 0, targetName[k], "deg", Limits::any(), 0,
+                    k == 0 ? "target angle of joint 1, within its limits (150–161); a write "
+                             "covering 0–5 is one move"
+                           : "target angle of the joint, within its limits"));
+    }
+    const char* const speedName[] = {"v1 speed limit", "v2 speed limit", "v3 speed limit"};
+    for (int k = 0; k < 3; ++k) {
+        add(command(at(kHoldSpeed, k, 2), Type::Float, 0, speedName[k], "deg/s", Limits::atLeast(0),
+                    0, "joint speed limit of the next move; 0 = the default speed (168–173)"));
+    }
+    add(command(kHoldSequence, Type::UInt16, 0, "move sequence number", "",
+                Limits::between(0, 65535), 0,
+                "written with a move; input 20 takes it when the move is reached"));
+    add(command(kHoldOverride, Type::UInt16, 0, "speed override", "%", Limits::between(1, 100), 100,
+                "scales the speed of every move"));
+
+    // ---- holding: the virtual robot's parameters 100–201 ----
+    struct Gain {
+        const char* name;
+        const char* unit;
+        int decimals;
+        const char* meaning;
+    };
+    const Gain gains[] = {
+        {"Kp", "V/deg", 3, "proportional gain of the joint's position loop"},
+        {"Ki", "V/(deg·s)", 3, "integral gain of the joint's position loop"},
+        {"Kd", "V·s/deg", 4, "derivative gain of the joint's position loop"},
+    };
+    const std::pair<Getter, Setter> gainFields[3][3] = {
+        {{DELTALAB_VALUE(pid[0].kp)}, {DELTALAB_VALUE(pid[0].ki)}, {DELTALAB_VALUE(pid[0].kd)}},
+        {{DELTALAB_VALUE(pid[1].kp)}, {DELTALAB_VALUE(pid[1].ki)}, {DELTALAB_VALUE(pid[1].kd)}},
+        {{DELTALAB_VALUE(pid[2].kp)}, {DELTALAB_VALUE(pid[2].ki)}, {DELTALAB_VALUE(pid[2].kd)}},
+    };
+    for (int k = 0; k < 3; ++k) {
+        for (int g = 0; g < 3; ++g) {
+            const auto& [get, set] = gainFields[k][g];
+            add(tunable(at(kParPid, k * 3 + g, 2), k + 1, gains[g].name, gains[g].unit,
+                        Limits::atLeast(0), Page::Pid, gains[g].decimals, gains[g].meaning, get,
+                        set));
+        }
+    }
+    add(tunable(kParMotorInertia, 0, "J rotor inertia", "kg·m²", Limits::positive(), Page::Motor, 7,
+                "inertia of the motor's rotor (the original UI labels it kg·cm²)",
+                DELTALAB_VALUE(motor.inertia)));
+    add(tunable(kParMotorKm, 0, "Km back-EMF constant", "V·s/rad", Limits::positive(), Page::Motor,
+                4, "motor voltage per motor speed", DELTALAB_VALUE(motor.km)));
+    add(tunable(kParMotorKt, 0, "Kt torque constant", "N·m/A", Limits::positive(), Page::Motor, 4,
+                "motor torque per armature current", DELTALAB_VALUE(motor.kt)));
+    add(tunable(kParMotorL, 0, "L inductance", "H", Limits::positive(), Page::Motor, 6,
+                "winding inductance", DELTALAB_VALUE(motor.inductance)));
+    add(tunable(kParMotorR, 0, "R resistance", "Ω", Limits::positive(), Page::Motor, 3,
+                "winding resistance", DELTALAB_VALUE(motor.resistance)));
+    add(tunable(kParMotorMaxTorque, 0, "Max torque", "N·m", Limits::positive(), Page::Motor, 3,
+                "motor torque limit", DELTALAB_VALUE(motor.maxTorque)));
+    add(tunable(kParMotorVoltage, 0, "Voltage", "V", Limits::positive(), Page::Motor, 2,
+                "nominal supply voltage: the drive saturates at ± this",
+                DELTALAB_VALUE(motor.voltage)));
+    add(tunable(kParMotorFriction, 0, "Bm viscous friction", "N·m/krpm", Limits::atLeast(0),
+                Page::Motor, 5, "viscous friction per motor speed",
+                DELTALAB_VALUE(motor.friction)));
+    add(tunable(kParGearRatio, 0, "Gear ratio", "", Limits::positive(), Page::Motor, 1,
+                "gearbox ratio: motor turns per joint turn", DELTALAB_VALUE(motor.gearRatio)));
+    add(tunable(kParMassUpperArm, 0, "Upper arm (each)", "kg", Limits::atLeast(0), Page::Mass, 3,
+                "mass of each upper arm", DELTALAB_VALUE(masses.upperArm)));
+    add(tunable(kParMassForearm, 0, "Forearm (each)", "kg", Limits::atLeast(0), Page::Mass, 3,
+                "mass of each forearm, half at the knee and half at the wrist",
+                DELTALAB_VALUE(masses.forearm)));
+    add(tunable(kParMassPlatform, 0, "Platform", "kg", Limits::atLeast(0), Page::Mass, 3,
+                "mass of the moving platform with its payload", DELTALAB_VALUE(masses.platform)));
+    add(tunable(at(kParGeometry, 0, 2), 0, "f", "mm", Limits::positive(), Page::Geometry, 3,
+                "side of the base triangle", DELTALAB_VALUE(geometry.f)));
+    add(tunable(at(kParGeometry, 1, 2), 0, "e", "mm", Limits::positive(), Page::Geometry, 3,
+                "side of the effector triangle", DELTALAB_VALUE(geometry.e)));
+    add(tunable(at(kParGeometry, 2, 2), 0, "rf", "mm", Limits::positive(), Page::Geometry, 3,
+                "upper-arm length", DELTALAB_VALUE(geometry.rf)));
+    add(tunable(at(kParGeometry, 3, 2), 0, "re", "mm", Limits::positive(), Page::Geometry, 3,
+                "forearm length", DELTALAB_VALUE(geometry.re)));
+    const std::pair<Getter, Setter> limitFields[3][2] = {
+        {{DELTALAB_VALUE(geometry.limits[0].minDeg)}, {DELTALAB_VALUE(geometry.limits[0].maxDeg)}},
+        {{DELTALAB_VALUE(geometry.limits[1].minDeg)}, {DELTALAB_VALUE(geometry.limits[1].maxDeg)}},
+        {{DELTALAB_VALUE(geometry.limits[2].minDeg)}, {DELTALAB_VALUE(geometry.limits[2].maxDeg)}},
+    };
+    for (int k = 0; k < 3; ++k) {
+        add(tunable(at(kParLimits, k, kParLimitsStride), k + 1, "min", "deg",
+                    Limits::between(-180, 180), Page::Geometry, 3,
+                    "lower limit of the joint (below the max)", limitFields[k][0].first,
+                    limitFields[k][0].second));
+        add(tunable(at(kParLimits, k, kParLimitsStride) + 2, k + 1, "max", "deg",
+                    Limits::between(-180, 180), Page::Geometry, 3, "upper limit of the joint",
+                    limitFields[k][1].first, limitFields[k][1].second));
+    }
+    add(tunable(kParTolerance, 0, "Reached tolerance", "deg", Limits::positive(), Page::Status, 3,
+                "every joint this close to its target counts as reached",
+                DELTALAB_VALUE(motion.toleranceDeg)));
+    add(tunable(kParSettleSpeed, 0, "Settled below", "deg/s", Limits::positive(), Page::Status, 3,
+                "…and slower than this, for the settle time",
+                DELTALAB_VALUE(motion.settleSpeedDegPerS)));
+    add(tunable(kParSettleTime, 0, "Settle time", "s", Limits::between(0, 60), Page::Status, 3,
+                "…for this long", DELTALAB_VALUE(motion.settleTimeS)));
+    const std::pair<Getter, Setter> speedFields[3] = {
+        {DELTALAB_VALUE(motion.defaultSpeedDegPerS[0])},
+        {DELTALAB_VALUE(motion.defaultSpeedDegPerS[1])},
+        {DELTALAB_VALUE(motion.defaultSpeedDegPerS[2])},
+    };
+    for (int k = 0; k < 3; ++k) {
+        add(tunable(at(kParDefaultSpeed, k, 2), k + 1, "Default speed", "deg/s", Limits::positive(),
+                    Page::Status, 2, "joint speed of a move sent with speed 0 (holding 6–11)",
+                    speedFields[k].first, speedFields[k].second));
+    }
+    const std::pair<Getter, Setter> accelFields[3] = {
+        {DELTALAB_VALUE(motion.accelerationDegPerS2[0])},
+        {DELTALAB_VALUE(motion.accelerationDegPerS2[1])},
+        {DELTALAB_VALUE(motion.accelerationDegPerS2[2])},
+    };
+    for (int k = 0; k < 3; ++k) {
+        add(tunable(at(kParAcceleration, k, 2), k + 1, "Acceleration", "deg/s²", Limits::positive(),
+                    Page::Status, 1, "acceleration limit of the move profile", accelFields[k].first,
+                    accelFields[k].second));
+    }
+    add(parameter(kParDriveEnable, Type::Bits, 0, "Drive powered", "", Writer::Student,
+                  Limits::between(0, 7), Page::Status, 0,
+                  "bit k−1 = joint k's drive powered; an unpowered arm falls",
+                  DELTALAB_VALUE(driveEnableMask)));
+    add(withChoices(parameter(kParGravityEnable, Type::UInt16, 0, "Gravity", "", Writer::Student,
+                              Limits::between(0, 1), Page::Status, 0, "gravity acts on the links",
+                              DELTALAB_VALUE(gravity)),
+                    "off|on"));
+
+    // Faults: the instructor's. deltasim's flags and config file set them; over Modbus they
+    // are read-only, so that a trainee's pendant cannot switch an exercise off.
+    auto transport = [](std::uint16_t address, const char* name, const char* unit, Limits limits,
+                        double defaultValue, const char* meaning) {
+        RegisterInfo r =
+            reading(T::HoldingRegisters, address, Type::UInt16, 1, 0, name, unit, meaning);
+        r.writer = Writer::Instructor;
+        r.limits = limits;
+        r.defaultValue = defaultValue;
+        r.page = Page::Faults;
+        r.decimals = 0;
+        return r;
+    };
+    add(withChoices(transport(kParFaultDropAfter, "Drop the connection", "requests",
+                              Limits::between(0, 65535), 0,
+                              "the robot closes a connection instead of answering request N+1"),
+                    nullptr, "never"));
+    add(transport(kParFaultDelayMs, "Reply delay", "ms", Limits::between(0, 60000), 0,
+                  "every reply leaves this much later"));
+    add(withChoices(transport(kParFaultExceptionPermille, "Exceptions", "‰",
+                              Limits::between(0, 1000), 0,
+                              "this share of requests is answered with an exception"),
+                    nullptr, "none"));
+    add(transport(kParFaultExceptionCode, "Exception code", "", Limits::between(1, 255), 4,
+                  "the exception sent instead of an answer"));
+    add(withChoices(parameter(kParFaultStalledMotor, Type::UInt16, 0, "Stalled motor", "",
+                              Writer::Instructor, Limits::between(0, 3), Page::Faults, 0,
+                              "a jammed joint does not move", DELTALAB_VALUE(faults.stalledJoint)),
+                    "none|joint 1 jammed|joint 2 jammed|joint 3 jammed"));
+    add(withChoices(parameter(kParFaultStuckSensor, Type::UInt16, 0, "Stuck sensor", "",
+                              Writer::Instructor, Limits::between(0, 2), Page::Faults, 0,
+                              "the effector sensor ignores the objects on the table",
+                              DELTALAB_VALUE(faults.stuckSensor)),
+                    "no|stuck off|stuck on"));
+    add(withChoices(parameter(kParFaultEncoderNoise, Type::Float, 0, "Encoder noise", "deg",
+                              Writer::Instructor, Limits::atLeast(0), Page::Faults, 3,
+                              "uniform noise ± this on every measured angle",
+                              DELTALAB_VALUE(faults.encoderNoiseDeg)),
+                    nullptr, "none"));
+    {
+        RegisterInfo r = reading(T::HoldingRegisters, kParTimeFactor, Type::Float, 1, 0,
+                                 "Time factor", "× real time",
+                                 "simulated seconds per real second: 1 real time, more is "
+                                 "faster (deltasim --speed F or --instant)");
+        r.defaultValue = 1;
+        r.page = Page::Status;
+        r.decimals = 4;
+        r.zeroMeans = "instant (no dynamics)";
+        add(r);
+    }
+
+    // ---- coils ----
+    add(writableBy(withDefault(reading(T::Coils, kCoilEffector, Type::Bit, 1, 0, "effector on", "",
+                                       "gripper / vacuum = RO[1]"),
+                               0),
+                   Writer::Student));
+    add(reading(T::Coils, kCoilReached, Type::Bit, 1, 0, "position reached", "",
+                "cleared by an accepted move, set when every joint has settled"));
+    add(reading(T::Coils, kCoilSensor, Type::Bit, 1, 0, "effector sensor", "",
+                "an object just below the effector = RI[1]"));
+    add(writableBy(
+        withDefault(reading(T::Coils, kCoilRobotOutputs, Type::Bit, kRobotOutputCount - 1, 0,
+                            "RO[2]…RO[8]", "", "robot outputs 2–8"),
+                    0),
+        Writer::Student));
+    add(writableBy(
+        withDefault(reading(T::Coils, kCoilDigitalOutputs, Type::Bit, kDigitalOutputCount, 0,
+                            "DO[1]…DO[16]", "", "digital outputs"),
+                    0),
+        Writer::Student));
+
+    // ---- discrete inputs ----
+    add(reading(T::DiscreteInputs, kDiscreteInputs, Type::Bit, kDigitalInputCount, 0,
+                "DI[1]…DI[16]", "", "digital inputs"));
+
+    // ---- input registers ----
+    const char* const angleName[] = {"θ1 actual", "θ2 actual", "θ3 actual"};
+    for (int k = 0; k < 3; ++k) {
+        add(reading(T::InputRegisters, at(kInputAngles, k, 2), Type::Float, 1, 0, angleName[k],
+                    "deg", "measured angle (with encoder noise, if injected)"));
+    }
+    const char* const omegaName[] = {"ω1 actual", "ω2 actual", "ω3 actual"};
+    for (int k = 0; k < 3; ++k) {
+        add(reading(T::InputRegisters, at(kInputSpeeds, k, 2), Type::Float, 1, 0, omegaName[k],
+                    "deg/s", "joint speed"));
+    }
+    const char* const axisName[] = {"x actual", "y actual", "z actual"};
+    for (int k = 0; k < 3; ++k) {
+        add(reading(T::InputRegisters, at(kInputPosition, k, 2), Type::Float, 1, 0, axisName[k],
+                    "mm", "forward kinematics of the actual angles"));
+    }
+    add(reading(T::InputRegisters, kInputStatus, Type::Bits, 1, 0, "status", "",
+                "bit 0 moving, 1 reached, 2 fault (following error above its limit), 3 effector "
+                "on, 4 sensor"));
+    add(withChoices(reading(T::InputRegisters, kInputReason, Type::UInt16, 1, 0, "refusal reason",
+                            "", "why the last write was refused"),
+                    "none|NaN/Inf|outside limits|unreachable|bad speed|bad override|bad "
+                    "parameter|read-only"));
+    add(reading(T::InputRegisters, kInputCompletedSequence, Type::UInt16, 1, 0,
+                "completed sequence", "", "sequence number of the last completed move"));
+    add(withDefault(reading(T::InputRegisters, kInputMapVersion, Type::UInt16, 1, 0, "map version",
+                            "", "version of the extension block"),
+                    kMapVersion));
+    return rows;
+}
+
+#undef DELTALAB_VALUE
+
+const char* tableKey(Table table) {
+    switch (table) {
+    case Table::Coils:
+        return "coils";
+    case Table::DiscreteInputs:
+        return "discrete";
+    case Table::HoldingRegisters:
+        return "holding";
+    case Table::InputRegisters:
+        return "input";
+    }
+    return "";
+}
+
+std::string number(double v) {
+    std::ostringstream out;
+    out << std::setprecision(9) << v;
+    return out.str();
+}
+
+std::string typeText(const RegisterInfo& r) {
+    switch (r.type) {
+    case Type::Bit:
+        return "bit";
+    case Type::Float:
+        return "float";
+    case Type::UInt16:
+        return "uint16";
+    case Type::Bits:
+        return "bits";
+    }
+    return "";
+}
+
+std::string accessText(Writer writer) {
+    switch (writer) {
+    case Writer::Nobody:
+        return "R";
+    case Writer::Student:
+        return "RW";
+    case Writer::Instructor:
+        return "R (instructor)";
+    }
+    return "";
+}
+
+std::string addressText(const RegisterInfo& r) {
+    const std::uint32_t last = r.end() - 1;
+    return last == r.address ? std::to_string(r.address)
+                             : std::to_string(r.address) + "–" + std::to_string(last);
+}
+
+std::string meaningText(const RegisterInfo& r) {
+    std::string text = r.meaning;
+    if (r.choices) {
+        text += ": ";
+        std::string c = r.choices;
+        int value = 0;
+        std::size_t start = 0;
+        while (start <= c.size()) {
+            const std::size_t bar = std::min(c.find('|', start), c.size());
+            text += (value == 0 ? "" : ", ") + std::to_string(value) + " " +
+                    c.substr(start, bar - start);
+            start = bar + 1;
+            ++value;
+        }
+    } else if (r.zeroMeans) {
+        text += std::string("; 0 = ") + r.zeroMeans;
+    }
+    return text;
+}
+
+} // namespace
+
+std::string Limits::describe() const {
+    const bool lower = std::isfinite(lo);
+    const bool upper = std::isfinite(hi);
+    if (lower && upper) {
+        return number(lo) + "–" + number(hi);
+    }
+    if (lower) {
+        return (loOpen ? "> " : "≥ ") + number(lo);
+    }
+    if (upper) {
+        return "≤ " + number(hi);
+    }
+    return "";
+}
+
+bool RegisterInfo::writable(Writer who) const {
+    switch (writer) {
+    case Writer::Nobody:
+        return false;
+    case Writer::Student:
+        return who == Writer::Student || who == Writer::Instructor;
+    case Writer::Instructor:
+        return who == Writer::Instructor;
+    }
+    return false;
+}
+
+double RegisterInfo::defaultOf() const {
+    return get ? get(RobotParameters{}) : defaultValue;
+}
+
+std::string RegisterInfo::label() const {
+    std::string text = name;
+    if (joint != 0) {
+        text += ", joint " + std::to_string(joint);
+    }
+    return text;
+}
+
+std::string RegisterInfo::choice(int value) const {
+    if (value == 0 && zeroMeans) {
+        return zeroMeans;
+    }
+    if (!choices || value < 0) {
+        return {};
+    }
+    const std::string c = choices;
+    std::size_t start = 0;
+    for (int i = 0; i < value; ++i) {
+        start = c.find('|', start);
+        if (start == std::string::npos) {
+            return {};
+        }
+        ++start;
+    }
+    return c.substr(start, c.find('|', start) - start);
+}
+
+const std::vector<RegisterInfo>& registerTable() {
+    static const std::vector<RegisterInfo> table = buildTable();
+    return table;
+}
+
+std::vector<const RegisterInfo*> rowsOf(Table table) {
+    std::vector<const RegisterInfo*> rows;
+    for (const RegisterInfo& r : registerTable()) {
+        if (r.table == table) {
+            rows.push_back(&r);
+        }
+    }
+    std::stable_sort(rows.begin(), rows.end(), [](const RegisterInfo* a, const RegisterInfo* b) {
+        return a->address < b->address;
+    });
+    return rows;
+}
+
+std::vector<const RegisterInfo*> rowsOf(Page page) {
+    std::vector<const RegisterInfo*> rows;
+    for (const RegisterInfo& r : registerTable()) {
+        if (r.page == page) {
+            rows.push_back(&r);
+        }
+    }
+    return rows;
+}
+
+const RegisterInfo* find(Table table, std::uint16_t address) {
+    for (const RegisterInfo& r : registerTable()) {
+        if (r.table == table && r.address == address) {
+            return &r;
+        }
+    }
+    return nullptr;
+}
+
+const RegisterInfo* findCovering(Table table, std::uint16_t address) {
+    for (const RegisterInfo& r : registerTable()) {
+        if (r.table == table && address >= r.address && address < r.end()) {
+            return &r;
+        }
+    }
+    return nullptr;
+}
+
+bool startsFloat(Table table, std::uint16_t address) {
+    const RegisterInfo* r = find(table, address);
+    return r != nullptr && r->type == Type::Float;
+}
+
+std::vector<Span> spansOf(const std::vector<const RegisterInfo*>& rows, int maxGap, int maxCount) {
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> ranges; // [first, end)
+    for (const RegisterInfo* r : rows) {
+        ranges.emplace_back(r->address, r->end());
+    }
+    std::sort(ranges.begin(), ranges.end());
+    std::vector<Span> spans;
+    std::uint32_t first = 0;
+    std::uint32_t end = 0;
+    auto flush = [&] {
+        if (end > first) {
+            spans.push_back(
+                {static_cast<std::uint16_t>(first), static_cast<std::uint16_t>(end - first)});
+        }
+    };
+    for (const auto& [a, b] : ranges) {
+        const bool joins = end > first && a <= end + static_cast<std::uint32_t>(maxGap) &&
+                           b - first <= static_cast<std::uint32_t>(maxCount);
+        if (joins) {
+            end = std::max(end, b);
+            continue;
+        }
+        flush();
+        first = a;
+        end = b;
+    }
+    flush();
+    return spans;
+}
+
+std::string markdownTable(Table table, std::uint32_t from, std::uint32_t to) {
+    std::ostringstream out;
+    out << "| address | type | name | unit | access | default | range | meaning |\n"
+        << "|---|---|---|---|---|---|---|---|\n";
+    for (const RegisterInfo* r : rowsOf(table)) {
+        if (r->address < from || r->address >= to) {
+            continue;
+        }
+        const double d = r->defaultOf();
+        out << "| " << addressText(*r) << " | " << typeText(*r) << " | " << r->label() << " | "
+            << (*r->unit ? r->unit : "–") << " | " << accessText(r->writer) << " | "
+            << (std::isnan(d) ? "–" : number(d)) << " | "
+            << (r->limits.describe().empty() ? "–" : r->limits.describe()) << " | "
+            << meaningText(*r) << " |\n";
+    }
+    return out.str();
+}
+
+std::string updateGeneratedTables(const std::string& doc, std::string* error) {
+    static const std::string kBegin = "<!-- register-table ";
+    static const std::string kEnd = "<!-- end register-table -->";
+    std::string result;
+    std::size_t pos = 0;
+    while (true) {
+        const std::size_t begin = doc.find(kBegin, pos);
+        if (begin == std::string::npos) {
+            result += doc.substr(pos);
+            return result;
+        }
+        const std::size_t lineEnd = doc.find("-->", begin);
+        const std::size_t end = doc.find(kEnd, begin);
+        if (lineEnd == std::string::npos || end == std::string::npos || end < lineEnd) {
+            if (error) {
+                *error = "a register-table marker without its end";
+            }
+            return doc;
+        }
+        std::istringstream marker(
+            doc.substr(begin + kBegin.size(), lineEnd - begin - kBegin.size()));
+        std::string key;
+        long from = -1;
+        long to = -1;
+        marker >> key >> from >> to;
+        Table table = Table::HoldingRegisters;
+        bool known = false;
+        for (Table t : {Table::Coils, Table::DiscreteInputs, Table::HoldingRegisters,
+                        Table::InputRegisters}) {
+            if (key == tableKey(t)) {
+                table = t;
+                known = true;
+            }
+        }
+        if (!known || from < 0 || to <= from || to > 65536) {
+            if (error) {
+                *error = "bad register-table marker '" + key + "'";
+            }
+            return doc;
+        }
+        const std::size_t afterMarker = lineEnd + 3;
+        result += doc.substr(pos, afterMarker - pos);
+        result += "\n";
+        result +=
+            markdownTable(table, static_cast<std::uint32_t>(from), static_cast<std::uint32_t>(to));
+        pos = end;
+        result += doc.substr(pos, kEnd.size());
+        pos += kEnd.size();
+    }
+}
+
+} // namespace deltalab::core::regs
