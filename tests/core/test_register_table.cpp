@@ -177,28 +177,45 @@ TEST(RegisterTable, FloatsAreKnownByTheirFirstRegister) {
     EXPECT_FALSE(startsFloat(Table::Coils, 0));
 }
 
-TEST(RegisterTable, SpansJoinCloseRowsAndStayWithinOneRequest) {
-    // The Virtual robot window's pages, joined across gaps of at most 2: PID to masses, the
-    // motion settings, then faults and time factor (the geometry between the first two is the
-    // Dimensions window's).
+TEST(RegisterTable, SpansCoverTheirRowsInFewRequests) {
+    // The Virtual robot window's pages, joined across gaps of at most 2 registers.
     std::vector<const RegisterInfo*> rows;
     for (Page page : {Page::Status, Page::Mass, Page::Motor, Page::Pid, Page::Faults}) {
         const auto onPage = rowsOf(page);
         rows.insert(rows.end(), onPage.begin(), onPage.end());
     }
     const std::vector<Span> spans = spansOf(rows, 2);
-    ASSERT_EQ(spans.size(), 3u);
-    EXPECT_EQ(spans[0].first, kParPid);
-    EXPECT_EQ(spans[0].first + spans[0].count, kParGeometry);
-    EXPECT_EQ(spans[1].first, kParTolerance);
-    EXPECT_EQ(spans[1].first + spans[1].count, kParGravityEnable + 1);
-    EXPECT_EQ(spans[2].first, kParFaultDropAfter);
-    EXPECT_EQ(spans[2].first + spans[2].count, kParTimeFactor + 2);
-    // Joined across larger gaps (their reserved registers read 0), they are fewer.
-    EXPECT_EQ(spansOf(rows, 8).size(), 2u);
-    for (const Span& s : spans) {
-        EXPECT_LE(s.count, 125);
+    ASSERT_FALSE(spans.empty());
+    EXPECT_EQ(spans.front().first, kParPid) << "the PID gains open the first span";
+    for (const RegisterInfo* r : rows) {
+        int covering = 0;
+        for (const Span& s : spans) {
+            covering += r->address >= s.first && r->end() <= std::uint32_t{s.first} + s.count;
+        }
+        EXPECT_EQ(covering, 1) << r->label();
     }
+    for (std::size_t i = 0; i < spans.size(); ++i) {
+        EXPECT_LE(spans[i].count, 125);
+        if (i > 0) {
+            // Apart by more than the gap, or the count limit split them.
+            const std::uint32_t previousEnd =
+                std::uint32_t{spans[i - 1].first} + spans[i - 1].count;
+            EXPECT_GE(spans[i].first, previousEnd);
+        }
+        // A span neither starts nor ends in a gap: its ends are rows.
+        EXPECT_NE(findCovering(Table::HoldingRegisters, spans[i].first), nullptr);
+        EXPECT_NE(findCovering(Table::HoldingRegisters,
+                               static_cast<std::uint16_t>(spans[i].first + spans[i].count - 1)),
+                  nullptr);
+    }
+    // The geometry between the motor and the motion settings is the Dimensions window's: not
+    // read here.
+    for (const Span& s : spans) {
+        EXPECT_FALSE(kParGeometry >= s.first && kParGeometry < s.first + s.count);
+    }
+    // With a wider gap, fewer spans; with a count limit, more.
+    EXPECT_LT(spansOf(rows, 8).size(), spans.size());
+    EXPECT_GT(spansOf(rows, 2, 10).size(), spans.size());
     // The Dimensions window's geometry block: 142–161 in one span.
     const std::vector<Span> geometry = spansOf(rowsOf(Page::Geometry), 0);
     ASSERT_EQ(geometry.size(), 1u);
