@@ -120,7 +120,7 @@ void readServer(Reader& r, const QJsonObject& o, SimConfig* c) {
     r.checkKeys(o, "server",
                 {"bind", "port", "observerPort", "unit", "speed", "instant", "maxConnections",
                  "frameTimeoutMs", "idleTimeoutMs", "firstRequestTimeoutMs", "unreadTimeoutMs",
-                 "wordOrder"});
+                 "wordOrder", "robots"});
     if (o.contains("bind")) {
         const QHostAddress a(o.value("bind").toString());
         if (a.isNull()) {
@@ -151,6 +151,7 @@ void readServer(Reader& r, const QJsonObject& o, SimConfig* c) {
         c->timeFactor = 0;
     }
     r.integer(o, "server", "maxConnections", &c->maxConnections, 1, 1024);
+    r.integer(o, "server", "robots", &c->robots, 1, kMaxRobots);
     r.integer(o, "server", "frameTimeoutMs", &c->frameTimeoutMs, 1, kMaxStreamTimeoutMs);
     r.integer(o, "server", "idleTimeoutMs", &c->idleTimeoutMs, 0, kMaxIdleTimeoutMs);
     r.integer(o, "server", "firstRequestTimeoutMs", &c->firstRequestTimeoutMs, 0,

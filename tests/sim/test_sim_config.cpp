@@ -1,5 +1,7 @@
 // deltasim's configuration file and command line.
 
+#include <QFile>
+#include <QTemporaryDir>
 #include <gtest/gtest.h>
 
 #include <deltalab/sim/sim_config.h>
@@ -99,7 +101,10 @@ INSTANTIATE_TEST_SUITE_P(
         BadConfig{"UnreadTimeoutZero", R"({"server": {"unreadTimeoutMs": 0}})",
                   "server.unreadTimeoutMs: expected a whole number from 1 to 600000"},
         BadConfig{"FirstRequestTimeoutTooLong", R"({"server": {"firstRequestTimeoutMs": 600001}})",
-                  "server.firstRequestTimeoutMs: expected a whole number from 0 to 600000"}),
+                  "server.firstRequestTimeoutMs: expected a whole number from 0 to 600000"},
+        BadConfig{"NoRobots", R"({"server": {"robots": 0}})",
+                  "server.robots: expected a whole number from 1 to 256"},
+        BadConfig{"TooManyRobots", R"({"server": {"robots": 257}})", "server.robots"}),
     [](const ::testing::TestParamInfo<BadConfig>& p) { return p.param.name; });
 
 TEST(SimOptions, DefaultsAreLoopbackPort1502RealTime) {
@@ -222,5 +227,35 @@ INSTANTIATE_TEST_SUITE_P(
                 {"--config", "/nonexistent/deltasim.json"},
                 "/nonexistent/deltasim.json: cannot open"}),
     [](const ::testing::TestParamInfo<BadArgs>& p) { return p.param.name; });
+
+// A lab server's whole setup is in its file (the deltasim service reads only the file).
+TEST(SimOptions, RobotsComeFromTheConfigFileAndTheFlagOverridesThem) {
+    const QTemporaryDir dir;
+    ASSERT_TRUE(dir.isValid());
+    const QString path = dir.filePath(QStringLiteral("lab.json"));
+    QFile file(path);
+    ASSERT_TRUE(file.open(QIODevice::WriteOnly));
+    file.write(R"({"server": {"port": 1502, "robots": 30, "observerPort": 1602}})");
+    file.close();
+    const auto fromFile = parseSimOptions({"--config", path});
+    ASSERT_TRUE(fromFile.ok()) << fromFile.error.toStdString();
+    EXPECT_EQ(fromFile.robots, 30);
+    EXPECT_EQ(*fromFile.config.observerPort, 1602);
+    EXPECT_EQ(parseSimOptions({"--robots", "2", "--config", path}).robots, 2);
+    EXPECT_EQ(parseSimOptions({"--config", path, "--robots", "3"}).robots, 3);
+    // The file's robots count in the port checks like the flag's.
+    file.open(QIODevice::WriteOnly | QIODevice::Truncate);
+    file.write(R"({"server": {"port": 1502, "robots": 30, "observerPort": 1520}})");
+    file.close();
+    EXPECT_NE(
+        parseSimOptions({"--config", path}).error.indexOf("overlaps the robots' ports 1502-1531"),
+        -1);
+}
+
+TEST(SimOptions, VersionIsAFlagOfItsOwn) {
+    EXPECT_TRUE(parseSimOptions({"--version"}).version);
+    EXPECT_FALSE(parseSimOptions({}).version);
+    EXPECT_EQ(parseSimOptions({"--version=1"}).error, QStringLiteral("--version takes no value"));
+}
 
 } // namespace

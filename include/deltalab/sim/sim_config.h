@@ -22,6 +22,8 @@ namespace deltalab::sim {
 constexpr int kMaxIdleTimeoutMs = 86400000;
 /// The longest frame, first-request and unread timeouts a config or flag may ask for [ms].
 constexpr int kMaxStreamTimeoutMs = 600000;
+/// The most robots one deltasim process hosts (the config's server.robots, --robots).
+constexpr int kMaxRobots = 256;
 
 struct SimConfig {
     RobotParameters robot;
@@ -54,6 +56,9 @@ struct SimConfig {
     /// it is closed [ms].
     int unreadTimeoutMs = 10000;
     core::regs::WordOrder wordOrder = core::regs::WordOrder::ABCD;
+    /// Robots of a deltasim lab server, on ports port, port+1, … (each robot's own server
+    /// ignores it; deltasim starts this many).
+    int robots = 1;
 
     /// deltasim's defaults: the lab robot with one part on its table.
     static SimConfig labDefaults();

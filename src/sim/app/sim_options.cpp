@@ -32,9 +32,7 @@ bool toInteger(const QString& text, long long lo, long long hi, long long* out) 
 
 QString simUsage() {
     return QStringLiteral(
-        "usage: deltasim [--bind ADDR] [--port P|0] [--observer-port P|0] [--unit U]\n"
-        "                [--speed F | --instant] [--config FILE.json] [--robots N]\n"
-        "                [--max-connections N] [--idle-timeout-ms N] [timeouts] [fault flags]\n"
+        "Usage: deltasim [--bind ADDR] [--port P|0] [--robots N] [OPTION]...\n"
         "\n"
         "A virtual delta robot serving the DeltaLab register map over Modbus TCP.\n"
         "Prints \"deltasim listening on ADDR:PORT\" (one line per robot) once it accepts\n"
@@ -65,6 +63,7 @@ QString simUsage() {
         "                         (default 10000)\n"
         "  --word-order ORDER     float word order: ABCD (default), CDAB, BADC, DCBA\n"
         "  --verbose              log connections to stderr\n"
+        "  -h, --help             print this help; --version: the version\n"
         "fault injection (also in the config's \"faults\"; readable at holding 190-201;\n"
         "observer connections are spared the transport faults):\n"
         "  --drop-after N         close a connection instead of answering request N+1\n"
@@ -80,7 +79,7 @@ QString simUsage() {
 SimOptions parseSimOptions(const QStringList& arguments) {
     SimOptions o;
     // First pass: split into (name, value) pairs, find --config.
-    const QStringList flags = {"--instant", "--verbose", "--help", "-h"};
+    const QStringList flags = {"--instant", "--verbose", "--help", "-h", "--version"};
     const QStringList valued = {"--bind",
                                 "--port",
                                 "--observer-port",
@@ -138,6 +137,10 @@ SimOptions parseSimOptions(const QStringList& arguments) {
             o.help = true;
             return o;
         }
+        if (name == "--version") {
+            o.version = true;
+            return o;
+        }
         if (name == "--config") {
             const SimConfigResult loaded = loadSimConfig(value, o.config);
             if (!loaded.ok()) {
@@ -145,6 +148,7 @@ SimOptions parseSimOptions(const QStringList& arguments) {
                 return o;
             }
             o.config = loaded.config;
+            o.robots = o.config.robots; // --robots, wherever it stands, overrides it
         }
     }
     SimConfig& c = o.config;
@@ -191,8 +195,8 @@ SimOptions parseSimOptions(const QStringList& arguments) {
         } else if (name == "--instant") {
             c.timeFactor = 0;
         } else if (name == "--robots") {
-            if (!toInteger(value, 1, 256, &n)) {
-                bad("expected 1 to 256 robots");
+            if (!toInteger(value, 1, kMaxRobots, &n)) {
+                bad(QString("expected 1 to %1 robots").arg(kMaxRobots));
                 return o;
             }
             o.robots = static_cast<int>(n);

@@ -15,7 +15,8 @@ struct SimOptions {
     int robots = 1;       ///< robots on consecutive ports (or each on a free port for --port 0)
     bool verbose = false; ///< log connections to stderr
     bool help = false;
-    QString error; ///< empty when the command line is usable
+    bool version = false; ///< --version: print it and stop
+    QString error;        ///< empty when the command line is usable
 
     bool ok() const { return error.isEmpty(); }
 };
