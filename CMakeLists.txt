@@ -1,9 +1,13 @@
 cmake_minimum_required(VERSION 3.22)
 
+# The one version: --version of every program, the package, the AppStream release and the
+# Debian changelog all come from here (cmake/DeltaLabInstallLayout.cmake). Bump the date with it.
 project(DeltaLab
     VERSION 0.1.0
     DESCRIPTION "Teaching pendant for a virtual delta robot"
     LANGUAGES CXX)
+set(DELTALAB_RELEASE_DATE "2026-12-16")
+set(DELTALAB_MAINTAINER "DeltaLab maintainers <maintainers@users.noreply.deltalab.example>")
 
 # Tests and benchmarks only when DeltaLab is the top-level project (cmake_template rule).
 string(COMPARE EQUAL "${CMAKE_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}" DELTALAB_TOP_LEVEL)
@@ -24,6 +28,7 @@ endif()
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 include(DeltaLabWarnings)
 include(DeltaLabSanitizers)
+include(DeltaLabInstallLayout)
 if(DELTALAB_FUZZ)
     if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
         message(FATAL_ERROR "DELTALAB_FUZZ needs clang (CXX=clang++)")
@@ -42,6 +47,8 @@ add_subdirectory(src)
 if(TARGET deltalab_app)
     add_subdirectory(tools)
 endif()
+# What `cmake --install` adds beside the programs (desktop entry, service, man pages, docs).
+add_subdirectory(packaging)
 
 if(DELTALAB_BUILD_TESTS)
     enable_testing()
@@ -59,3 +66,6 @@ if(DELTALAB_BUILD_BENCH)
     find_package(benchmark REQUIRED)
     add_subdirectory(bench)
 endif()
+
+# The Debian package (cpack -G DEB; scripts/package.sh) — last, once every install rule exists.
+include(DeltaLabPackaging)

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian packages DeltaLab needs to build, run and test, when they are missing.
-# Sourced by run.sh and test.sh; safe to run again (it installs nothing that is already there).
+# Run by run.sh, test.sh and package.sh; safe to run again (it installs nothing that is already
+# there). --package adds what building and checking the .deb needs (scripts/package.sh).
 set -euo pipefail
 
 DELTALAB_PACKAGES=(
@@ -11,7 +12,12 @@ DELTALAB_PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev clang libclang-rt-14-dev
   libmodbus-dev mbpoll python3 python3-pymodbus python3-serial python3-serial-asyncio
   xvfb xauth
+  # translations (Qt6LinguistTools), man pages, and the validators of the installed files
+  qt6-tools-dev qt6-l10n-tools help2man gzip desktop-file-utils appstream systemd man-db
 )
+if [ "${1:-}" = "--package" ]; then
+  DELTALAB_PACKAGES+=(dpkg-dev file lintian)
+fi
 
 missing=()
 for pkg in "${DELTALAB_PACKAGES[@]}"; do

@@ -1,21 +1,101 @@
 /// deltalab — the pendant GUI (DESIGN.md §8): deltalab [--host H --port P | --embedded]
 ///                                              [--print-ready]
+/// --help and --version are answered before the GUI exists, so they work without a display
+/// (the man page is made from them at build time).
 
 #include <clocale>
 #include <cstdio>
+#include <cstring>
+#include <optional>
 
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QDir>
 #include <QEvent>
 #include <QHostAddress>
+#include <QIcon>
 #include <QSettings>
 #include <QWidget>
 
 #include <deltalab/app/app_settings.h>
+#include <deltalab/app/data_locations.h>
 #include <deltalab/app/main_window.h>
 #include <deltalab/app/robot_session.h>
+#include <deltalab/app/translations.h>
+#include <deltalab/install_dirs.h>
+#include <deltalab/version.h>
 
 namespace {
+
+/// The command line, for the GUI and for the answers without a display alike.
+struct PendantOptions {
+    QCommandLineOption host{QStringLiteral("host"),
+                            QStringLiteral("Connect to the external robot at this IP address "
+                                           "(a deltasim, a PLC, a lab server) instead of "
+                                           "starting the embedded virtual robot."),
+                            QStringLiteral("H")};
+    QCommandLineOption port{QStringLiteral("port"),
+                            QStringLiteral("TCP port of the external robot (default 502; "
+                                           "deltasim listens on 1502)."),
+                            QStringLiteral("P"), QStringLiteral("502")};
+    QCommandLineOption embedded{QStringLiteral("embedded"),
+                                QStringLiteral("Start the embedded virtual robot (in a thread "
+                                               "of its own, on 127.0.0.1 and a free port) and "
+                                               "connect to it: the default.")};
+    QCommandLineOption printReady{
+        QStringLiteral("print-ready"),
+        QStringLiteral("Print the data folders found (\"deltalab examples DIR\", \"deltalab "
+                       "user guide FILE\") at start and \"deltalab ready\" once the window "
+                       "has painted and the robot is connected (for start-up benchmarks and "
+                       "install checks).")};
+
+    QCommandLineOption help{{QStringLiteral("h"), QStringLiteral("help")},
+                            QStringLiteral("Print this help and exit (needs no display).")};
+    QCommandLineOption version{{QStringLiteral("v"), QStringLiteral("version")},
+                               QStringLiteral("Print the version and exit (needs no display).")};
+
+    void addTo(QCommandLineParser& parser) const {
+        parser.setApplicationDescription(
+            QStringLiteral("DeltaLab, a teaching pendant for a delta robot: jog it in Joint and\n"
+                           "World mode, teach and replay points, write TP-style programs.\n"
+                           "Without options it starts its own virtual robot and connects to it."));
+        parser.addOptions({host, port, embedded, printReady, help, version});
+    }
+};
+
+/// The --help text: Qt's, with the program's name instead of the path it was started by.
+QString helpText(const QCommandLineParser& parser) {
+    QString text = parser.helpText();
+    const qsizetype firstLineEnd = text.indexOf(QLatin1Char('\n'));
+    text.replace(
+        0, firstLineEnd,
+        QStringLiteral("Usage: deltalab [--host H [--port P] | --embedded] [--print-ready]"));
+    return text;
+}
+
+/// --help and --version, answered with a QCoreApplication (no display needed);
+/// nullopt when the command line asks for the GUI.
+std::optional<int> answerWithoutDisplay(int argc, char** argv) {
+    bool help = false;
+    bool version = false;
+    for (int i = 1; i < argc; ++i) {
+        help = help || std::strcmp(argv[i], "-h") == 0 || std::strcmp(argv[i], "--help") == 0;
+        version =
+            version || std::strcmp(argv[i], "-v") == 0 || std::strcmp(argv[i], "--version") == 0;
+    }
+    if (!help && !version) {
+        return std::nullopt;
+    }
+    QCoreApplication app(argc, argv);
+    if (help) {
+        QCommandLineParser parser;
+        PendantOptions().addTo(parser);
+        std::fputs(helpText(parser).toUtf8().constData(), stdout);
+    } else {
+        std::printf("deltalab %s\n", deltalab::kVersion);
+    }
+    return 0;
+}
 
 /// --print-ready: prints "deltalab ready" on stdout, once, when the main window has painted
 /// and the link is Connected, whichever comes last. The start-up benchmark
@@ -62,38 +142,31 @@ private:
 } // namespace
 
 int main(int argc, char** argv) {
+    if (const std::optional<int> answered = answerWithoutDisplay(argc, argv)) {
+        return *answered;
+    }
     QApplication app(argc, argv);
     std::setlocale(LC_NUMERIC, "C"); // numbers in files and messages use '.', whatever the locale
     QApplication::setOrganizationName(deltalab::app::settings::kOrganization);
     QApplication::setApplicationName(deltalab::app::settings::kApplication);
-    QApplication::setApplicationVersion(QStringLiteral("0.1.0"));
+    QApplication::setApplicationVersion(QString::fromLatin1(deltalab::kVersion));
+    QApplication::setDesktopFileName(QString::fromLatin1(deltalab::install::kAppId));
+    QApplication::setWindowIcon(QIcon(QStringLiteral(":/icons/deltalab.svg")));
+
+    const deltalab::app::DataLocations data = deltalab::app::DataLocations::forApplication();
+    const deltalab::app::Translations translations(QLocale(), data.translationsDir());
 
     QCommandLineParser parser;
-    parser.setApplicationDescription(QStringLiteral("DeltaLab teaching pendant for a delta robot"));
-    parser.addHelpOption();
-    parser.addVersionOption();
-    const QCommandLineOption host(QStringLiteral("host"),
-                                  QStringLiteral("Connect to an external robot at this IP."),
-                                  QStringLiteral("H"));
-    const QCommandLineOption port(QStringLiteral("port"),
-                                  QStringLiteral("Port of the external robot (default 502)."),
-                                  QStringLiteral("P"), QStringLiteral("502"));
-    const QCommandLineOption embedded(
-        QStringLiteral("embedded"),
-        QStringLiteral("Use the embedded virtual robot (the default)."));
-    const QCommandLineOption printReady(
-        QStringLiteral("print-ready"),
-        QStringLiteral("Print \"deltalab ready\" once the window is shown and the robot "
-                       "connected (for start-up benchmarks)."));
-    parser.addOptions({host, port, embedded, printReady});
+    const PendantOptions options;
+    options.addTo(parser);
     parser.process(app);
 
     deltalab::app::RobotSession session;
-    if (parser.isSet(host) && !parser.isSet(embedded)) {
+    if (parser.isSet(options.host) && !parser.isSet(options.embedded)) {
         deltalab::link::LinkSettings s;
-        s.host = parser.value(host);
+        s.host = parser.value(options.host);
         bool ok = false;
-        const uint p = parser.value(port).toUInt(&ok);
+        const uint p = parser.value(options.port).toUInt(&ok);
         if (QHostAddress(s.host).isNull() || !ok || p < 1 || p > 65535) {
             std::fprintf(stderr, "error: --host must be an IP address and --port 1..65535\n");
             return 2;
@@ -103,8 +176,12 @@ int main(int argc, char** argv) {
     } else {
         session.connectEmbedded();
     }
-    deltalab::app::MainWindow window(session);
-    if (parser.isSet(printReady)) {
+    deltalab::app::MainWindow window(session, nullptr, data);
+    if (parser.isSet(options.printReady)) {
+        std::printf("deltalab examples %s\ndeltalab user guide %s\n",
+                    QDir::toNativeSeparators(data.examplesDir()).toUtf8().constData(),
+                    QDir::toNativeSeparators(data.userGuide()).toUtf8().constData());
+        std::fflush(stdout);
         new ReadyReporter(window, session.link()); // owned by the window
     }
     window.show();

@@ -1,10 +1,13 @@
 #include <QCloseEvent>
+#include <QDesktopServices>
+#include <QDir>
 #include <QLabel>
 #include <QMdiArea>
 #include <QMdiSubWindow>
 #include <QMessageBox>
 #include <QSettings>
 #include <QTime>
+#include <QUrl>
 
 #include <deltalab/app/app_settings.h>
 #include <deltalab/app/communication_window.h>
@@ -18,16 +21,19 @@
 #include <deltalab/app/robot_session.h>
 #include <deltalab/app/robot_view_window.h>
 #include <deltalab/app/traffic_log_window.h>
+#include <deltalab/app/user_guide_window.h>
 #include <deltalab/app/virtual_robot_window.h>
+#include <deltalab/version.h>
 
 #include "ui_main_window.h"
 
 namespace deltalab::app {
 
-MainWindow::MainWindow(RobotSession& session, QWidget* parent)
+MainWindow::MainWindow(RobotSession& session, QWidget* parent, const DataLocations& locations)
     : QMainWindow(parent)
     , m_session(session)
-    , m_ui(std::make_unique<::Ui::MainWindow>()) {
+    , m_ui(std::make_unique<::Ui::MainWindow>())
+    , m_data(locations) {
     m_ui->setupUi(this);
     setCentralWidget(m_ui->mdiArea);
 
@@ -59,6 +65,8 @@ MainWindow::MainWindow(RobotSession& session, QWidget* parent)
     connect(m_ui->actionTile, &QAction::triggered, m_ui->mdiArea, &QMdiArea::tileSubWindows);
     connect(m_ui->actionCascade, &QAction::triggered, m_ui->mdiArea, &QMdiArea::cascadeSubWindows);
     connect(m_ui->actionResetLayout, &QAction::triggered, this, &MainWindow::resetLayout);
+    connect(m_ui->actionUserGuide, &QAction::triggered, this, &MainWindow::showUserGuide);
+    connect(m_ui->actionExamples, &QAction::triggered, this, &MainWindow::showExamples);
     connect(m_ui->actionAbout, &QAction::triggered, this, &MainWindow::showAbout);
 
     setupStatusBar();
@@ -252,12 +260,61 @@ void MainWindow::closeEvent(QCloseEvent* event) {
     event->accept();
 }
 
+void MainWindow::showUserGuide() {
+    if (m_data.userGuide().isEmpty()) {
+        showMessage(tr("User guide"),
+                    tr("The user guide is not installed. DeltaLab looked for it here:\n%1")
+                        .arg(m_data.searched().join(QLatin1Char('\n'))));
+        return;
+    }
+    if (!m_userGuide) {
+        m_userGuide = new UserGuideWindow(m_data.userGuide(), this);
+        m_userGuide->setAttribute(Qt::WA_DeleteOnClose);
+    }
+    m_userGuide->show();
+    m_userGuide->raise();
+    m_userGuide->activateWindow();
+}
+
+void MainWindow::showExamples() {
+    const QString dir = m_data.examplesDir();
+    if (dir.isEmpty()) {
+        showMessage(tr("Examples"),
+                    tr("The example programs are not installed. DeltaLab looked for them "
+                       "here:\n%1")
+                        .arg(m_data.searched().join(QLatin1Char('\n'))));
+        return;
+    }
+    if (!QDesktopServices::openUrl(QUrl::fromLocalFile(dir))) {
+        showMessage(tr("Examples"),
+                    tr("No file manager could open the examples folder. The example programs "
+                       "and point lists are in:\n%1\nOpen them from the Programming and "
+                       "Position windows.")
+                        .arg(QDir::toNativeSeparators(dir)));
+    }
+}
+
 void MainWindow::showAbout() {
-    QMessageBox::about(
-        this, tr("About DeltaLab"),
-        tr("<b>DeltaLab</b> — a teaching pendant for a delta robot.<br>Jog in Joint and World "
-           "mode, teach and replay points, and drive any robot that speaks the DeltaLab Modbus "
-           "TCP register map; the virtual robot is built in."));
+    auto* box = new QMessageBox(this);
+    box->setAttribute(Qt::WA_DeleteOnClose);
+    box->setObjectName(QStringLiteral("aboutBox"));
+    box->setWindowTitle(tr("About DeltaLab"));
+    box->setIconPixmap(windowIcon().pixmap(64, 64));
+    box->setTextFormat(Qt::RichText);
+    box->setText(
+        tr("<b>DeltaLab %1</b> — a teaching pendant for a delta robot.<br>Jog in Joint and "
+           "World mode, teach and replay points, write TP-style programs, and drive any robot "
+           "that speaks the DeltaLab Modbus TCP register map; the virtual robot is built in."
+           "<br><br>Built with Qt %2, running on Qt %3.")
+            .arg(QString::fromLatin1(kVersion), QStringLiteral(QT_VERSION_STR),
+                 QString::fromLatin1(qVersion())));
+    box->open();
+}
+
+void MainWindow::showMessage(const QString& title, const QString& text) {
+    auto* box = new QMessageBox(QMessageBox::Information, title, text, QMessageBox::Ok, this);
+    box->setAttribute(Qt::WA_DeleteOnClose);
+    box->open();
 }
 
 } // namespace deltalab::app

@@ -14,3 +14,7 @@ target_link_libraries(deltalab_cli_commands PUBLIC deltalab::core deltalab::link
 
 add_executable(deltactl main.cpp)
 target_link_libraries(deltactl PRIVATE deltalab::cli_commands deltalab::warnings)
+
+# --- installed (cmake/DeltaLabInstallLayout.cmake) ------------------------------------------
+target_link_libraries(deltactl PRIVATE deltalab::version)
+install(TARGETS deltactl RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

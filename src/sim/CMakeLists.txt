@@ -31,3 +31,7 @@ target_link_libraries(deltalab_sim_app PUBLIC deltalab::sim PRIVATE deltalab::wa
 
 add_executable(deltasim app/main.cpp)
 target_link_libraries(deltasim PRIVATE deltalab::sim_app deltalab::warnings)
+
+# --- installed (cmake/DeltaLabInstallLayout.cmake) ------------------------------------------
+target_link_libraries(deltasim PRIVATE deltalab::version)
+install(TARGETS deltasim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -12,3 +12,17 @@ gtest_discover_tests(deltalab_app_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 
     ENVIRONMENT QT_QPA_PLATFORM=offscreen)
 # The tests start these programs.
 add_dependencies(deltalab_app_tests deltasim)
+
+# The Help menu tests: a file-manager stand-in (a QObject slot, so moc), the checkout the build
+# tree falls back to, and a course's German translation made with lrelease.
+set_target_properties(deltalab_app_tests PROPERTIES AUTOMOC ON)
+set(_test_translations ${CMAKE_CURRENT_BINARY_DIR}/translations)
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/data/deltalab_de.ts
+    PROPERTIES OUTPUT_LOCATION ${_test_translations})
+qt_add_lrelease(deltalab_app_tests TS_FILES ${CMAKE_CURRENT_SOURCE_DIR}/data/deltalab_de.ts
+    NO_GLOBAL_TARGET)
+target_compile_definitions(deltalab_app_tests PRIVATE
+    DELTALAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    DELTALAB_EXPECTED_VERSION="${PROJECT_VERSION}"
+    DELTALAB_TEST_TRANSLATIONS_DIR="${_test_translations}")
+add_dependencies(deltalab_app_tests deltalab_lrelease) # the build tree's deltalab_en.qm

@@ -16,6 +16,9 @@
 #include <vector>
 
 #include <QMainWindow>
+#include <QPointer>
+
+#include <deltalab/app/data_locations.h>
 
 class QLabel;
 class QMdiSubWindow;
@@ -37,11 +40,14 @@ class MonitorWindow;
 class IoWindow;
 class TrafficLogWindow;
 class VirtualRobotWindow;
+class UserGuideWindow;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
 public:
-    explicit MainWindow(RobotSession& session, QWidget* parent = nullptr);
+    /// `locations`: where Help finds the user guide and the examples (the installed ones by default).
+    explicit MainWindow(RobotSession& session, QWidget* parent = nullptr,
+                        const DataLocations& locations = DataLocations::forApplication());
     ~MainWindow() override;
 
     /// Restores the original arrangement: Control on the left (~40 % of the width), Position,
@@ -79,7 +85,12 @@ private:
     void restoreLayout();
     void saveLayout() const;
     void setupStatusBar();
+    // Help menu: the guide in a window of its own, the examples folder in the file manager,
+    // About with the version. None of them blocks: messages are window-modal and open().
+    void showUserGuide();
+    void showExamples();
     void showAbout();
+    void showMessage(const QString& title, const QString& text);
 
     RobotSession& m_session;
     std::unique_ptr<::Ui::MainWindow> m_ui;
@@ -98,6 +109,8 @@ private:
     QLabel* m_reachedLamp = nullptr;
     QLabel* m_effectorLabel = nullptr;
     QLabel* m_errorLabel = nullptr;
+    DataLocations m_data;
+    QPointer<UserGuideWindow> m_userGuide;
 };
 
 } // namespace deltalab::app

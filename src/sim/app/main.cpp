@@ -13,6 +13,7 @@
 #include <QSocketNotifier>
 
 #include <deltalab/sim/virtual_robot_server.h>
+#include <deltalab/version.h>
 
 #include "sim_options.h"
 
@@ -48,6 +49,10 @@ int main(int argc, char* argv[]) {
         deltalab::sim::parseSimOptions(QCoreApplication::arguments().mid(1));
     if (options.help) {
         std::fputs(deltalab::sim::simUsage().toUtf8().constData(), stdout);
+        return 0;
+    }
+    if (options.version) {
+        std::printf("deltasim %s\n", deltalab::kVersion);
         return 0;
     }
     if (!options.ok()) {
