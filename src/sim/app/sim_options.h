@@ -21,7 +21,8 @@ struct SimOptions {
     int threads = 0;      ///< worker threads serving the robots; 0 = one per core
     bool verbose = false; ///< log connections to stderr
     bool help = false;
-    QString error; ///< empty when the command line is usable
+    bool version = false; ///< --version: print it and stop
+    QString error;        ///< empty when the command line is usable
 
     bool ok() const { return error.isEmpty(); }
 };
