@@ -103,8 +103,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadConfig{"FirstRequestTimeoutTooLong", R"({"server": {"firstRequestTimeoutMs": 600001}})",
                   "server.firstRequestTimeoutMs: expected a whole number from 0 to 600000"},
         BadConfig{"NoRobots", R"({"server": {"robots": 0}})",
-                  "server.robots: expected a whole number from 1 to 256"},
-        BadConfig{"TooManyRobots", R"({"server": {"robots": 257}})", "server.robots"}),
+                  "server.robots: expected a whole number from 1 to 1000"},
+        BadConfig{"TooManyRobots", R"({"server": {"robots": 1001}})", "server.robots"}),
     [](const ::testing::TestParamInfo<BadConfig>& p) { return p.param.name; });
 
 TEST(SimOptions, DefaultsAreLoopbackPort1502RealTime) {

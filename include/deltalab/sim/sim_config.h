@@ -22,8 +22,9 @@ namespace deltalab::sim {
 constexpr int kMaxIdleTimeoutMs = 86400000;
 /// The longest frame, first-request and unread timeouts a config or flag may ask for [ms].
 constexpr int kMaxStreamTimeoutMs = 600000;
-/// The most robots one deltasim process hosts (the config's server.robots, --robots).
-constexpr int kMaxRobots = 256;
+/// The most robots one deltasim process hosts (the config's server.robots, --robots); each
+/// needs file descriptors, so the lab setup also checks the process's limit (lab_setup.h).
+constexpr int kMaxRobots = 1000;
 
 struct SimConfig {
     RobotParameters robot;

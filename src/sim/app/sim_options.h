@@ -3,8 +3,6 @@
 /// deltasim's command line (DESIGN.md §8): defaults < --config FILE.json < flags.
 /// An option that takes a value always takes the next token, so negative numbers are values.
 
-/// The most robots one deltasim serves (each needs file descriptors: see lab_setup.h).
-constexpr int kMaxRobots = 1000;
 /// The most worker threads it serves them from.
 constexpr int kMaxThreads = 256;
 
