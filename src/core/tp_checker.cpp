@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cctype>
+#include <iterator>
 #include <map>
 #include <set>
 
@@ -263,20 +264,23 @@ private:
         checkJumpIntoLoop(m_line, it->second, pos);
     }
 
-    /// The index of an I/O signal: ≥ 1 and within the register map.
+    /// The index of an I/O signal: ≥ 1 and within the register map. A signal past the map is a
+    /// feature of the plant the program was written for, not a mistake in it: refused once per
+    /// kind, at its first use, so a plant program that writes DO[49]..DO[60] is told once that
+    /// the virtual robot has DO[1]..DO[16] only.
     void checkIo(RefKind kind, int index, SourcePos pos) {
         if (!checkIndex(toString(kind), index, pos)) {
             return;
         }
         const int count = ioCount(kind);
-        // Each missing signal once, at its first use: a plant program that writes DO[49] ten
-        // times is told once that the robot has no DO[49].
-        if (count > 0 && index > count && m_missingIo.insert({kind, index}).second) {
+        if (count > 0 && index > count && m_missingIo.insert(kind).second) {
             const std::string name = toString(kind);
-            report(pos,
-                   name + "[" + std::to_string(index) + "] does not exist: the robot has " +
-                       (count == 1 ? name + "[1] only"
-                                   : name + "[1].." + name + "[" + std::to_string(count) + "]"));
+            const std::string last = name + "[" + std::to_string(count) + "]";
+            m_problems.push_back({pos,
+                                  name + "[" + std::to_string(index) +
+                                      "] is not supported by DeltaLab (the virtual robot has " +
+                                      (count == 1 ? last + " only" : name + "[1].." + last) + ")",
+                                  Severity::Unsupported, name + "[] beyond " + last});
         }
     }
 
@@ -384,11 +388,11 @@ private:
     };
     std::map<int, std::size_t> m_labels; ///< label → index in m_program.lines of its LBL
     std::vector<Loop> m_loops;
-    std::set<std::pair<RefKind, int>> m_missingIo; ///< signals outside the map, reported
-    std::size_t m_line = 0;                        ///< index of the line being checked
-    const Statement* m_statement = nullptr;        ///< … its statement
-    const Statement* m_previous = nullptr;         ///< the last non-empty statement before it
-    std::vector<SourcePos> m_forStack;             ///< the FORs open at this line
+    std::set<RefKind> m_missingIo;          ///< kinds with a signal outside the map, reported
+    std::size_t m_line = 0;                 ///< index of the line being checked
+    const Statement* m_statement = nullptr; ///< … its statement
+    const Statement* m_previous = nullptr;  ///< the last non-empty statement before it
+    std::vector<SourcePos> m_forStack;      ///< the FORs open at this line
     struct Block {
         SourcePos pos; ///< the IF … THEN
         bool sawElse;
@@ -412,20 +416,23 @@ std::vector<Problem> TpChecker::check(const Program& program, const CheckOptions
 }
 
 std::vector<Problem> TpChecker::check(const ParseResult& parsed, const CheckOptions& options) {
-    // A program that uses a refused feature is reported by those features only: what DeltaLab
-    // would say about the rest follows from them (a label on a refused line, a move to a
-    // refused position, …), so the student sees the causes, not a cascade.
+    std::vector<Problem> semantic = Checker(parsed.program, options).run();
+    // A program that uses a refused feature is reported by those features only (the parser's
+    // and the signals past the map): what DeltaLab would say about the rest follows from them
+    // (a label on a refused line, a move to a refused position, …), so the student sees the
+    // causes, not a cascade.
     std::vector<Problem> refused;
-    for (const Problem& p : parsed.problems) {
-        if (p.severity == Severity::Unsupported) {
-            refused.push_back(p);
-        }
+    for (const std::vector<Problem>* list :
+         std::initializer_list<const std::vector<Problem>*>{&parsed.problems, &semantic}) {
+        std::copy_if(list->begin(), list->end(), std::back_inserter(refused),
+                     [](const Problem& p) { return p.severity == Severity::Unsupported; });
     }
-    if (!refused.empty()) {
+    if (std::any_of(parsed.problems.begin(), parsed.problems.end(),
+                    [](const Problem& p) { return p.severity == Severity::Unsupported; })) {
+        sortProblems(refused);
         return refused;
     }
     std::vector<Problem> problems = parsed.problems;
-    std::vector<Problem> semantic = Checker(parsed.program, options).run();
     problems.insert(problems.end(), semantic.begin(), semantic.end());
     sortProblems(problems);
     return problems;

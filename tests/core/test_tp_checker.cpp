@@ -91,17 +91,17 @@ INSTANTIATE_TEST_SUITE_P(
         StaticCase{"UnknownCallInIf", "IF RI[1]=ON,CALL NOPE ;\n", 1, 18, "unknown program 'NOPE'"},
         // I/O outside the register map (docs/register-map.md): RO 1..8, DO 1..16, DI 1..16, RI 1.
         StaticCase{"DoPastMap", "DO[17]=ON ;\n", 1, 4,
-                   "DO[17] does not exist: the robot has DO[1]..DO[16]"},
+                   "DO[17] is not supported by DeltaLab (the virtual robot has DO[1]..DO[16])"},
         StaticCase{"DoFarPastMap", "DO[65536]=OFF ;\n", 1, 4,
-                   "DO[65536] does not exist: the robot has DO[1]..DO[16]"},
+                   "DO[65536] is not supported by DeltaLab (the virtual robot has DO[1]..DO[16])"},
         StaticCase{"RoPastMap", "RO[9]=PULSE ;\n", 1, 4,
-                   "RO[9] does not exist: the robot has RO[1]..RO[8]"},
+                   "RO[9] is not supported by DeltaLab (the virtual robot has RO[1]..RO[8])"},
         StaticCase{"WaitDiPastMap", "WAIT DI[17]=ON ;\n", 1, 6,
-                   "DI[17] does not exist: the robot has DI[1]..DI[16]"},
+                   "DI[17] is not supported by DeltaLab (the virtual robot has DI[1]..DI[16])"},
         StaticCase{"WaitRiPastMap", "WAIT RI[2]=ON ;\n", 1, 6,
-                   "RI[2] does not exist: the robot has RI[1] only"},
+                   "RI[2] is not supported by DeltaLab (the virtual robot has RI[1] only)"},
         StaticCase{"ReadRoPastMapInExpr", "R[1]=RO[9]+DI[16] ;\n", 1, 6,
-                   "RO[9] does not exist: the robot has RO[1]..RO[8]"},
+                   "RO[9] is not supported by DeltaLab (the virtual robot has RO[1]..RO[8])"},
         // A jump into a FOR body would run its ENDFOR without the FOR.
         StaticCase{"JumpIntoFor",
                    "JMP LBL[1] ;\nFOR R[1]=1 TO 3 ;\nLBL[1] ;\nR[2]=R[1] ;\nENDFOR ;\n", 1, 9,
@@ -135,13 +135,31 @@ TEST(TpChecker, IoAtTheEdgesOfTheMapAndJumpsWithinOrOutOfLoopsAreFine) {
                     .empty());
 }
 
-TEST(TpChecker, ASignalOutsideTheMapIsReportedOnceWhereItIsFirstUsed) {
-    const std::vector<Problem> problems =
-        checkText("DO[49]=ON ;\nWAIT DI[20]=ON ;\nDO[49]=OFF ;\nR[1]=DI[20] ;\nDO[50]=ON ;\n");
+TEST(TpChecker, SignalsOutsideTheMapAreRefusedOncePerKindWhereTheFirstIsUsed) {
+    const std::vector<Problem> problems = checkText(
+        "DO[49]=ON ;\nWAIT DI[20]=ON ;\nDO[49]=OFF ;\nR[1]=DI[21] ;\nDO[50]=ON ;\nGO[3]=5 ;\n");
     ASSERT_EQ(problems.size(), 3u);
-    EXPECT_EQ(problems[0].toString(), "1:4: DO[49] does not exist: the robot has DO[1]..DO[16]");
-    EXPECT_EQ(problems[1].toString(), "2:6: DI[20] does not exist: the robot has DI[1]..DI[16]");
-    EXPECT_EQ(problems[2].toString(), "5:4: DO[50] does not exist: the robot has DO[1]..DO[16]");
+    EXPECT_EQ(problems[0].toString(),
+              "1:4: DO[49] is not supported by DeltaLab (the virtual robot has DO[1]..DO[16])");
+    EXPECT_EQ(problems[1].toString(),
+              "2:6: DI[20] is not supported by DeltaLab (the virtual robot has DI[1]..DI[16])");
+    EXPECT_EQ(problems[2].toString(),
+              "6:4: GO[3] is not supported by DeltaLab (the virtual robot has GO[1]..GO[2])");
+    for (const Problem& p : problems) {
+        EXPECT_EQ(p.severity, Severity::Unsupported);
+    }
+    EXPECT_EQ(problems[0].feature, "DO[] beyond DO[16]");
+}
+
+TEST(TpChecker, SignalsOutsideTheMapAreReportedBesideTheParsersRefusals) {
+    // Both causes at once, each once.
+    const ParseResult parsed =
+        TpParser::parse("SPOT[1] ;\nDO[30]=ON ;\nDO[31]=ON ;\nWAIT DI[1]=ON ;\n");
+    const std::vector<Problem> problems = TpChecker::check(parsed);
+    ASSERT_EQ(problems.size(), 2u);
+    EXPECT_EQ(problems[0].pos.line, 1u);
+    EXPECT_EQ(problems[1].toString(),
+              "2:4: DO[30] is not supported by DeltaLab (the virtual robot has DO[1]..DO[16])");
 }
 
 TEST(TpChecker, ProgramMayCallItselfWithoutResolver) {

@@ -12,7 +12,8 @@
 ///   cm/min, not %"), speed ≤ 0 or a J speed above 100%, "CNT120 is outside 0..100",
 ///   OVERRIDE outside 1..100%, PR element outside 1..6;
 /// - "index 0: R[0] does not exist, indices start at 1" (P, PR, R, LBL, RI, DI, RO, DO);
-/// - I/O outside the register map: "DO[17] does not exist: the robot has DO[1]..DO[16]";
+/// - I/O outside the register map, refused (Severity::Unsupported) once per kind: "DO[17] is not
+///   supported by DeltaLab (the virtual robot has DO[1]..DO[16])";
 /// - "FOR without ENDFOR", "ENDFOR without FOR", a SELECT case or ELSE not under a SELECT;
 /// - a jump from outside a FOR loop to a label inside it ("jump into the FOR loop of line L …");
 /// - "unknown program 'NAME'" for a CALL that is neither this program nor one the resolver
@@ -20,7 +21,8 @@
 /// - block IF structure: "ELSE without IF … THEN", "ENDIF without IF … THEN", "IF … THEN
 ///   without ENDIF".
 ///
-/// A program with refused features (Severity::Unsupported) is reported by those only.
+/// A program with refused features (the parser's, and signals past the map) is reported by those
+/// only.
 ///
 /// Pure function of its inputs; no I/O (the resolver does any).
 
