@@ -62,6 +62,8 @@ private:
     bool expectName(const char* upperText);
     /// A whole non-negative number.
     bool parseInt(int* out, SourcePos* pos, const char* what);
+    /// The index inside `[`: a whole number; an index from a register (`R[R[1]]`) is refused.
+    bool parseIndex(int* index, SourcePos* pos);
     /// `[n]` or `[n:name]`; the '[' is next.
     bool parseBracketIndex(int* index, SourcePos* pos, std::string* name);
     bool parseProgramName(std::string* name, SourcePos* pos);

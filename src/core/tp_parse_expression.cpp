@@ -207,16 +207,12 @@ bool LineParser::parsePrimary(Expr* e) {
         if (!expectSymbol("[")) {
             return false;
         }
-        if (m_lx.peek().kind == TokenKind::Identifier) {
-            const Token inner = m_lx.peek();
-            if (upper(inner.text).rfind("GP", 0) == 0) {
-                return unsupported(inner.pos, upper(t.text) + "[" + inner.text + ":…]", "PR[GPk:]",
-                                   "a position register of one motion group");
-            }
-            return unsupported(inner.pos, "an index from " + inner.text + "[…]", "indirect index",
-                               "indirect addressing");
+        if (const Token inner = m_lx.peek();
+            inner.kind == TokenKind::Identifier && upper(inner.text).rfind("GP", 0) == 0) {
+            return unsupported(inner.pos, upper(t.text) + "[" + inner.text + ":…]", "PR[GPk:]",
+                               "a position register of one motion group");
         }
-        if (!parseInt(&e->index, nullptr, "an index")) {
+        if (!parseIndex(&e->index, nullptr)) {
             return false;
         }
         if (e->ref == RefKind::PR) {

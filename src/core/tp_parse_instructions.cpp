@@ -428,8 +428,16 @@ bool LineParser::parseFrame(Statement* s, Word which) {
 
 bool LineParser::parseOverride(Statement* s) {
     ins::Override& o = s->instruction.emplace<ins::Override>();
-    return expectSymbol("=") && parseInt(&o.percent, &o.percentPos, "a percentage") &&
-           expectSymbol("%");
+    if (!expectSymbol("=")) {
+        return false;
+    }
+    if (isWord(Word::R)) { // OVERRIDE=R[n]: plant programs keep the cell's speed in a register
+        const Token r = m_lx.peek();
+        m_lx.next();
+        return unsupported(r.pos, "OVERRIDE=" + shownWithBracket("R"), "OVERRIDE=R[]",
+                           "an override from a register");
+    }
+    return parseInt(&o.percent, &o.percentPos, "a percentage") && expectSymbol("%");
 }
 
 /// A statement that starts with a register or I/O word: an assignment.
@@ -529,7 +537,7 @@ bool LineParser::parseRegisterAssign(Statement* s) {
 bool LineParser::parsePosRegAssign(Statement* s) {
     int index = 0;
     SourcePos indexPos;
-    if (!expectSymbol("[") || !parseInt(&index, &indexPos, "an index")) {
+    if (!expectSymbol("[") || !parseIndex(&index, &indexPos)) {
         return false;
     }
     int element = 0;

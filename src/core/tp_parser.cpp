@@ -167,16 +167,17 @@ bool LineParser::parseInt(int* out, SourcePos* pos, const char* what) {
     return true;
 }
 
-bool LineParser::parseBracketIndex(int* index, SourcePos* pos, std::string* name) {
-    if (!expectSymbol("[")) {
-        return false;
-    }
+bool LineParser::parseIndex(int* index, SourcePos* pos) {
     if (m_lx.peek().kind == TokenKind::Identifier) {
         const Token inner = m_lx.peek();
         return unsupported(inner.pos, "an index from " + inner.text + "[…]", "indirect index",
                            "indirect addressing");
     }
-    if (!parseInt(index, pos, "an index")) {
+    return parseInt(index, pos, "an index");
+}
+
+bool LineParser::parseBracketIndex(int* index, SourcePos* pos, std::string* name) {
+    if (!expectSymbol("[") || !parseIndex(index, pos)) {
         return false;
     }
     if (acceptSymbol(":")) {

@@ -1,0 +1,29 @@
+/PROG  INDIRECT_PR_ELEMENT
+/ATTR
+OWNER		= MNEDITOR;
+COMMENT		= "Depal init";
+PROG_SIZE	= 520;
+CREATE		= DATE 24-06-03  TIME 10:14:22;
+MODIFIED	= DATE 24-06-03  TIME 10:31:40;
+FILE_NAME	= ;
+VERSION		= 0;
+LINE_COUNT	= 5;
+MEMORY_SIZE	= 920;
+PROTECT		= READ_WRITE;
+TCD:  STACK_SIZE	= 0,
+      TASK_PRIORITY	= 50,
+      TIME_SLICE	= 0,
+      BUSY_LAMP_OFF	= 0,
+      ABORT_REQUEST	= 0,
+      PAUSE_REQUEST	= 0;
+DEFAULT_GROUP	= 1,*,*,*,*;
+CONTROL_CODE	= 00000000 00000000;
+/APPL
+/MN
+   1:  !--Clear the PR given by AR[1] ;
+   2:  R[101]=AR[1]     ;
+   3:  PR[R[101],1]=0     ;
+   4:  PR[R[101],2]=0     ;
+   5:  R[180:DepalIndex]=0     ;
+/POS
+/END
