@@ -196,6 +196,11 @@ bool LineParser::parsePrimary(Expr* e) {
     }
     if (t.word == Word::ON || t.word == Word::OFF) {
         m_lx.next();
+        // ON+ / OFF-: a WAIT for the signal's rising or falling edge, not for its state.
+        if (isSymbol("+") || isSymbol("-")) {
+            return unsupported(t.pos, upper(t.text) + m_lx.peek().text, "ON+/OFF- edge",
+                               "waiting for a signal's edge");
+        }
         e->kind = ExprKind::OnOff;
         e->number = t.word == Word::ON ? 1 : 0;
         return true;

@@ -154,8 +154,14 @@ bool LineParser::parseUnknownWord(const Token& t) {
     }
     if (m_lsFile) {
         // An LS file was written by a controller: a word it knows and DeltaLab does not is a
-        // macro of that site or an instruction of one of its options.
-        return unsupported(t.pos, t.text, "macro or option instruction",
+        // macro of that site or an instruction of one of its options. A macro's name may have
+        // spaces (`Open hand 2 ;`, `Grip Part(5) ;`): named up to its arguments or the ';'.
+        std::string shown = t.text;
+        m_lx.next();
+        while (m_lx.peek().kind == TokenKind::Identifier || m_lx.peek().kind == TokenKind::Number) {
+            shown += " " + m_lx.next().text;
+        }
+        return unsupported(t.pos, shown, "macro or option instruction",
                            "a macro or an instruction of a controller option");
     }
     return fail(t.pos, "unknown instruction '" + t.text + "'");

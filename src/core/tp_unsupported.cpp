@@ -34,6 +34,7 @@ const Row kInstructions[] = {
     {"LOCK", "position-register locking"},
     {"UNLOCK", "position-register locking"},
     {"MONITOR", "a condition monitor"},
+    {"WHEN", "a condition of a monitor's condition program"},
     {"UFRAME", "setting a user frame from a program"},
     {"UTOOL", "setting a tool frame from a program"},
     {"OFFSET", "OFFSET CONDITION, an offset for the later moves"},

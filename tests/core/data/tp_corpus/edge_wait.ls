@@ -1,0 +1,28 @@
+/PROG  EDGE_WAIT
+/ATTR
+OWNER		= MNEDITOR;
+COMMENT		= "Push door";
+PROG_SIZE	= 496;
+CREATE		= DATE 24-06-03  TIME 10:14:22;
+MODIFIED	= DATE 24-06-03  TIME 10:31:40;
+FILE_NAME	= ;
+VERSION		= 0;
+LINE_COUNT	= 4;
+MEMORY_SIZE	= 896;
+PROTECT		= READ_WRITE;
+TCD:  STACK_SIZE	= 0,
+      TASK_PRIORITY	= 50,
+      TIME_SLICE	= 0,
+      BUSY_LAMP_OFF	= 0,
+      ABORT_REQUEST	= 0,
+      PAUSE_REQUEST	= 0;
+DEFAULT_GROUP	= 1,*,*,*,*;
+CONTROL_CODE	= 00000000 00000000;
+/APPL
+/MN
+   1:  UTOOL_NUM=1 ;
+   2:  WAIT DO[2:open vice]=OFF-     ;
+   3:  WAIT DI[5:door opened]=ON+     ;
+   4:  R[3:cycles]=R[3:cycles]+1     ;
+/POS
+/END

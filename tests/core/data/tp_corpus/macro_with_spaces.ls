@@ -1,0 +1,29 @@
+/PROG  MACRO_WITH_SPACES
+/ATTR
+OWNER		= MNEDITOR;
+COMMENT		= "Unload press";
+PROG_SIZE	= 520;
+CREATE		= DATE 24-06-03  TIME 10:14:22;
+MODIFIED	= DATE 24-06-03  TIME 10:31:40;
+FILE_NAME	= ;
+VERSION		= 0;
+LINE_COUNT	= 5;
+MEMORY_SIZE	= 920;
+PROTECT		= READ_WRITE;
+TCD:  STACK_SIZE	= 0,
+      TASK_PRIORITY	= 50,
+      TIME_SLICE	= 0,
+      BUSY_LAMP_OFF	= 0,
+      ABORT_REQUEST	= 0,
+      PAUSE_REQUEST	= 0;
+DEFAULT_GROUP	= 1,*,*,*,*;
+CONTROL_CODE	= 00000000 00000000;
+/APPL
+/MN
+   1:  WAIT    .25(sec) ;
+   2:  Open hand 2     ;
+   3:  WAIT    .25(sec) ;
+   4:  Close hand 2     ;
+   5:  R[37:Buffer turn]=1     ;
+/POS
+/END
