@@ -95,6 +95,8 @@ ControlWindow::ControlWindow(RobotSession& session, QWidget* parent)
     });
     connect(m_ui->saveButton, &QPushButton::clicked, this, &ControlWindow::saveAsPoint);
     connect(&m_session, &RobotSession::geometryChanged, this, &ControlWindow::applyGeometry);
+    // Jogs start from the pose the robot holds, read on connect (not from 0°).
+    connect(&m_session, &RobotSession::lastTargetAdopted, this, &ControlWindow::showLastTarget);
     connect(&m_session.link(), &link::RobotLink::feedbackReceived, this,
             &ControlWindow::onFeedback);
 
@@ -249,6 +251,10 @@ void ControlWindow::applyGeometry(const core::DeltaGeometry& geometry) {
         // Typed coordinates may leave the workspace (the fields then turn red).
         a.spin->setRange(-reach, i == 2 ? 0.0 : reach);
     }
+    showLastTarget();
+}
+
+void ControlWindow::showLastTarget() {
     const core::FkResult fk = m_session.kinematics().forward(m_session.lastTarget());
     if (fk.ok()) {
         showTarget(m_session.lastTarget(), fk.position);

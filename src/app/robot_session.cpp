@@ -12,6 +12,13 @@ RobotSession::RobotSession(QObject* parent)
     : QObject(parent)
     , m_points(new PointTableModel(m_kinematics, this)) {
     m_simThread.setObjectName(QStringLiteral("VirtualRobot"));
+    // mapDetected comes once per connection, after the feedback that carries the robot's pose.
+    connect(&m_link, &link::RobotLink::mapDetected, this, [this] {
+        if (const auto pose = m_link.lastFeedback().poseDeg()) {
+            m_lastTarget = *pose;
+            emit lastTargetAdopted(m_lastTarget);
+        }
+    });
 }
 
 RobotSession::~RobotSession() {

@@ -135,8 +135,10 @@ RunResult ProgramDriver::start(const core::tp::Program& program, const core::Poi
     m_moving = false;
     m_pendingReason = EndReason::None;
     m_pendingMessage.clear();
-    if (m_link.lastFeedback().hasActuals) {
-        m_commanded = m_link.lastFeedback().anglesDeg;
+    // Motion starts where the robot is: its actual angles, or on the original block the target
+    // it holds (read on connect and every poll), never an assumed 0°.
+    if (const auto pose = m_link.lastFeedback().poseDeg()) {
+        m_commanded = *pose;
     }
     const RunResult r = m_runner->start(program, points, std::move(loader), startPaused);
     if (r != RunResult::Ok) {

@@ -43,6 +43,12 @@ int functionCode(QModbusDataUnit::RegisterType type, qsizetype count, bool write
     }
 }
 
+/// Holding 0–5: the target the robot holds.
+QModbusDataUnit poseUnit() {
+    return QModbusDataUnit(QModbusDataUnit::HoldingRegisters, regs::kHoldTarget,
+                           regs::kHoldTargetCount);
+}
+
 QVector<quint16> valuesOf(const QModbusDataUnit& unit) {
     return unit.values(); // by value: never iterate two temporaries' begin() and end()
 }
@@ -190,6 +196,7 @@ void RobotLinkWorker::onDeviceStateChanged(QModbusDevice::State state) {
         m_backoffMs = m_settings.reconnectMinMs;
         m_consecutiveTimeouts = 0;
         m_support = MapSupport::Unknown;
+        m_poseReadable = true;
         m_pollStages.clear();
         m_feedback = RobotFeedback{};
         // Detect the map first; Connected is announced once we know what the server offers.
@@ -401,6 +408,10 @@ void RobotLinkWorker::onPollTimer() {
     }
     if (m_support == MapSupport::Extended) {
         m_pollStages = {RequestKind::ReadInputs, RequestKind::ReadCoils, RequestKind::ReadDiscrete};
+    } else if (m_poseReadable) {
+        // The original block reports no actual angles: the target it holds is the pose, read
+        // every cycle so that motion starts where the robot is, whoever moved it last.
+        m_pollStages = {RequestKind::ReadPose, RequestKind::ReadCoils};
     } else {
         m_pollStages = {RequestKind::ReadCoils};
     }
@@ -470,6 +481,9 @@ void RobotLinkWorker::pump() {
                   QModbusDataUnit(QModbusDataUnit::DiscreteInputs, regs::kDiscreteInputs,
                                   regs::kDigitalInputCount),
                   false);
+            break;
+        case RequestKind::ReadPose:
+            issue(kind, poseUnit(), false);
             break;
         default:
             break;
@@ -653,12 +667,37 @@ void RobotLinkWorker::handleRequestFailure(const InFlight& f, QModbusReply* repl
         }
         if (exception) {
             // Illegal function or address: no input registers, the original lab robot's map.
-            m_support = MapSupport::Original;
-            emit mapDetected(m_support);
-            setState(LinkState::Connected, QStringLiteral("original register block"));
-            m_pollTimer->start(m_settings.pollIntervalMs);
+            detectedOriginal(QStringLiteral("no input registers: %1").arg(exceptionSentence(code)));
             return;
         }
+        break;
+    case RequestKind::ReadPose:
+        if (m_state != LinkState::Connected) {
+            if (exception) {
+                // Connected all the same (the original block is writable), but nothing may
+                // assume a pose: say so.
+                m_poseReadable = false;
+                announceConnected(QStringLiteral("original register block (%1); holding 0–5 not "
+                                                 "readable (%2): the pose it holds is unknown")
+                                      .arg(m_originalWhy, exceptionSentence(code)));
+                return;
+            }
+            if (!timedOut) {
+                break;
+            }
+            if (++m_consecutiveTimeouts >= m_settings.maxConsecutiveTimeouts) {
+                connectionLost(
+                    QStringLiteral("%1 requests in a row timed out").arg(m_consecutiveTimeouts));
+            } else {
+                issue(RequestKind::ReadPose, f.unit, false);
+            }
+            return;
+        }
+        if (exception) {
+            m_poseReadable = false; // the coil stage of this cycle still runs
+            return;
+        }
+        m_pollStages.clear();
         break;
     case RequestKind::WriteTarget:
         if (exception && (code == kExceptionServerFailure || code == kExceptionServerBusy)) {
@@ -730,9 +769,36 @@ float RobotLinkWorker::floatAt(const QModbusDataUnit& unit, int offset) const {
     return regs::decodeFloat(unit.value(offset), unit.value(offset + 1), m_settings.wordOrder);
 }
 
+void RobotLinkWorker::detectedOriginal(const QString& why) {
+    m_support = MapSupport::Original;
+    m_originalWhy = why;
+    issue(RequestKind::ReadPose, poseUnit(), false); // Connected once the pose is known
+}
+
+void RobotLinkWorker::announceConnected(const QString& reason) {
+    // Feedback first, so that whoever reacts to Connected already sees, for example, the
+    // robot's last completed sequence number and the pose it holds.
+    m_feedback.support = m_support;
+    m_feedback.timestampMs = nowMs();
+    emit feedbackReceived(m_feedback);
+    emit mapDetected(m_support);
+    setState(LinkState::Connected, reason);
+    m_pollTimer->start(m_settings.pollIntervalMs);
+}
+
 void RobotLinkWorker::handleRead(const InFlight& f, const QModbusDataUnit& result) {
     switch (f.kind) {
     case RequestKind::Detect:
+        if (const quint16 version = result.value(regs::kInputMapVersion);
+            version != regs::kMapVersion) {
+            // Input registers, but not DeltaLab's (a generic server answering zeros, say): its
+            // zeros are no sequence numbers to wait for.
+            detectedOriginal(QStringLiteral("input register %1 holds %2, not the map version %3")
+                                 .arg(regs::kInputMapVersion)
+                                 .arg(version)
+                                 .arg(regs::kMapVersion));
+            return;
+        }
         m_support = MapSupport::Extended;
         [[fallthrough]];
     case RequestKind::ReadInputs: {
@@ -758,16 +824,19 @@ void RobotLinkWorker::handleRead(const InFlight& f, const QModbusDataUnit& resul
             emit positionReached(sequence);
         }
         if (f.kind == RequestKind::Detect) {
-            // Feedback first, so that whoever reacts to Connected already sees, for example,
-            // the robot's last completed sequence number.
-            m_feedback.timestampMs = nowMs();
-            emit feedbackReceived(m_feedback);
-            emit mapDetected(m_support);
-            setState(LinkState::Connected, QStringLiteral("DeltaLab register map"));
-            m_pollTimer->start(m_settings.pollIntervalMs);
+            announceConnected(QStringLiteral("DeltaLab register map"));
         }
         break;
     }
+    case RequestKind::ReadPose:
+        for (int i = 0; i < 3; ++i) {
+            m_feedback.heldTargetDeg[i] = floatAt(result, regs::kHoldTarget + 2 * i);
+        }
+        m_feedback.hasHeldTarget = true;
+        if (m_state != LinkState::Connected) {
+            announceConnected(QStringLiteral("original register block (%1)").arg(m_originalWhy));
+        }
+        break;
     case RequestKind::ReadCoils: {
         auto coil = [&](int a) {
             return result.value(a) != 0;

@@ -62,6 +62,7 @@ private:
         ReadInputs,
         ReadCoils,
         ReadDiscrete,
+        ReadPose,     ///< holding 0–5: the target the robot holds (original block)
         ReadHolding,  ///< a caller's readHoldingRegisters()
         WriteHolding, ///< a caller's writeHoldingRegisters()
     };
@@ -118,6 +119,11 @@ private:
     void handleRead(const InFlight& f, const QModbusDataUnit& result);
     void handleRequestFailure(const InFlight& f, QModbusReply* reply, bool timedOut);
     void connectionLost(const QString& reason);
+    /// The server does not have the DeltaLab map (`why`): drive it as the original lab robot,
+    /// once the pose it holds has been read.
+    void detectedOriginal(const QString& why);
+    /// Detection is over: the first feedback, mapDetected, then Connected with `reason`.
+    void announceConnected(const QString& reason);
     /// Answers a command that will not reach the robot: ok = false with `reason` (a target is
     /// dropped silently: its sender learns of the drop from stateChanged).
     void failCommand(const Command& command, const QString& reason);
@@ -149,6 +155,10 @@ private:
     int m_backoffMs = 0;
     int m_consecutiveTimeouts = 0;
     MapSupport m_support = MapSupport::Unknown;
+    /// Why the server was taken for the original block, for the Connected state's reason.
+    QString m_originalWhy;
+    /// Holding 0–5 answered on this connection (false: the pose the robot holds is unknown).
+    bool m_poseReadable = true;
 
     std::optional<InFlight> m_inFlight;
     quint64 m_nextRequestId = 1;

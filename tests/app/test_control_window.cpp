@@ -1,9 +1,11 @@
 /// ControlWindow driven through its real spin boxes, sliders, keys and buttons.
 
 #include <QDoubleSpinBox>
+#include <QFile>
 #include <QLabel>
 #include <QPushButton>
 #include <QSlider>
+#include <QTemporaryDir>
 #include <QTest>
 #include <gtest/gtest.h>
 
@@ -12,6 +14,8 @@
 #include <deltalab/app/robot_session.h>
 
 #include "app_test_support.h"
+#include "peer_process.h"
+#include "qt_gtest.h"
 
 namespace deltalab::app {
 namespace {
@@ -150,6 +154,60 @@ TEST_F(ControlWindowTest, JogStopsAtTheEdgeOfTheWorkspace) {
     EXPECT_DOUBLE_EQ(window.spinBox(Mode::Joint, 0)->value(), 88.5);
     EXPECT_EQ(session.lastTarget()[0], 88.5);
     QTest::keyRelease(&window, Qt::Key_Q);
+}
+
+TEST(ControlWindowOriginalBlock, AJogStartsFromThePoseTheRobotHolds) {
+    // An independent pymodbus robot with only the original block, holding 40/40/40: it has no
+    // actual angles, so the pose to jog from is the target it holds (read on connect).
+    QTemporaryDir dir;
+    ASSERT_TRUE(dir.isValid());
+    const QString log = dir.filePath(QStringLiteral("writes.log"));
+    test::PeerProcess peer;
+    ASSERT_TRUE(
+        peer.start(QStringLiteral("/usr/bin/python3"),
+                   {test::robotPeerScript(), QStringLiteral("--original"), QStringLiteral("--hold"),
+                    QStringLiteral("40,40,40"), QStringLiteral("--log"), log,
+                    QStringLiteral("--lifetime"), QStringLiteral("60")}))
+        << peer.log().toStdString();
+    RobotSession session;
+    ControlWindow window(session);
+    window.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+    link::LinkSettings s;
+    s.port = peer.port();
+    s.pollIntervalMs = 20;
+    session.connectExternal(s);
+    ASSERT_EVENTUALLY(window.spinBox(Mode::Joint, 0)->value() == 40.0, 10000);
+    EXPECT_EQ(window.spinBox(Mode::Joint, 1)->value(), 40.0);
+    EXPECT_EQ(window.spinBox(Mode::Joint, 2)->value(), 40.0);
+    EXPECT_EQ(session.lastTarget(), core::JointAngles(40, 40, 40));
+
+    window.activateWindow();
+    window.setFocus();
+    QTest::keyPress(&window, Qt::Key_Q); // +1° on joint 1, one step
+    QTest::keyRelease(&window, Qt::Key_Q);
+    EXPECT_EQ(session.lastTarget(), core::JointAngles(41, 40, 40));
+    const auto targetWrites = [&log] {
+        QStringList writes;
+        QFile f(log);
+        if (f.open(QIODevice::ReadOnly)) {
+            for (const QString& line : QString::fromLatin1(f.readAll()).split('\n')) {
+                if (line.startsWith(QStringLiteral("hr 0 "))) {
+                    writes << line;
+                }
+            }
+        }
+        return writes;
+    };
+    ASSERT_EVENTUALLY(!targetWrites().isEmpty(), 10000);
+    const QStringList writes = targetWrites();
+    const QStringList w = writes.first().split(' ');
+    ASSERT_EQ(w.size(), 8); // holding 0–5 only
+    for (int i = 0; i < 3; ++i) {
+        EXPECT_EQ(core::regs::decodeFloat(w[2 + 2 * i].toUShort(), w[3 + 2 * i].toUShort()),
+                  i == 0 ? 41.0f : 40.0f)
+            << "joint " << i + 1;
+    }
 }
 
 } // namespace

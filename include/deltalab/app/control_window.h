@@ -71,6 +71,8 @@ private:
     void markInvalid(Mode mode, int axis, const QString& reason);
     void clearInvalid();
     void applyGeometry(const core::DeltaGeometry& geometry);
+    /// Shows the session's last target in both modes without sending it.
+    void showLastTarget();
     void onFeedback(const link::RobotFeedback& feedback);
     void saveAsPoint();
     bool handleJogKey(QKeyEvent* event, bool pressed);

@@ -82,13 +82,16 @@ public:
     /// Sends the IK solution of p [mm] when it exists; returns the IK result either way.
     core::IkResult sendWorldTarget(const core::Position& positionMm,
                                    const Eigen::Vector3d& speedsDegPerS);
-    /// The last target that passed validation and was sent [deg].
+    /// The last target that passed validation and was sent [deg]; on connect, the pose the
+    /// robot holds (RobotFeedback::poseDeg()), so that a jog starts where the robot is.
     const core::JointAngles& lastTarget() const { return m_lastTarget; }
 
 signals:
     void geometryChanged(const deltalab::core::DeltaGeometry& geometry);
     /// A target passed validation and went to the link.
     void targetSent(const deltalab::core::JointAngles& anglesDeg, quint16 sequence);
+    /// On connect, lastTarget() became the pose the robot holds (nothing was sent).
+    void lastTargetAdopted(const deltalab::core::JointAngles& anglesDeg);
     /// A target was refused before sending; `reason` is one sentence.
     void targetRejected(const QString& reason);
     void embeddedListening(quint16 port);

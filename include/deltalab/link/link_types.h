@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 
 #include <QMetaType>
 #include <QString>
@@ -50,7 +51,10 @@ QString modbusExceptionName(int code);
 /// What the server offers, detected on connect.
 enum class MapSupport {
     Unknown,
-    Original, ///< only holding 0–5 and coils 0–2 (the original lab robot)
+    /// Only holding 0–5 and coils 0–2 (the original lab robot): what the link assumes of a
+    /// server whose input register 21 does not hold core::regs::kMapVersion, or that has no
+    /// input registers at all.
+    Original,
     Extended, ///< the full DeltaLab map (input registers, sequence numbers, I/O)
 };
 
@@ -60,7 +64,11 @@ struct RobotFeedback {
     core::JointAngles anglesDeg = core::JointAngles::Zero(); ///< actual θ [deg]
     Eigen::Vector3d speedsDegPerS = Eigen::Vector3d::Zero(); ///< actual ω [deg/s]
     core::Position positionMm = core::Position::Zero();      ///< actual x, y, z [mm]
-    bool hasActuals = false;             ///< the three above are from the robot (extension block)
+    bool hasActuals = false; ///< the three above are from the robot (extension block)
+    /// The target the robot holds (holding 0–5 as read back) [deg]: on the original block the
+    /// only pose it tells, since it has no actual angles.
+    core::JointAngles heldTargetDeg = core::JointAngles::Zero();
+    bool hasHeldTarget = false;          ///< heldTargetDeg was read from the robot
     std::uint16_t status = 0;            ///< core::regs::StatusBit flags
     std::uint16_t rejectReason = 0;      ///< core::regs::RejectReason of the last refusal
     std::uint16_t completedSequence = 0; ///< sequence of the last completed move
@@ -71,6 +79,19 @@ struct RobotFeedback {
     std::array<bool, core::regs::kDigitalOutputCount> digitalOutputs{}; ///< DO[1..16]
     std::array<bool, core::regs::kDigitalInputCount> digitalInputs{};   ///< DI[1..16]
     qint64 timestampMs = 0; ///< when the poll completed (ms since the link started)
+
+    /// Where the robot is, as far as it says [deg]: its actual angles (extension block), else
+    /// the target it holds (original block); nullopt before either was read. Motion starts
+    /// from here, never from an assumed 0°.
+    std::optional<core::JointAngles> poseDeg() const {
+        if (hasActuals) {
+            return anglesDeg;
+        }
+        if (hasHeldTarget) {
+            return heldTargetDeg;
+        }
+        return std::nullopt;
+    }
 };
 
 /// One Modbus request and its outcome, for the traffic log.
