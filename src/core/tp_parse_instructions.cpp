@@ -198,6 +198,11 @@ bool LineParser::parseCallArgs(std::vector<Expr>* args) {
         return true;
     }
     do {
+        if (isWord(Word::P)) { // CALL PICK(P[1],…): the callee takes a taught position
+            const Token p = m_lx.next();
+            return unsupported(p.pos, shownWithBracket(p.text) + " as an argument",
+                               "position argument", "a position passed to a program");
+        }
         Expr& a = args->emplace_back();
         if (!parseExpr(&a)) {
             return false;
@@ -403,6 +408,11 @@ bool LineParser::parseTermination(MotionStatement* m) {
     m->fine = false;
     const std::string digits = word.substr(spelling(Word::CNT).size());
     if (digits.empty()) {
+        if (isWord(Word::R)) { // CNT R[n]: the smoothing a plant tunes in a register
+            m_lx.next();
+            return unsupported(term.pos, "CNT " + shownWithBracket("R"), "CNT R[]",
+                               "a termination from a register");
+        }
         SourcePos ignored;
         return parseInt(&m->cnt, &ignored, "a CNT value");
     }

@@ -206,13 +206,29 @@ bool LineParser::parseBranch(Branch* b) {
 }
 
 bool LineParser::parseProgramName(std::string* name, SourcePos* pos) {
-    const Token& t = m_lx.peek();
-    if (t.kind != TokenKind::Identifier) {
-        return failAtNext("a program name");
+    // A name may have dashes (`-BCKEDT-`, the CRX's `-INST_PAUSE_CTSTP`): the adjacent
+    // identifiers and '-' as one word.
+    const SourcePos start = m_lx.peek().pos;
+    std::string text;
+    bool letters = false;
+    for (std::size_t column = start.column;;) {
+        const Token& t = m_lx.peek();
+        const bool part =
+            t.kind == TokenKind::Identifier || (t.kind == TokenKind::Symbol && t.text == "-");
+        if (!part || t.pos.line != start.line || t.pos.column != column) {
+            break;
+        }
+        letters = letters || t.kind == TokenKind::Identifier;
+        text += t.text;
+        column += t.text.size();
+        m_lx.next();
     }
-    *name = t.text;
-    *pos = t.pos;
-    m_lx.next();
+    if (!letters) {
+        return text.empty() ? failAtNext("a program name")
+                            : fail(start, "expected a program name, found '" + text + "'");
+    }
+    *name = text;
+    *pos = start;
     return true;
 }
 

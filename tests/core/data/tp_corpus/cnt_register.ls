@@ -1,0 +1,28 @@
+/PROG  CNT_REGISTER
+/ATTR
+OWNER		= MNEDITOR;
+COMMENT		= "Go to transit";
+PROG_SIZE	= 496;
+CREATE		= DATE 24-06-03  TIME 10:14:22;
+MODIFIED	= DATE 24-06-03  TIME 10:31:40;
+FILE_NAME	= ;
+VERSION		= 0;
+LINE_COUNT	= 4;
+MEMORY_SIZE	= 896;
+PROTECT		= READ_WRITE;
+TCD:  STACK_SIZE	= 0,
+      TASK_PRIORITY	= 50,
+      TIME_SLICE	= 0,
+      BUSY_LAMP_OFF	= 0,
+      ABORT_REQUEST	= 0,
+      PAUSE_REQUEST	= 0;
+DEFAULT_GROUP	= 1,*,*,*,*;
+CONTROL_CODE	= 00000000 00000000;
+/APPL
+/MN
+   1:  !Transit at the cell's CNT ;
+   2:  PR[6,1:Transit]=AR[1]     ;
+   3:J PR[6:Transit] R[108:Transit Spd]% CNT R[109:Transit CNT]    ;
+   4:  WAIT DI[7:At Transit]=ON     ;
+/POS
+/END
