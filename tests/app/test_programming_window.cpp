@@ -163,6 +163,23 @@ TEST_F(ProgrammingWindowTest, ASyntaxErrorIsListedWithLineAndColumnAsYouType) {
     ASSERT_EVENTUALLY(window->problemTexts().isEmpty(), 3000);
 }
 
+TEST_F(ProgrammingWindowTest, RefusedFeaturesAndIgnoredOptionsAreListedAndWrap) {
+    window->editor().setPlainText(QStringLiteral(
+        "/PROG CELL\n/MN\n 1: DO[39]=ON ;\n 2: J P[1] 50% CNT50 ACC80 ;\n/POS\nP[1]{\n GP1:\n"
+        " UF : 0, UT : 1,\n J1= 10.000 deg, J2= 10.000 deg, J3= 10.000 deg\n};\n/END\n"));
+    ASSERT_EVENTUALLY(window->problemTexts().size() == 2, 3000);
+    EXPECT_EQ(
+        window->problemTexts(),
+        (QStringList{QStringLiteral("3:8  DO[39] is not supported by DeltaLab (the virtual "
+                                    "robot has DO[1]..DO[16])"),
+                     QStringLiteral("4:22  note: ACC80 is ignored: DeltaLab's path planner "
+                                    "has no such option (the robot goes to the same place)")}));
+    // The panel is narrow: a long message wraps instead of hiding behind a scroll bar.
+    auto* list = window->findChild<QListWidget*>(QStringLiteral("problemList"));
+    EXPECT_TRUE(list->wordWrap());
+    EXPECT_EQ(list->horizontalScrollBarPolicy(), Qt::ScrollBarAlwaysOff);
+}
+
 TEST_F(ProgrammingWindowTest, SavesAtomicallyAndReopens) {
     QTemporaryDir dir;
     ASSERT_NO_FATAL_FAILURE(open(QStringLiteral("square.ls")));
