@@ -102,17 +102,32 @@ bool PointTableModel::setData(const QModelIndex& index, const QVariant& value, i
     const auto row = static_cast<std::size_t>(index.row());
     core::TaughtPoint p = m_points[row];
     const int c = index.column();
+    const QString name = headerData(c, Qt::Horizontal).toString();
+    const QString where = QString::fromStdString(p.label);
     if (c == Label) {
         const QString text = value.toString().trimmed();
         if (text.isEmpty() || text.contains('\n') || text.contains('\r')) {
+            emit editRefused(tr("%1: a point's name is one line of text, not empty; it keeps "
+                                "its name.")
+                                 .arg(where));
             return false;
         }
         p.label = text.toStdString();
     } else {
+        // A non-number or a negative speed is refused, and said: the cell keeps its value.
+        const QString typed = value.toString().trimmed();
         bool ok = false;
-        const double v = value.toString().trimmed().replace(',', '.').toDouble(&ok);
-        if (!ok || !std::isfinite(v) || (c >= V1 && v < 0.0)) {
-            return false; // a non-number or a negative speed is refused: the cell keeps its value
+        const double v = QString(typed).replace(',', '.').toDouble(&ok);
+        const QString kept = data(index, Qt::DisplayRole).toString();
+        if (!ok || !std::isfinite(v)) {
+            emit editRefused(tr("%1 %2: \"%3\" is not a number; the cell keeps %4.")
+                                 .arg(where, name, typed.left(40), kept));
+            return false;
+        }
+        if (c >= V1 && v < 0.0) {
+            emit editRefused(
+                tr("%1 %2: a speed is not negative; the cell keeps %3.").arg(where, name, kept));
+            return false;
         }
         if (c <= A3) {
             p.anglesDeg[c - A1] = v;

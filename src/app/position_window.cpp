@@ -1,12 +1,11 @@
 #include <algorithm>
-#include <cmath>
 
 #include <QDir>
-#include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QHeaderView>
 #include <QItemSelectionModel>
+#include <QLineEdit>
 #include <QSettings>
 #include <QStandardPaths>
 #include <QStyledItemDelegate>
@@ -29,12 +28,6 @@ const QString kDeltaLabFileType = QStringLiteral("DeltaLab point list (*.csv)");
 const QString kOriginalFileType =
     QStringLiteral("Original tool's point list, P[n],a1,a2,a3,v1,v2,v3, (*.csv)");
 
-/// Decimals of the angle and speed editors: what the table shows.
-constexpr int kEditDecimals = 3;
-/// Generous bounds for the editors; the model marks a row outside the joint limits in red.
-constexpr double kAngleEditLimitDeg = 360.0;
-constexpr double kSpeedEditLimitDegPerS = 10000.0;
-
 QString toQString(const std::string& s) {
     return QString::fromStdString(s);
 }
@@ -46,34 +39,28 @@ QString anglesText(const core::JointAngles& a) {
         .arg(a[2], 0, 'f', 3);
 }
 
-/// Edits angles and speeds with a spin box showing the table's 3 decimals. A cell whose editor
-/// was opened but left unchanged is not written back, so a value loaded with more decimals
-/// keeps its full precision.
+/// Edits angles and speeds as text: whatever is typed stays in the editor (a spin box would
+/// drop letters or a minus sign without a word), and the model refuses what is not a number
+/// with the reason (PointTableModel::editRefused). A cell whose editor was opened but left
+/// unchanged is not written back, so a value loaded with more decimals keeps its precision.
 class PointCellDelegate : public QStyledItemDelegate {
 public:
     using QStyledItemDelegate::QStyledItemDelegate;
 
     QWidget* createEditor(QWidget* parent, const QStyleOptionViewItem& option,
                           const QModelIndex& index) const override {
-        const int column = index.column();
-        if (column < PointTableModel::A1 || column > PointTableModel::V3) {
+        if (!isNumber(index)) {
             return QStyledItemDelegate::createEditor(parent, option, index);
         }
-        auto* box = new QDoubleSpinBox(parent);
-        box->setFrame(false);
-        box->setDecimals(kEditDecimals);
-        box->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
-        if (column <= PointTableModel::A3) {
-            box->setRange(-kAngleEditLimitDeg, kAngleEditLimitDeg);
-        } else {
-            box->setRange(0.0, kSpeedEditLimitDegPerS);
-        }
-        return box;
+        auto* line = new QLineEdit(parent);
+        line->setFrame(false);
+        line->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
+        return line;
     }
 
     void setEditorData(QWidget* editor, const QModelIndex& index) const override {
-        if (auto* box = qobject_cast<QDoubleSpinBox*>(editor)) {
-            box->setValue(index.data(Qt::EditRole).toDouble());
+        if (auto* line = qobject_cast<QLineEdit*>(editor); line && isNumber(index)) {
+            line->setText(index.data(Qt::DisplayRole).toString());
             return;
         }
         QStyledItemDelegate::setEditorData(editor, index);
@@ -81,17 +68,19 @@ public:
 
     void setModelData(QWidget* editor, QAbstractItemModel* model,
                       const QModelIndex& index) const override {
-        if (auto* box = qobject_cast<QDoubleSpinBox*>(editor)) {
-            box->interpretText();
-            const double old = index.data(Qt::EditRole).toDouble();
-            const double halfStep = 0.5 * std::pow(10.0, -kEditDecimals);
-            if (std::abs(box->value() - old) < halfStep) {
+        if (auto* line = qobject_cast<QLineEdit*>(editor); line && isNumber(index)) {
+            if (line->text() == index.data(Qt::DisplayRole).toString()) {
                 return; // unchanged at the shown precision
             }
-            model->setData(index, box->value(), Qt::EditRole);
+            model->setData(index, line->text(), Qt::EditRole);
             return;
         }
         QStyledItemDelegate::setModelData(editor, model, index);
+    }
+
+private:
+    static bool isNumber(const QModelIndex& index) {
+        return index.column() >= PointTableModel::A1 && index.column() <= PointTableModel::V3;
     }
 };
 
@@ -137,6 +126,8 @@ PositionWindow::PositionWindow(RobotSession& session, QWidget* parent)
     connect(&model, &QAbstractItemModel::rowsMoved, this, &PositionWindow::updateControls);
     connect(&model, &QAbstractItemModel::modelReset, this, &PositionWindow::updateControls);
     connect(&model, &PointTableModel::modifiedChanged, this, &PositionWindow::updateFileLabel);
+    connect(&model, &PointTableModel::editRefused, this,
+            [this](const QString& reason) { setStatus(reason, true); });
     connect(view->selectionModel(), &QItemSelectionModel::selectionChanged, this,
             &PositionWindow::updateControls);
 

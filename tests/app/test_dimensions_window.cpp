@@ -132,6 +132,26 @@ TEST_F(DimensionsWindowTest, InvalidEntryDisablesApplyAndShowsTheReason) {
     EXPECT_EQ(DimensionsWindow::savedGeometry(), core::DeltaGeometry::labRobot());
 }
 
+TEST_F(DimensionsWindowTest, ANegativeLengthIsKeptAsTypedAndRefusedWithTheReason) {
+    DimensionsWindow w(session);
+    w.show();
+    auto* f = child<QDoubleSpinBox>(w, "fSpin");
+    ASSERT_NE(f, nullptr);
+    f->setFocus();
+    f->selectAll();
+    QTest::keyClicks(f, QStringLiteral("-5"));
+    QTest::keyClick(f, Qt::Key_Enter);
+    EXPECT_DOUBLE_EQ(f->value(), -5.0); // not turned into 5 without a word
+    const QString reason = text(w, "validationLabel");
+    EXPECT_TRUE(reason.contains(QStringLiteral("must be positive"))) << reason.toStdString();
+    EXPECT_TRUE(reason.startsWith(QStringLiteral("f ")) &&
+                reason.contains(QStringLiteral("-5.000")))
+        << reason.toStdString();
+    EXPECT_FALSE(child<QPushButton>(w, "applyButton")->isEnabled());
+    EXPECT_FALSE(w.apply());
+    EXPECT_EQ(session.geometry(), core::DeltaGeometry::labRobot());
+}
+
 TEST_F(DimensionsWindowTest, WorkspaceLabelsFollowTheDimensions) {
     DimensionsWindow w(session);
     w.show();

@@ -9,7 +9,6 @@
 #include <memory>
 #include <vector>
 
-#include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QFile>
 #include <QLabel>
@@ -157,6 +156,27 @@ TEST_F(PositionWindowTest, HasItsNameAndTitle) {
     EXPECT_EQ(table()->model(), &model());
 }
 
+TEST_F(PositionWindowTest, LettersOrANegativeSpeedInACellAreRefusedWithTheReason) {
+    model().setPoints(threeFastPoints());
+    ASSERT_NO_FATAL_FAILURE(typeIntoCell<QLineEdit>(1, PointTableModel::A2, QStringLiteral("1x")));
+    EXPECT_DOUBLE_EQ(model().points()[1].anglesDeg[1], 5.0); // kept
+    EXPECT_TRUE(window->statusText().contains(QLatin1String("P[2] A2")))
+        << window->statusText().toStdString();
+    EXPECT_TRUE(window->statusText().contains(QLatin1String("\"1x\" is not a number")))
+        << window->statusText().toStdString();
+    EXPECT_TRUE(window->statusText().contains(QLatin1String("keeps 5.000")))
+        << window->statusText().toStdString();
+
+    ASSERT_NO_FATAL_FAILURE(typeIntoCell<QLineEdit>(0, PointTableModel::V1, QStringLiteral("-5")));
+    EXPECT_DOUBLE_EQ(model().points()[0].speedsDegPerS[0], 90.0);
+    EXPECT_TRUE(window->statusText().contains(QLatin1String("not negative")))
+        << window->statusText().toStdString();
+    // A minus sign on an angle is kept, not dropped.
+    ASSERT_NO_FATAL_FAILURE(typeIntoCell<QLineEdit>(0, PointTableModel::A1, QStringLiteral("-5")));
+    EXPECT_DOUBLE_EQ(model().points()[0].anglesDeg[0], -5.0);
+    EXPECT_FALSE(model().points()[0].label.empty());
+}
+
 TEST_F(PositionWindowTest, CsvLoadsEditsSavesAndReloadsIdentically) {
     const QString original = path("lab1.csv");
     ASSERT_TRUE(writeText(original, "point,a1,a2,a3,v1,v2,v3\n"
@@ -174,16 +194,15 @@ TEST_F(PositionWindowTest, CsvLoadsEditsSavesAndReloadsIdentically) {
 
     // Edit through the table's editors, as a student would.
     ASSERT_NO_FATAL_FAILURE(
-        typeIntoCell<QDoubleSpinBox>(1, PointTableModel::A2, QStringLiteral("7.75")));
-    ASSERT_NO_FATAL_FAILURE(
-        typeIntoCell<QDoubleSpinBox>(2, PointTableModel::V2, QStringLiteral("45")));
+        typeIntoCell<QLineEdit>(1, PointTableModel::A2, QStringLiteral("7.75")));
+    ASSERT_NO_FATAL_FAILURE(typeIntoCell<QLineEdit>(2, PointTableModel::V2, QStringLiteral("45")));
     ASSERT_NO_FATAL_FAILURE(
         typeIntoCell<QLineEdit>(2, PointTableModel::Label, QStringLiteral("Place")));
     EXPECT_DOUBLE_EQ(model().points()[1].anglesDeg[1], 7.75);
     EXPECT_DOUBLE_EQ(model().points()[2].speedsDegPerS[1], 45.0);
     EXPECT_EQ(model().points()[2].label, "Place");
     // Opening an editor and leaving it unchanged keeps the full-precision value.
-    ASSERT_NO_FATAL_FAILURE(typeIntoCell<QDoubleSpinBox>(1, PointTableModel::A3, QString()));
+    ASSERT_NO_FATAL_FAILURE(typeIntoCell<QLineEdit>(1, PointTableModel::A3, QString()));
     EXPECT_DOUBLE_EQ(model().points()[1].anglesDeg[2], 40.125);
     EXPECT_TRUE(model().isModified());
     EXPECT_TRUE(widget<QLabel>("fileLabel")->text().contains(QLatin1String("modified")));

@@ -2,7 +2,8 @@
 
 /// PointTableModel: the Position window's table over core::PointList — Point, A1..A3, V1..V3
 /// editable, X, Y, Z read-only (forward kinematics of the row's angles). Edits are checked:
-/// a non-number is refused, an unreachable row is shown in red with the reason as tooltip.
+/// a non-number is refused with editRefused(reason), an unreachable row is shown in red with
+/// the reason as tooltip.
 /// GUI thread only.
 
 #include <QAbstractTableModel>
@@ -47,6 +48,9 @@ public:
 
 signals:
     void modifiedChanged(bool modified);
+    /// An edit was refused (not a number, a negative speed, an empty name): `reason` says
+    /// which cell, why, and what it keeps.
+    void editRefused(const QString& reason);
 
 private:
     void changed();
