@@ -1,3 +1,5 @@
+#include <algorithm>
+
 #include <QCloseEvent>
 #include <QDesktopServices>
 #include <QDir>
@@ -5,6 +7,7 @@
 #include <QMdiArea>
 #include <QMdiSubWindow>
 #include <QMessageBox>
+#include <QScreen>
 #include <QSettings>
 #include <QTime>
 #include <QUrl>
@@ -28,6 +31,16 @@
 #include "ui_main_window.h"
 
 namespace deltalab::app {
+
+namespace {
+
+/// The main window's size on the first start [px].
+constexpr int kFirstStartWidth = 1280;
+constexpr int kFirstStartHeight = 800;
+/// Room left for a window manager's title bar and borders before the window is shown [px].
+const QSize kFrameAllowance(16, 48);
+
+} // namespace
 
 MainWindow::MainWindow(RobotSession& session, QWidget* parent, const DataLocations& locations)
     : QMainWindow(parent)
@@ -152,12 +165,37 @@ void MainWindow::resetLayout() {
             offset += 30;
         }
     }
+    m_defaultRects.clear();
     for (const auto& item : layout) {
         if (QMdiSubWindow* window = subWindowOf(item.content)) {
             window->showNormal();
             window->setGeometry(item.rect);
             window->show();
+            m_defaultRects.emplace_back(window, window->geometry());
         }
+    }
+}
+
+void MainWindow::resizeEvent(QResizeEvent* event) {
+    QMainWindow::resizeEvent(event);
+    // The MDI area takes its new size in the same layout pass: re-flow once it has.
+    if (!m_defaultRects.empty() && !m_reflowQueued) {
+        m_reflowQueued = true;
+        QMetaObject::invokeMethod(this, &MainWindow::reflowIfDefault, Qt::QueuedConnection);
+    }
+}
+
+void MainWindow::reflowIfDefault() {
+    m_reflowQueued = false;
+    const bool untouched =
+        !m_defaultRects.empty() &&
+        std::all_of(m_defaultRects.begin(), m_defaultRects.end(), [](const auto& placed) {
+            return placed.first->isVisible() && placed.first->geometry() == placed.second;
+        });
+    if (untouched) {
+        resetLayout();
+    } else {
+        m_defaultRects.clear(); // arranged by hand: keep it
     }
 }
 
@@ -165,7 +203,13 @@ void MainWindow::restoreLayout() {
     QSettings s;
     const QByteArray geometry = s.value(settings::kMainGeometry).toByteArray();
     if (geometry.isEmpty() || !restoreGeometry(geometry)) {
-        resize(1280, 800);
+        // The first start: 1280x800, or less so that the window and its frame fit the screen
+        // (the status bar stays on screen on a laptop).
+        QSize size(kFirstStartWidth, kFirstStartHeight);
+        if (const QScreen* screenNow = screen()) {
+            size = size.boundedTo(screenNow->availableGeometry().size() - kFrameAllowance);
+        }
+        resize(size);
     }
     restoreState(s.value(settings::kMainState).toByteArray());
     bool any = false;

@@ -1,18 +1,27 @@
 /// The main window's layout on the screens students use: no layout loop (scroll bars shown and
 /// hidden for ever) at any point count and screen size.
 
+#include <algorithm>
+#include <cstdlib>
+
 #include <QAbstractScrollArea>
 #include <QApplication>
 #include <QMdiArea>
 #include <QMdiSubWindow>
+#include <QScreen>
 #include <QScrollBar>
+#include <QSettings>
 #include <QTableView>
 #include <gtest/gtest.h>
 
+#include <deltalab/app/app_settings.h>
+#include <deltalab/app/control_window.h>
 #include <deltalab/app/main_window.h>
 #include <deltalab/app/point_table_model.h>
 #include <deltalab/app/position_window.h>
 #include <deltalab/app/robot_session.h>
+
+#include "qt_gtest.h"
 
 namespace deltalab::app {
 namespace {
@@ -95,6 +104,48 @@ TEST(Layout, NoScrollBarLoopAtAnyPointCountOrScreenSize) {
                                       << screen.height() << ": still flipping";
         }
     }
+}
+
+TEST(Layout, TheDefaultArrangementFollowsTheMainWindowUntilArrangedByHand) {
+    RobotSession session;
+    MainWindow window(session);
+    window.resize(1280, 800);
+    window.show();
+    runEventRounds(kSettleRounds); // the first start's own layout is applied
+    window.resetLayout();
+    QMdiSubWindow* control = window.subWindowOf(window.controlWindow());
+    QMdiSubWindow* position = window.subWindowOf(window.positionWindow());
+    auto* area = window.findChild<QMdiArea*>();
+    ASSERT_NE(area, nullptr);
+
+    runEventRounds(kSettleRounds);
+    const int narrow = control->width();
+    EXPECT_LT(narrow, 1280 * 2 / 5 + 2);
+
+    // Maximised, or resized by the window manager: the six windows re-flow.
+    window.resize(1600, 1000);
+    ASSERT_EVENTUALLY(std::abs(control->width() - area->viewport()->width() * 2 / 5) <= 2, 5000);
+    EXPECT_EQ(position->x(), control->width());
+    EXPECT_GT(area->viewport()->width(), 1500);
+
+    // Arranged by hand: a resize keeps the student's arrangement.
+    position->setGeometry(700, 100, 500, 400);
+    const QRect controlBefore = control->geometry();
+    window.resize(1366, 768);
+    ASSERT_EVENTUALLY(area->viewport()->width() < 1400, 5000);
+    runEventRounds(kSettleRounds);
+    EXPECT_EQ(position->geometry(), QRect(700, 100, 500, 400));
+    EXPECT_EQ(control->geometry(), controlBefore);
+}
+
+TEST(Layout, TheFirstStartFitsTheScreen) {
+    QSettings().remove(settings::kMainGeometry); // a first start
+    RobotSession session;
+    MainWindow window(session);
+    const QSize available = window.screen()->availableGeometry().size();
+    EXPECT_LE(window.width(), std::min(1280, available.width()));
+    EXPECT_LE(window.height(), std::min(800, available.height()));
+    EXPECT_LT(window.height(), available.height()); // room for the window manager's frame
 }
 
 /// The point table on its own through every height: the one where the rows fit only without a

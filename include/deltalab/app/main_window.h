@@ -45,14 +45,17 @@ class UserGuideWindow;
 class MainWindow : public QMainWindow {
     Q_OBJECT
 public:
-    /// `locations`: where Help finds the user guide and the examples (the installed ones by default).
+    /// `locations`: where Help finds the user guide and the examples (the installed ones by
+    /// default).
     explicit MainWindow(RobotSession& session, QWidget* parent = nullptr,
                         const DataLocations& locations = DataLocations::forApplication());
     ~MainWindow() override;
 
     /// Restores the original arrangement: Control on the left (~40 % of the width), Position,
     /// Communication and Dimensions beside it, Programming below with the Robot view next to it;
-    /// the other subwindows are hidden (the Window menu shows them).
+    /// the other subwindows are hidden (the Window menu shows them). Until a subwindow is moved
+    /// or resized by hand, the arrangement follows the main window's size (maximise, a window
+    /// manager's resize).
     void resetLayout();
 
     ControlWindow* controlWindow() const { return m_control; }
@@ -72,6 +75,7 @@ public:
 
 protected:
     void closeEvent(QCloseEvent* event) override;
+    void resizeEvent(QResizeEvent* event) override;
     bool eventFilter(QObject* watched, QEvent* event) override;
 
 private:
@@ -83,6 +87,8 @@ private:
 
     QMdiSubWindow* addPane(QWidget* content, const QString& shortcut);
     void restoreLayout();
+    /// Applies resetLayout() again if the six original subwindows are still where it put them.
+    void reflowIfDefault();
     void saveLayout() const;
     void setupStatusBar();
     // Help menu: the guide in a window of its own, the examples folder in the file manager,
@@ -105,6 +111,10 @@ private:
     TrafficLogWindow* m_trafficLog = nullptr;
     VirtualRobotWindow* m_virtualRobot = nullptr;
     std::vector<Pane> m_panes;
+    /// Where resetLayout() last put each of the six original subwindows; empty once restored
+    /// from the settings (the student's own arrangement).
+    std::vector<std::pair<QMdiSubWindow*, QRect>> m_defaultRects;
+    bool m_reflowQueued = false;
     QLabel* m_linkLabel = nullptr;
     QLabel* m_reachedLamp = nullptr;
     QLabel* m_effectorLabel = nullptr;
