@@ -76,6 +76,10 @@ CommunicationWindow::CommunicationWindow(RobotSession& session, QWidget* parent)
         }
     });
     connect(&m_session, &RobotSession::errorOccurred, this, &CommunicationWindow::showError);
+    // What the robot answered when it went wrong (an exception, a malformed reply, values that
+    // do not match), as the last error.
+    connect(&m_session.link(), &link::RobotLink::errorOccurred, this,
+            &CommunicationWindow::showError);
     updateEnabled();
     onLinkState(m_session.link().state(), m_session.link().stateReason());
 }
@@ -118,11 +122,15 @@ void CommunicationWindow::updateEnabled() {
 
 std::optional<link::LinkSettings> CommunicationWindow::settingsFromForm(QString* error) const {
     link::LinkSettings s;
-    const QString host = m_ui->hostEdit->text().trimmed();
+    QString host = m_ui->hostEdit->text().trimmed();
     if (m_ui->externalRadio->isChecked()) {
+        // An IPv6 literal may come in URL brackets ([::1]); the link takes it bare.
+        if (host.startsWith(QLatin1Char('[')) && host.endsWith(QLatin1Char(']'))) {
+            host = host.mid(1, host.size() - 2);
+        }
         QHostAddress address;
-        if (!address.setAddress(host) || address.protocol() != QAbstractSocket::IPv4Protocol) {
-            *error = tr("'%1' is not an IPv4 address (for example 192.0.2.10)").arg(host);
+        if (!address.setAddress(host)) {
+            *error = tr("'%1' is not an IP address (for example 192.0.2.10 or ::1)").arg(host);
             return std::nullopt;
         }
         if (m_ui->portSpin->value() < 1 || m_ui->portSpin->value() > 65535) {

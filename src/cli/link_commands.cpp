@@ -71,9 +71,28 @@ private:
 /// would otherwise keep a replay alive forever.
 constexpr int kMaxOutagesPerPoint = 10;
 
+/// "connecting (reason); last error: what the robot answered".
 std::string describeLink(const link::RobotLink& l) {
-    return std::string(link::toString(l.state())) +
-           (l.stateReason().isEmpty() ? "" : " (" + l.stateReason().toStdString() + ")");
+    std::string text = link::toString(l.state());
+    if (!l.stateReason().isEmpty()) {
+        text += " (" + l.stateReason().toStdString() + ")";
+    }
+    if (!l.lastError().isEmpty() && !l.stateReason().contains(l.lastError())) {
+        text += "; last error: " + l.lastError().toStdString();
+    }
+    return text;
+}
+
+/// A link that gives up (LinkState::Error: the robot's values cannot be trusted, or it gave up
+/// reconnecting) ends the command with its reason: exit 3, never "reached".
+void endOnLinkError(link::RobotLink& robot, QEventLoop& loop, std::ostream& err) {
+    QObject::connect(&robot, &link::RobotLink::stateChanged, &loop,
+                     [&loop, &err](link::LinkState state, const QString& reason) {
+                         if (state == link::LinkState::Error) {
+                             err << "error: " << reason.toStdString() << "\n";
+                             loop.exit(kExitCommunication);
+                         }
+                     });
 }
 
 } // namespace
@@ -110,6 +129,7 @@ int runMove(const Tokens& tokens, std::ostream& out, std::ostream& err) {
     AppGuard app;
     link::RobotLink robot;
     CommandLoop loop(link->timeoutMs());
+    endOnLinkError(robot, loop.loop(), err);
     quint16 sequence = 0;
     bool sent = false;
     QObject::connect(&robot, &link::RobotLink::stateChanged, &loop.loop(),
@@ -211,6 +231,7 @@ int runReplay(const Tokens& tokens, std::ostream& out, std::ostream& err) {
     // point from when it is sent and each outage until the link is back (the driver's
     // --timeout), and the outages before a point is reached (kMaxOutagesPerPoint).
     CommandLoop loop(0);
+    endOnLinkError(robot, loop.loop(), err);
     int outagesThisPoint = 0;
     bool started = false;
     QObject::connect(&robot, &link::RobotLink::stateChanged, &loop.loop(),
@@ -319,6 +340,7 @@ int runMonitor(const Tokens& tokens, std::ostream& out, std::ostream& err) {
                              loop.exit(kExitOk);
                          }
                      });
+    endOnLinkError(robot, loop, err);
     silence.start(link->timeoutMs());
     robot.connectTo(link->settings);
     return loop.exec();

@@ -52,11 +52,16 @@ std::optional<LinkOptions> linkOptionsFromArgs(const CliArgs& args, double defau
         *error = "--host and --port are required";
         return std::nullopt;
     }
-    if (QHostAddress(QString::fromStdString(*host)).isNull() && *host != "localhost") {
-        *error = "--host '" + *host + "' is not an IP address";
+    // IPv4 or IPv6 (::1, or [::1] as in a URL); the link adds the brackets it needs.
+    QString address = QString::fromStdString(*host);
+    if (address.startsWith(QLatin1Char('[')) && address.endsWith(QLatin1Char(']'))) {
+        address = address.mid(1, address.size() - 2);
+    }
+    if (QHostAddress(address).isNull() && address != QLatin1String("localhost")) {
+        *error = "--host '" + *host + "' is not an IP address (192.0.2.10, ::1 or [::1])";
         return std::nullopt;
     }
-    o.settings.host = QString::fromStdString(*host);
+    o.settings.host = address;
     double v = 0;
     if (!parseNumber(*port, &v) || v < 1 || v > 65535 || v != static_cast<int>(v)) {
         *error = "--port '" + *port + "' must be a whole number 1..65535";
@@ -112,10 +117,13 @@ robotCommandOptionsFromArgs(const CliArgs& args, double defaultTimeoutS, std::st
     if (!geometry) {
         return std::nullopt;
     }
-    const auto link = linkOptionsFromArgs(args, defaultTimeoutS, error);
+    auto link = linkOptionsFromArgs(args, defaultTimeoutS, error);
     if (!link) {
         return std::nullopt;
     }
+    // The link checks the robot's x, y, z against this geometry's FK of its angles: a wrong
+    // --word-order (or --geometry) is an error, never a "reached" with garbled values.
+    link->settings.geometry = *geometry;
     return RobotCommandOptions{*geometry, *link};
 }
 

@@ -367,7 +367,14 @@ int runRun(const Tokens& tokens, std::ostream& out, std::ostream& err) {
         driver.abort(); // ends the run through `finished`, synchronously
     });
     QObject::connect(&robot, &link::RobotLink::stateChanged, &loop,
-                     [&](link::LinkState state, const QString&) {
+                     [&](link::LinkState state, const QString& reason) {
+                         if (state == link::LinkState::Error && !started) {
+                             // The link gave up before the program began (the robot's
+                             // values cannot be trusted): nothing ran.
+                             err << "error: " << reason.toStdString() << "\n";
+                             loop.exit(kExitCommunication);
+                             return;
+                         }
                          if (state != link::LinkState::Connected || started) {
                              return;
                          }
@@ -416,8 +423,14 @@ int runRun(const Tokens& tokens, std::ostream& out, std::ostream& err) {
             }
             switch (driver.endReason()) {
             case Reason::ProgramError:
-            case Reason::LinkLost:
                 err << where << runner.error().message << "\n";
+                break;
+            case Reason::LinkLost:
+                err << where << runner.error().message;
+                if (robot.state() == link::LinkState::Error) {
+                    err << ": " << robot.stateReason().toStdString(); // why the link gave up
+                }
+                err << "\n";
                 break;
             default:
                 err << where << message.toStdString() << "\n";
@@ -431,7 +444,11 @@ int runRun(const Tokens& tokens, std::ostream& out, std::ostream& err) {
         if (!started) {
             err << "error: no connection within " << formatValue(link->timeoutS) << " s; link "
                 << link::toString(robot.state()) << " (" << robot.stateReason().toStdString()
-                << ")\n";
+                << ")";
+            if (!robot.lastError().isEmpty() && !robot.stateReason().contains(robot.lastError())) {
+                err << "; last error: " << robot.lastError().toStdString();
+            }
+            err << "\n";
             loop.exit(kExitCommunication);
         }
     });

@@ -49,6 +49,10 @@ RobotLink::RobotLink(QObject* parent)
     connect(m_worker, &RobotLinkWorker::holdingRegistersWritten, this,
             &RobotLink::holdingRegistersWritten);
     connect(m_worker, &RobotLinkWorker::trafficLogged, this, &RobotLink::trafficLogged);
+    connect(m_worker, &RobotLinkWorker::errorOccurred, this, [this](const QString& message) {
+        m_lastError = message;
+        emit errorOccurred(message);
+    });
     m_thread.start();
 }
 
@@ -62,6 +66,7 @@ RobotLink::~RobotLink() {
 
 void RobotLink::connectTo(const LinkSettings& settings) {
     m_settings = settings;
+    m_lastError.clear();
     QMetaObject::invokeMethod(
         m_worker, [w = m_worker, settings] { w->start(settings); }, Qt::QueuedConnection);
 }

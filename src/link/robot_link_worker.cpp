@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include <QHostAddress>
 #include <QModbusReply>
 #include <QModbusTcpClient>
+#include <QTcpSocket>
 #include <QTimer>
 #include <QVariant>
 
@@ -59,10 +61,13 @@ QString exceptionText(int code) {
 }
 
 /// "exception 02 (illegal data address)".
+/// "04", "0B".
+QString hexCode(int code) {
+    return QStringLiteral("%1").arg(code, 2, 16, QLatin1Char('0')).toUpper();
+}
+
 QString exceptionSentence(int code) {
-    return QStringLiteral("exception %1 (%2)")
-        .arg(QStringLiteral("%1").arg(code, 2, 16, QLatin1Char('0')).toUpper(),
-             exceptionText(code));
+    return QStringLiteral("exception %1 (%2)").arg(hexCode(code), exceptionText(code));
 }
 
 } // namespace
@@ -135,6 +140,15 @@ void RobotLinkWorker::start(const LinkSettings& settings) {
         m_holdTimer = new QTimer(this);
         m_holdTimer->setSingleShot(true);
         connect(m_holdTimer, &QTimer::timeout, this, &RobotLinkWorker::pump);
+        m_settleTimer = new QTimer(this);
+        m_settleTimer->setSingleShot(true);
+        m_settleTimer->setTimerType(Qt::PreciseTimer); // never early: see readStatusAfterAck()
+        connect(m_settleTimer, &QTimer::timeout, this, [this] {
+            if (m_await) {
+                m_urgentReads.push_back(RequestKind::ReadCoils);
+                pump();
+            }
+        });
         m_connectTimer = new QTimer(this);
         m_connectTimer->setSingleShot(true);
         connect(m_connectTimer, &QTimer::timeout, this, [this] {
@@ -144,7 +158,13 @@ void RobotLinkWorker::start(const LinkSettings& settings) {
         });
     }
     m_settings = settings;
+    m_kinematics.reset();
+    if (settings.geometry) {
+        m_kinematics.emplace(*settings.geometry);
+    }
     m_userStopped = false;
+    m_gaveUp = false;
+    m_lastError.clear();
     m_everConnected = false;
     m_backoffMs = m_settings.reconnectMinMs;
     m_reconnectTimer->stop();
@@ -164,6 +184,7 @@ void RobotLinkWorker::stop() {
         m_reconnectTimer->stop();
         m_connectTimer->stop();
         m_pollTimer->stop();
+        m_settleTimer->stop();
     }
     if (m_client && m_client->state() != QModbusDevice::UnconnectedState) {
         m_client->disconnectDevice();
@@ -173,10 +194,16 @@ void RobotLinkWorker::stop() {
 }
 
 void RobotLinkWorker::openConnection() {
-    if (m_userStopped) {
+    if (m_userStopped || m_gaveUp) {
         return;
     }
-    m_client->setConnectionParameter(QModbusDevice::NetworkAddressParameter, m_settings.host);
+    // QModbusTcpClient parses "host:port" as a URL: an IPv6 literal needs its brackets.
+    QString host = m_settings.host;
+    if (!host.startsWith(QLatin1Char('[')) &&
+        QHostAddress(host).protocol() == QAbstractSocket::IPv6Protocol) {
+        host = QLatin1Char('[') + host + QLatin1Char(']');
+    }
+    m_client->setConnectionParameter(QModbusDevice::NetworkAddressParameter, host);
     m_client->setConnectionParameter(QModbusDevice::NetworkPortParameter,
                                      static_cast<int>(m_settings.port));
     m_client->setTimeout(m_settings.timeoutMs);
@@ -192,12 +219,23 @@ void RobotLinkWorker::openConnection() {
 void RobotLinkWorker::onDeviceStateChanged(QModbusDevice::State state) {
     if (state == QModbusDevice::ConnectedState) {
         m_connectTimer->stop();
+        if (!m_socketWatched) {
+            // QModbusTcpClient's socket is its child; it reads every byte first, this only
+            // notes that some came (see m_bytesSinceSend).
+            if (auto* socket = m_client->findChild<QTcpSocket*>()) {
+                m_socketWatched = true;
+                connect(socket, &QIODevice::readyRead, this, [this] { m_bytesSinceSend = true; });
+            }
+        }
         m_everConnected = true;
         m_backoffMs = m_settings.reconnectMinMs;
         m_consecutiveTimeouts = 0;
         m_support = MapSupport::Unknown;
         m_poseReadable = true;
         m_pollStages.clear();
+        m_urgentReads.clear();
+        m_readBackDone = false;
+        m_readBackExpected.clear();
         m_feedback = RobotFeedback{};
         // Detect the map first; Connected is announced once we know what the server offers.
         issue(
@@ -224,6 +262,8 @@ void RobotLinkWorker::onDeviceStateChanged(QModbusDevice::State state) {
         std::deque<Command> queued;
         queued.swap(m_commands);
         m_pollStages.clear();
+        m_urgentReads.clear();
+        m_settleTimer->stop();
         m_await.reset();
         if (m_userStopped) {
             setState(LinkState::Disconnected, {});
@@ -256,11 +296,20 @@ void RobotLinkWorker::connectionLost(const QString& reason) {
     }
 }
 
+void RobotLinkWorker::giveUp(const QString& reason) {
+    m_gaveUp = true;
+    m_await.reset(); // never "reached" from values that cannot be trusted
+    m_pollStages.clear();
+    m_urgentReads.clear();
+    reportError(reason);
+    connectionLost(reason);
+}
+
 void RobotLinkWorker::scheduleReconnect() {
     const QString reason =
         m_stateReasonPending.isEmpty() ? QStringLiteral("connection closed") : m_stateReasonPending;
     m_stateReasonPending.clear();
-    if (!m_settings.autoReconnect) {
+    if (!m_settings.autoReconnect || m_gaveUp) {
         setState(LinkState::Error, reason);
         return;
     }
@@ -445,6 +494,15 @@ void RobotLinkWorker::pump() {
         m_support == MapSupport::Unknown) {
         return;
     }
+    // The status read that answers a target just acknowledged goes first: the replay's or the
+    // program's next target follows it at once when it shows the move reached, instead of
+    // waiting for the next poll.
+    if (!m_urgentReads.empty()) {
+        const RequestKind kind = m_urgentReads.front();
+        m_urgentReads.pop_front();
+        issueRead(kind);
+        return;
+    }
     // Commands go before the next poll stage, strictly in the order they were issued; one
     // leaves the queue only once its request is really on the wire.
     if (!m_commands.empty()) {
@@ -462,32 +520,53 @@ void RobotLinkWorker::pump() {
     if (!m_pollStages.empty()) {
         const RequestKind kind = m_pollStages.front();
         m_pollStages.pop_front();
-        const bool extended = m_support == MapSupport::Extended;
-        switch (kind) {
-        case RequestKind::ReadInputs:
-            issue(kind,
-                  QModbusDataUnit(QModbusDataUnit::InputRegisters, regs::kInputAngles,
-                                  regs::kInputCount),
-                  false);
-            break;
-        case RequestKind::ReadCoils:
-            issue(kind,
-                  QModbusDataUnit(QModbusDataUnit::Coils, 0,
-                                  extended ? regs::kCoilCount : regs::kOriginalCoilCount),
-                  false);
-            break;
-        case RequestKind::ReadDiscrete:
-            issue(kind,
-                  QModbusDataUnit(QModbusDataUnit::DiscreteInputs, regs::kDiscreteInputs,
-                                  regs::kDigitalInputCount),
-                  false);
-            break;
-        case RequestKind::ReadPose:
-            issue(kind, poseUnit(), false);
-            break;
-        default:
-            break;
+        issueRead(kind);
+    }
+}
+
+void RobotLinkWorker::issueRead(RequestKind kind) {
+    switch (kind) {
+    case RequestKind::ReadInputs:
+        issue(
+            kind,
+            QModbusDataUnit(QModbusDataUnit::InputRegisters, regs::kInputAngles, regs::kInputCount),
+            false);
+        break;
+    case RequestKind::ReadCoils:
+        issue(kind,
+              QModbusDataUnit(QModbusDataUnit::Coils, 0,
+                              m_support == MapSupport::Extended ? regs::kCoilCount
+                                                                : regs::kOriginalCoilCount),
+              false);
+        break;
+    case RequestKind::ReadDiscrete:
+        issue(kind,
+              QModbusDataUnit(QModbusDataUnit::DiscreteInputs, regs::kDiscreteInputs,
+                              regs::kDigitalInputCount),
+              false);
+        break;
+    case RequestKind::ReadPose:
+    case RequestKind::ReadBack:
+        issue(kind, poseUnit(), false);
+        break;
+    default:
+        break;
+    }
+}
+
+void RobotLinkWorker::readStatusAfterAck(const QModbusDataUnit& sent) {
+    if (m_support == MapSupport::Extended) {
+        if (!m_readBackDone) {
+            // Once per connection: the robot must hold what was sent, word for word.
+            m_readBackDone = true;
+            m_readBackExpected = valuesOf(sent).mid(0, regs::kHoldTargetCount);
+            m_urgentReads.push_back(RequestKind::ReadBack);
         }
+        m_urgentReads.push_back(RequestKind::ReadInputs);
+    } else {
+        // A precise timer never fires early, so the read it triggers is sent at least the
+        // settle delay after the acknowledgement, as handleRead() requires.
+        m_settleTimer->start(m_settings.settleDelayMs);
     }
 }
 
@@ -530,6 +609,7 @@ bool RobotLinkWorker::issue(RequestKind kind, const QModbusDataUnit& unit, bool 
         // Not connected after all (QModbusClient returns nullptr): the state change follows.
         return false;
     }
+    m_bytesSinceSend = false;
     InFlight f;
     f.reply = reply;
     f.kind = kind;
@@ -619,7 +699,11 @@ void RobotLinkWorker::finishInFlight(QModbusReply* reply, bool timedOut) {
             entry.error = exceptionText(entry.exceptionCode);
         }
     } else {
-        entry.error = QStringLiteral("response does not match the request");
+        entry.error =
+            QStringLiteral("the answer does not fit the request: unit %1, %2 values at %3")
+                .arg(reply->serverAddress())
+                .arg(result.valueCount())
+                .arg(result.startAddress());
     }
     emit trafficLogged(entry);
 
@@ -629,6 +713,7 @@ void RobotLinkWorker::finishInFlight(QModbusReply* reply, bool timedOut) {
         case RequestKind::WriteTarget:
             m_await = AwaitReached{f.command->target.sequence, f.id, nowMs()};
             emit targetAccepted(f.command->target.sequence);
+            readStatusAfterAck(f.unit);
             break;
         case RequestKind::WriteCoil:
             emit coilWritten(f.command->address, f.command->on, true, {}, f.command->id);
@@ -645,18 +730,107 @@ void RobotLinkWorker::finishInFlight(QModbusReply* reply, bool timedOut) {
         }
     } else {
         handleRequestFailure(f, reply,
-                             timedOut || (reply && reply->error() == QModbusDevice::TimeoutError));
+                             timedOut || (reply && reply->error() == QModbusDevice::TimeoutError),
+                             ok ? entry.error : QString());
     }
     pump();
 }
 
-void RobotLinkWorker::handleRequestFailure(const InFlight& f, QModbusReply* reply, bool timedOut) {
-    const bool exception = reply && !timedOut && reply->error() == QModbusDevice::ProtocolError;
-    const int code = exception ? static_cast<int>(reply->rawResult().exceptionCode()) : 0;
+void RobotLinkWorker::reportError(const QString& message) {
+    if (message.isEmpty() || message == m_lastError) {
+        return;
+    }
+    m_lastError = message;
+    emit errorOccurred(message);
+}
+
+QString RobotLinkWorker::describeFailure(const InFlight& f, QModbusReply* reply, bool timedOut,
+                                         const QString& malformed) const {
+    const int first = f.unit.startAddress();
+    const int last = first + static_cast<int>(f.unit.valueCount()) - 1;
+    const QString span =
+        first == last ? QString::number(first) : QStringLiteral("%1–%2").arg(first).arg(last);
+    QString what;
     switch (f.kind) {
     case RequestKind::Detect:
-        if (exception && code != 1 && code != 2) {
-            // Busy, device failure…: says nothing about the map. Ask again a poll later.
+        what = QStringLiteral("the map detection (FC04 input %1)").arg(span);
+        break;
+    case RequestKind::WriteTarget:
+        what = QStringLiteral("the move (holding %1)").arg(span);
+        break;
+    case RequestKind::WriteCoil:
+        what = QStringLiteral("the write of coil %1").arg(span);
+        break;
+    case RequestKind::ReadInputs:
+        what = QStringLiteral("the status read (FC04 input %1)").arg(span);
+        break;
+    case RequestKind::ReadCoils:
+        what = QStringLiteral("the coil read (FC01 %1)").arg(span);
+        break;
+    case RequestKind::ReadDiscrete:
+        what = QStringLiteral("the input read (FC02 %1)").arg(span);
+        break;
+    case RequestKind::ReadPose:
+    case RequestKind::ReadBack:
+    case RequestKind::ReadHolding:
+        what = QStringLiteral("the read of holding %1").arg(span);
+        break;
+    case RequestKind::WriteHolding:
+        what = QStringLiteral("the write of holding %1").arg(span);
+        break;
+    }
+    const bool exception = reply && !timedOut && reply->error() == QModbusDevice::ProtocolError;
+    if (exception) {
+        const int code = static_cast<int>(reply->rawResult().exceptionCode());
+        if (code == 0x0B || code == 0x0A) {
+            // A gateway (or deltasim) says that this unit id does not answer behind it.
+            return QStringLiteral("unit %1 does not answer (exception %2, %3)")
+                .arg(m_settings.unitId)
+                .arg(hexCode(code), exceptionText(code));
+        }
+        return QStringLiteral("the robot answered %1 to %2").arg(exceptionSentence(code), what);
+    }
+    if (timedOut) {
+        const int waitedMs = m_settings.timeoutMs * (m_settings.retries + 1);
+        return m_bytesSinceSend
+                   ? QStringLiteral("malformed reply to %1: bytes came back, but no valid answer "
+                                    "within %2 ms (a wrong transaction id, or a reply cut short)")
+                         .arg(what)
+                         .arg(waitedMs)
+                   : QStringLiteral("no reply to %1 within %2 ms").arg(what).arg(waitedMs);
+    }
+    if (!reply) {
+        return {};
+    }
+    if (!malformed.isEmpty()) {
+        return QStringLiteral("malformed reply to %1: %2").arg(what, malformed);
+    }
+    // What came back, as QModbus saw it: its function code and data bytes.
+    const QModbusResponse raw = reply->rawResult();
+    return QStringLiteral("malformed reply to %1: %2 (function %3, data %4)")
+        .arg(what, reply->errorString(), hexCode(static_cast<int>(raw.functionCode())),
+             QString::fromLatin1(raw.data().toHex(' ')));
+}
+
+void RobotLinkWorker::handleRequestFailure(const InFlight& f, QModbusReply* reply, bool timedOut,
+                                           const QString& malformed) {
+    const bool exception = reply && !timedOut && reply->error() == QModbusDevice::ProtocolError;
+    const int code = exception ? static_cast<int>(reply->rawResult().exceptionCode()) : 0;
+    const QString failure = describeFailure(f, reply, timedOut, malformed);
+    const bool fresh = failure != m_lastError;
+    reportError(failure);
+    switch (f.kind) {
+    case RequestKind::Detect:
+        if (!timedOut && !(exception && (code == 1 || code == 2))) {
+            // Busy, device failure, a unit the gateway cannot reach, a malformed reply: says
+            // nothing about the map. Ask again a poll later; meanwhile the state says what the
+            // robot answered.
+            if (fresh) {
+                // Still connecting (or reconnecting): TCP is up, the robot is not usable yet.
+                setState(m_state == LinkState::Reconnecting ? LinkState::Reconnecting
+                                                            : LinkState::Connecting,
+                         failure);
+            }
             QTimer::singleShot(m_settings.pollIntervalMs, this, [this, unit = f.unit] {
                 if (!m_inFlight && m_support == MapSupport::Unknown && m_client &&
                     m_client->state() == QModbusDevice::ConnectedState) {
@@ -683,7 +857,15 @@ void RobotLinkWorker::handleRequestFailure(const InFlight& f, QModbusReply* repl
                 return;
             }
             if (!timedOut) {
-                break;
+                // A malformed reply: ask again a poll later.
+                QTimer::singleShot(m_settings.pollIntervalMs, this, [this, unit = f.unit] {
+                    if (!m_inFlight && m_support == MapSupport::Original &&
+                        m_state != LinkState::Connected && m_client &&
+                        m_client->state() == QModbusDevice::ConnectedState) {
+                        issue(RequestKind::ReadPose, unit, false);
+                    }
+                });
+                return;
             }
             if (++m_consecutiveTimeouts >= m_settings.maxConsecutiveTimeouts) {
                 connectionLost(
@@ -769,6 +951,72 @@ float RobotLinkWorker::floatAt(const QModbusDataUnit& unit, int offset) const {
     return regs::decodeFloat(unit.value(offset), unit.value(offset + 1), m_settings.wordOrder);
 }
 
+namespace {
+
+QString wordsText(const QVector<quint16>& words) {
+    QStringList parts;
+    for (const quint16 w : words) {
+        parts << QString::number(w);
+    }
+    return parts.join(QLatin1Char(' '));
+}
+
+QString tripleText(const Eigen::Vector3d& v) {
+    return QStringLiteral("%1, %2, %3")
+        .arg(v[0], 0, 'g', 6)
+        .arg(v[1], 0, 'g', 6)
+        .arg(v[2], 0, 'g', 6);
+}
+
+const QString kMismatch =
+    QStringLiteral("the robot's values do not match: wrong float word order?");
+
+} // namespace
+
+bool RobotLinkWorker::trustInputs() {
+    const struct {
+        const Eigen::Vector3d& values;
+        const char* name;
+        int address;
+    } groups[] = {{m_feedback.anglesDeg, "θ%1 actual", regs::kInputAngles},
+                  {m_feedback.speedsDegPerS, "ω%1 actual", regs::kInputSpeeds},
+                  {m_feedback.positionMm, "%1 actual", regs::kInputPosition}};
+    for (const auto& g : groups) {
+        for (int i = 0; i < 3; ++i) {
+            if (!std::isfinite(g.values[i])) {
+                const QString name = g.address == regs::kInputPosition
+                                         ? QString::fromUtf8(g.name).arg(QLatin1Char("xyz"[i]))
+                                         : QString::fromUtf8(g.name).arg(i + 1);
+                giveUp(QStringLiteral("the robot reported a non-finite value: %1 = %2 (input "
+                                      "registers %3–%4)")
+                           .arg(name)
+                           .arg(g.values[i])
+                           .arg(g.address + 2 * i)
+                           .arg(g.address + 2 * i + 1));
+                return false;
+            }
+        }
+    }
+    if (!m_kinematics) {
+        return true;
+    }
+    const core::FkResult fk = m_kinematics->forward(m_feedback.anglesDeg);
+    if (fk.ok() && (fk.position - m_feedback.positionMm).norm() <= kPoseCheckToleranceMm) {
+        return true;
+    }
+    const core::DeltaGeometry& g = m_kinematics->geometry();
+    giveUp(QStringLiteral("%1 Its x, y, z (%2 mm) are not the forward kinematics of its angles "
+                          "(%3°: %4) for f, e, rf, re = %5, %6, %7, %8 mm")
+               .arg(kMismatch, tripleText(m_feedback.positionMm), tripleText(m_feedback.anglesDeg),
+                    fk.ok() ? QStringLiteral("%1 mm").arg(tripleText(fk.position))
+                            : QStringLiteral("no pose"))
+               .arg(g.f)
+               .arg(g.e)
+               .arg(g.rf)
+               .arg(g.re));
+    return false;
+}
+
 void RobotLinkWorker::detectedOriginal(const QString& why) {
     m_support = MapSupport::Original;
     m_originalWhy = why;
@@ -812,6 +1060,9 @@ void RobotLinkWorker::handleRead(const InFlight& f, const QModbusDataUnit& resul
         m_feedback.status = result.value(regs::kInputStatus);
         m_feedback.rejectReason = result.value(regs::kInputReason);
         m_feedback.completedSequence = result.value(regs::kInputCompletedSequence);
+        if (!trustInputs()) {
+            return;
+        }
         if (m_await && f.id > m_await->ackRequestId &&
             (m_feedback.status & regs::kStatusReached) != 0 &&
             m_feedback.completedSequence == m_await->sequence) {
@@ -831,12 +1082,31 @@ void RobotLinkWorker::handleRead(const InFlight& f, const QModbusDataUnit& resul
     case RequestKind::ReadPose:
         for (int i = 0; i < 3; ++i) {
             m_feedback.heldTargetDeg[i] = floatAt(result, regs::kHoldTarget + 2 * i);
+            if (!std::isfinite(m_feedback.heldTargetDeg[i])) {
+                giveUp(QStringLiteral("the robot reported a non-finite value: target θ%1 = %2 "
+                                      "(holding %3–%4)")
+                           .arg(i + 1)
+                           .arg(m_feedback.heldTargetDeg[i])
+                           .arg(2 * i)
+                           .arg(2 * i + 1));
+                return;
+            }
         }
         m_feedback.hasHeldTarget = true;
         if (m_state != LinkState::Connected) {
             announceConnected(QStringLiteral("original register block (%1)").arg(m_originalWhy));
         }
         break;
+    case RequestKind::ReadBack: {
+        const QVector<quint16> held = valuesOf(result).mid(0, regs::kHoldTargetCount);
+        if (held != m_readBackExpected) {
+            giveUp(QStringLiteral("%1 The target was sent as %2 and reads back as %3 (holding "
+                                  "0–5)")
+                       .arg(kMismatch, wordsText(m_readBackExpected), wordsText(held)));
+            return;
+        }
+        break;
+    }
     case RequestKind::ReadCoils: {
         auto coil = [&](int a) {
             return result.value(a) != 0;

@@ -15,6 +15,7 @@
 #include <QObject>
 #include <QPointer>
 
+#include <deltalab/core/delta_kinematics.h>
 #include <deltalab/link/link_types.h>
 
 class QModbusTcpClient;
@@ -53,6 +54,10 @@ signals:
     void holdingRegistersWritten(quint64 requestId, bool ok, int exceptionCode,
                                  const QString& error);
     void trafficLogged(const deltalab::link::TrafficEntry& entry);
+    /// One sentence about what the robot answered (or failed to): an exception, a malformed
+    /// reply, a reply that never came, values that cannot be trusted. Emitted when it differs
+    /// from the previous one.
+    void errorOccurred(const QString& message);
 
 private:
     enum class RequestKind {
@@ -63,6 +68,7 @@ private:
         ReadCoils,
         ReadDiscrete,
         ReadPose,     ///< holding 0–5: the target the robot holds (original block)
+        ReadBack,     ///< holding 0–5 after the first acknowledged target (extended map)
         ReadHolding,  ///< a caller's readHoldingRegisters()
         WriteHolding, ///< a caller's writeHoldingRegisters()
     };
@@ -117,8 +123,20 @@ private:
     bool issue(RequestKind kind, const QModbusDataUnit& unit, bool write);
     void finishInFlight(QModbusReply* reply, bool timedOut);
     void handleRead(const InFlight& f, const QModbusDataUnit& result);
-    void handleRequestFailure(const InFlight& f, QModbusReply* reply, bool timedOut);
+    /// `malformed`: why a reply without an error did not fit its request (empty otherwise).
+    void handleRequestFailure(const InFlight& f, QModbusReply* reply, bool timedOut,
+                              const QString& malformed);
+    /// What went wrong with `f`, in one sentence for errorOccurred.
+    QString describeFailure(const InFlight& f, QModbusReply* reply, bool timedOut,
+                            const QString& malformed) const;
+    void reportError(const QString& message);
     void connectionLost(const QString& reason);
+    /// The robot's values cannot be trusted: close, and stay in Error with `reason` (a
+    /// reconnect would read the same values).
+    void giveUp(const QString& reason);
+    /// Checks a read of input 0–21 (finite values; x, y, z against FK of the angles when the
+    /// geometry is known); gives up and returns false when it fails.
+    bool trustInputs();
     /// The server does not have the DeltaLab map (`why`): drive it as the original lab robot,
     /// once the pose it holds has been read.
     void detectedOriginal(const QString& why);
@@ -134,6 +152,12 @@ private:
     void retryFirst(Command command, qint64 heldUntilMs);
     /// Sends the queue's first command when its turn has come; true when it went out.
     bool issueFirstCommand();
+    /// Sends one of the link's own reads (a poll stage, or a read after an acknowledgement).
+    void issueRead(RequestKind kind);
+    /// Asks for the status right after a target was acknowledged: at once on the extended map
+    /// (a fast robot has reached already, and the next target can follow at once), a settle
+    /// delay later on the original block (its reached flag means nothing before that).
+    void readStatusAfterAck(const QModbusDataUnit& sent);
     void setState(LinkState state, const QString& reason);
     void scheduleReconnect();
     QModbusDataUnit targetUnit(const Target& target) const;
@@ -141,6 +165,7 @@ private:
     qint64 nowMs() const { return m_clock.elapsed(); }
 
     LinkSettings m_settings;
+    std::optional<core::DeltaKinematics> m_kinematics; ///< of settings.geometry, when given
     QModbusTcpClient* m_client = nullptr;
     QTimer* m_pollTimer = nullptr;
     QTimer* m_watchdog = nullptr;
@@ -159,6 +184,15 @@ private:
     QString m_originalWhy;
     /// Holding 0–5 answered on this connection (false: the pose the robot holds is unknown).
     bool m_poseReadable = true;
+    bool m_gaveUp = false; ///< giveUp() since the last start(): no reconnect
+    QString m_lastError;   ///< the last errorOccurred message
+    /// Bytes arrived on the client's socket since the request in flight was sent: a timeout
+    /// then means a reply came that QModbus could not match (transaction id) or finish.
+    bool m_bytesSinceSend = false;
+    bool m_socketWatched = false;
+    /// The registers of the first target acknowledged on this connection, until read back.
+    QVector<quint16> m_readBackExpected;
+    bool m_readBackDone = false; ///< this connection's first target was read back
 
     std::optional<InFlight> m_inFlight;
     quint64 m_nextRequestId = 1;
@@ -170,6 +204,9 @@ private:
 
     /// Poll cycle: the stages still to run in this cycle (empty when idle).
     std::deque<RequestKind> m_pollStages;
+    /// Reads that answer a target just acknowledged: they go before everything else.
+    std::deque<RequestKind> m_urgentReads;
+    QTimer* m_settleTimer = nullptr; ///< original block: the coil read after the settle delay
     RobotFeedback m_feedback;
 };
 

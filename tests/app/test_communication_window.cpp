@@ -6,6 +6,8 @@
 #include <QPushButton>
 #include <QRadioButton>
 #include <QSpinBox>
+#include <QTcpServer>
+#include <QTemporaryDir>
 #include <QTest>
 #include <gtest/gtest.h>
 
@@ -61,7 +63,8 @@ TEST_F(CommunicationWindowTest, ConnectsToADeltasimStartedByTheTest) {
     QTest::mouseClick(child<QPushButton>("connectButton"), Qt::LeftButton);
     ASSERT_EVENTUALLY((session.link().state()) == (link::LinkState::Connected), 10000);
     EXPECT_EQ(session.link().mapSupport(), link::MapSupport::Extended);
-    ASSERT_EVENTUALLY(child<QLabel>("stateLabel")->text().startsWith(QStringLiteral("Connected")), 5000);
+    ASSERT_EVENTUALLY(child<QLabel>("stateLabel")->text().startsWith(QStringLiteral("Connected")),
+                      5000);
     EXPECT_TRUE(child<QLabel>("mapLabel")->text().contains(QStringLiteral("DeltaLab")));
     EXPECT_FALSE(session.usingEmbedded());
     QTest::mouseClick(child<QPushButton>("disconnectButton"), Qt::LeftButton);
@@ -76,6 +79,71 @@ TEST_F(CommunicationWindowTest, EmbeddedRobotConnectsOnItsOwnFreePort) {
     EXPECT_TRUE(session.usingEmbedded());
     EXPECT_NE(session.embeddedPort(), 0);
     EXPECT_EQ(session.link().settings().port, session.embeddedPort());
+}
+
+TEST_F(CommunicationWindowTest, AnIpv6AddressInBracketsConnects) {
+    {
+        QTcpServer probe;
+        if (!probe.listen(QHostAddress::LocalHostIPv6, 0)) {
+            GTEST_SKIP() << "no ::1 on this machine";
+        }
+    }
+    test::PeerProcess deltasim;
+    ASSERT_TRUE(
+        deltasim.start(QStringLiteral(DELTASIM_BINARY),
+                       {QStringLiteral("--bind"), QStringLiteral("::1"), QStringLiteral("--port"),
+                        QStringLiteral("0"), QStringLiteral("--instant")}))
+        << deltasim.log().toStdString();
+    window.show();
+    child<QRadioButton>("externalRadio")->setChecked(true);
+    child<QLineEdit>("hostEdit")->setText(QStringLiteral("[::1]"));
+    child<QSpinBox>("portSpin")->setValue(deltasim.port());
+    QTest::mouseClick(child<QPushButton>("connectButton"), Qt::LeftButton);
+    ASSERT_EVENTUALLY((session.link().state()) == (link::LinkState::Connected), 10000);
+    EXPECT_EQ(session.link().mapSupport(), link::MapSupport::Extended);
+}
+
+TEST_F(CommunicationWindowTest, AServerWithoutTheMapVersionIsShownAsTheOriginalBlock) {
+    QTemporaryDir dir;
+    test::PeerProcess peer;
+    ASSERT_TRUE(peer.start(QStringLiteral("/usr/bin/python3"),
+                           {test::robotPeerScript(), QStringLiteral("--no-map-version"),
+                            QStringLiteral("--log"), dir.filePath(QStringLiteral("w.log")),
+                            QStringLiteral("--lifetime"), QStringLiteral("60")}))
+        << peer.log().toStdString();
+    window.show();
+    child<QRadioButton>("externalRadio")->setChecked(true);
+    child<QLineEdit>("hostEdit")->setText(QStringLiteral("127.0.0.1"));
+    child<QSpinBox>("portSpin")->setValue(peer.port());
+    QTest::mouseClick(child<QPushButton>("connectButton"), Qt::LeftButton);
+    ASSERT_EVENTUALLY((session.link().state()) == (link::LinkState::Connected), 10000);
+    EXPECT_EQ(session.link().mapSupport(), link::MapSupport::Original);
+    ASSERT_EVENTUALLY(
+        child<QLabel>("stateLabel")
+            ->text()
+            .contains(QStringLiteral("original register block (input register 21 holds 0")),
+        5000);
+    EXPECT_TRUE(child<QLabel>("mapLabel")->text().contains(QStringLiteral("original block")));
+}
+
+TEST_F(CommunicationWindowTest, AUnitTheRobotDoesNotServeIsTheLastError) {
+    test::PeerProcess deltasim;
+    ASSERT_TRUE(deltasim.start(
+        QStringLiteral(DELTASIM_BINARY),
+        {QStringLiteral("--port"), QStringLiteral("0"), QStringLiteral("--instant")}))
+        << deltasim.log().toStdString();
+    window.show();
+    child<QRadioButton>("externalRadio")->setChecked(true);
+    child<QLineEdit>("hostEdit")->setText(QStringLiteral("127.0.0.1"));
+    child<QSpinBox>("portSpin")->setValue(deltasim.port());
+    child<QSpinBox>("unitSpin")->setValue(7);
+    QTest::mouseClick(child<QPushButton>("connectButton"), Qt::LeftButton);
+    ASSERT_EVENTUALLY(child<QLabel>("errorLabel")
+                          ->text()
+                          .contains(QStringLiteral(
+                              "unit 7 does not answer (exception 0B, gateway target failed")),
+                      10000);
+    EXPECT_NE(session.link().state(), link::LinkState::Connected);
 }
 
 } // namespace

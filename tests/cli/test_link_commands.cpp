@@ -4,6 +4,7 @@
 /// in deltasim's own connection log (`--verbose`): a rejected command never even connects.
 
 #include <array>
+#include <functional>
 #include <optional>
 
 #include <QElapsedTimer>
@@ -12,6 +13,8 @@
 #include <QModbusTcpClient>
 #include <QProcess>
 #include <QSignalSpy>
+#include <QTcpServer>
+#include <QTcpSocket>
 #include <QTemporaryDir>
 #include <QTest>
 #include <gtest/gtest.h>
@@ -179,6 +182,182 @@ TEST_F(DeltactlAgainstDeltasim, MonitorCountPrintsThatManyLines) {
         // θ1 θ2 θ3 x y z, then the flags: the robot rests at the last move's target.
         EXPECT_TRUE(line.startsWith(QStringLiteral("10.000 20.000 30.000 "))) << line.toStdString();
         EXPECT_TRUE(line.contains(QStringLiteral("reached=1"))) << line.toStdString();
+    }
+}
+
+/// deltasim serves ABCD; deltactl told another word order reads garbled floats. The link sees
+/// that the robot's x, y, z are not the FK of its angles (deltactl's --geometry) and gives up:
+/// exit 3 with the reason, never "reached".
+class DeltactlWrongWordOrder : public DeltactlAgainstDeltasim,
+                               public ::testing::WithParamInterface<const char*> {};
+
+TEST_P(DeltactlWrongWordOrder, MoveExits3AndNeverSaysReached) {
+    const CommandRun run = deltactl(
+        QStringList{"move", "10", "20", "30", "--word-order", QString::fromLatin1(GetParam())} +
+        at());
+    EXPECT_EQ(run.code, 3) << run.err.toStdString();
+    EXPECT_TRUE(run.err.startsWith(
+        QStringLiteral("error: the robot's values do not match: wrong float word order?")))
+        << run.err.toStdString();
+    EXPECT_FALSE(run.out.contains(QStringLiteral("reached"))) << run.out.toStdString();
+    EXPECT_EQ(heldTarget(), (std::array<float, 3>{0, 0, 0})); // nothing was sent
+}
+
+TEST_P(DeltactlWrongWordOrder, ReplayExits3AndReachesNoPoint) {
+    const QString csv = writeCsv(QStringLiteral("points.csv"), "P[1],10,20,30,0,0,0,\n");
+    const CommandRun run = deltactl(
+        QStringList{"replay", csv, "--word-order", QString::fromLatin1(GetParam())} + at());
+    EXPECT_EQ(run.code, 3) << run.err.toStdString();
+    EXPECT_TRUE(run.err.contains(QStringLiteral("wrong float word order?")))
+        << run.err.toStdString();
+    EXPECT_FALSE(run.out.contains(QStringLiteral("reached"))) << run.out.toStdString();
+}
+
+// BADC is left out: the x, y, z of the robot's start pose read almost right in it (−97.05 mm
+// is 0xC2C2…, a palindrome in its first word), so see BadcIsNeverReached.
+INSTANTIATE_TEST_SUITE_P(Orders, DeltactlWrongWordOrder, ::testing::Values("CDAB", "DCBA"),
+                         [](const auto& p) { return std::string(p.param); });
+
+TEST_F(DeltactlAgainstDeltasim, BadcIsNeverReached) {
+    // The target's floats arrive garbled, and the robot refuses them (or the link sees the
+    // mismatch): either way an error, never "reached".
+    const CommandRun run =
+        deltactl(QStringList{"move", "10", "20", "30", "--word-order", "BADC"} + at());
+    EXPECT_TRUE(run.code == 2 || run.code == 3) << run.code << ": " << run.err.toStdString();
+    EXPECT_TRUE(run.err.startsWith(QStringLiteral("error: "))) << run.err.toStdString();
+    EXPECT_FALSE(run.out.contains(QStringLiteral("reached"))) << run.out.toStdString();
+}
+
+TEST(DeltactlUntrustworthyRobot, NonFiniteFeedbackExits3AndNeverSaysReached) {
+    // An independent pymodbus robot whose actual θ1 reads NaN.
+    QTemporaryDir dir;
+    deltalab::test::PeerProcess peer;
+    ASSERT_TRUE(peer.start(QStringLiteral("/usr/bin/python3"),
+                           {deltalab::test::robotPeerScript(), QStringLiteral("--nan-feedback"),
+                            QStringLiteral("--log"), dir.filePath(QStringLiteral("w.log")),
+                            QStringLiteral("--lifetime"), QStringLiteral("60")}))
+        << peer.log().toStdString();
+    const CommandRun run = deltactl({"move", "10", "20", "30", "--host", "127.0.0.1", "--port",
+                                     QString::number(peer.port()), "--timeout", "10"});
+    EXPECT_EQ(run.code, 3) << run.err.toStdString();
+    EXPECT_TRUE(run.err.contains(QStringLiteral("non-finite value"))) << run.err.toStdString();
+    EXPECT_FALSE(run.out.contains(QStringLiteral("reached"))) << run.out.toStdString();
+}
+
+TEST_F(DeltactlAgainstDeltasim, AUnitTheRobotDoesNotServeIsNamedNotNoConnection) {
+    // deltasim answers other unit ids with exception 0B: TCP connected, but not this unit.
+    const CommandRun run = deltactl({"move", "10", "20", "30", "--unit", "7", "--host", "127.0.0.1",
+                                     "--port", QString::number(robot.port()), "--timeout", "1"});
+    EXPECT_EQ(run.code, 3) << run.err.toStdString();
+    EXPECT_TRUE(run.err.contains(
+        QStringLiteral("unit 7 does not answer (exception 0B, gateway target failed")))
+        << run.err.toStdString();
+}
+
+/// A raw-socket server on 127.0.0.1 that answers every request with `reply(request)`.
+class RawServer {
+public:
+    explicit RawServer(std::function<QByteArray(const QByteArray&)> reply)
+        : m_reply(std::move(reply)) {
+        QObject::connect(&m_server, &QTcpServer::newConnection, &m_server, [this] {
+            while (QTcpSocket* s = m_server.nextPendingConnection()) {
+                QObject::connect(s, &QTcpSocket::readyRead, s, [this, s] {
+                    m_buffer += s->readAll();
+                    while (m_buffer.size() >= 7) {
+                        const int length = (static_cast<unsigned char>(m_buffer[4]) << 8) |
+                                           static_cast<unsigned char>(m_buffer[5]);
+                        if (m_buffer.size() < 6 + length) {
+                            break;
+                        }
+                        s->write(m_reply(m_buffer.left(6 + length)));
+                        m_buffer.remove(0, 6 + length);
+                    }
+                });
+            }
+        });
+        EXPECT_TRUE(m_server.listen(QHostAddress::LocalHost, 0));
+    }
+    quint16 port() const { return m_server.serverPort(); }
+
+private:
+    QTcpServer m_server;
+    QByteArray m_buffer;
+    std::function<QByteArray(const QByteArray&)> m_reply;
+};
+
+TEST(DeltactlMalformedReplies, AWrongTransactionIdIsAMalformedReplyNotNoConnection) {
+    // Answers every request with exception 04, but under another transaction id.
+    RawServer server([](const QByteArray& request) {
+        QByteArray r = request.left(7);
+        r[0] = static_cast<char>(request[0] ^ 0x5A);
+        r[4] = 0;
+        r[5] = 3;
+        r += static_cast<char>(request[7] | 0x80);
+        r += static_cast<char>(4);
+        return r;
+    });
+    const CommandRun run = deltactl({"move", "10", "20", "30", "--host", "127.0.0.1", "--port",
+                                     QString::number(server.port()), "--timeout", "2"});
+    EXPECT_EQ(run.code, 3) << run.err.toStdString();
+    EXPECT_TRUE(run.err.contains(QStringLiteral("malformed reply to the map detection")))
+        << run.err.toStdString();
+    EXPECT_TRUE(run.err.contains(QStringLiteral("wrong transaction id"))) << run.err.toStdString();
+}
+
+TEST(DeltactlMalformedReplies, ExceptionFourOnEverythingIsNamed) {
+    RawServer server([](const QByteArray& request) {
+        QByteArray r = request.left(7);
+        r[4] = 0;
+        r[5] = 3;
+        r += static_cast<char>(request[7] | 0x80);
+        r += static_cast<char>(4);
+        return r;
+    });
+    const CommandRun run = deltactl({"move", "10", "20", "30", "--host", "127.0.0.1", "--port",
+                                     QString::number(server.port()), "--timeout", "1"});
+    EXPECT_EQ(run.code, 3) << run.err.toStdString();
+    EXPECT_TRUE(run.err.contains(QStringLiteral(
+        "the robot answered exception 04 (server device failure) to the map detection")))
+        << run.err.toStdString();
+}
+
+TEST(DeltactlMalformedReplies, AShortReplyIsAMalformedReply) {
+    // FC04 of 22 registers answered with a byte count of 44 but only 4 bytes of them.
+    RawServer server([](const QByteArray& request) {
+        QByteArray r = request.left(7);
+        r[4] = 0;
+        r[5] = 7;
+        r += request[7];
+        r += static_cast<char>(44);
+        r += QByteArray(4, '\0');
+        return r;
+    });
+    const CommandRun run = deltactl({"move", "10", "20", "30", "--host", "127.0.0.1", "--port",
+                                     QString::number(server.port()), "--timeout", "2"});
+    EXPECT_EQ(run.code, 3) << run.err.toStdString();
+    EXPECT_TRUE(run.err.contains(QStringLiteral("malformed reply to the map detection")))
+        << run.err.toStdString();
+}
+
+TEST(DeltactlIpv6, MoveReachesDeltasimOnTheIpv6Loopback) {
+    {
+        QTcpServer probe;
+        if (!probe.listen(QHostAddress::LocalHostIPv6, 0)) {
+            GTEST_SKIP() << "no ::1 on this machine";
+        }
+    }
+    deltalab::test::PeerProcess robot;
+    ASSERT_TRUE(
+        robot.start(QStringLiteral(DELTASIM_BINARY),
+                    {QStringLiteral("--bind"), QStringLiteral("::1"), QStringLiteral("--port"),
+                     QStringLiteral("0"), QStringLiteral("--instant")}))
+        << robot.log().toStdString();
+    for (const char* host : {"::1", "[::1]"}) {
+        const CommandRun run = deltactl({"move", "10", "20", "30", "--host", host, "--port",
+                                         QString::number(robot.port()), "--timeout", "10"});
+        EXPECT_EQ(run.code, 0) << host << ": " << run.err.toStdString();
+        EXPECT_EQ(lines(run.out), QStringList{"reached 10.000 20.000 30.000"})
+            << host << ": " << run.out.toStdString();
     }
 }
 

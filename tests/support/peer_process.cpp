@@ -28,7 +28,8 @@ bool PeerProcess::start(const QString& program, const QStringList& args,
         m_output += QStringLiteral("failed to start %1: %2").arg(program, m_process.errorString());
         return false;
     }
-    static const QRegularExpression kListening(QStringLiteral("listening on [0-9.]+:(\\d+)"));
+    static const QRegularExpression kListening(
+        QStringLiteral("listening on [0-9a-fA-F:.]+:(\\d+)"));
     QEventLoop loop;
     QTimer deadline;
     deadline.setSingleShot(true);

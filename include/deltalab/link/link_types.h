@@ -11,6 +11,7 @@
 #include <QString>
 #include <QVector>
 
+#include <deltalab/core/delta_geometry.h>
 #include <deltalab/core/kinematics_types.h>
 #include <deltalab/core/register_map.h>
 
@@ -33,14 +34,26 @@ struct LinkSettings {
     /// Consecutive request timeouts after which the connection is dropped and re-opened.
     int maxConsecutiveTimeouts = 3;
     bool autoReconnect = true;
+    /// The robot's geometry, when the caller knows it (deltactl's --geometry): on the extended
+    /// map every reported x, y, z is then checked against the forward kinematics of the
+    /// reported angles, within kPoseCheckToleranceMm. A mismatch (a wrong float word order
+    /// garbles both) is a link error. Unset: not checked.
+    std::optional<core::DeltaGeometry> geometry;
 };
+
+/// How far the robot's reported x, y, z may lie from the forward kinematics of its reported
+/// angles [mm]: far above float rounding and encoder noise, far below what a wrong word order
+/// makes of them.
+constexpr double kPoseCheckToleranceMm = 5.0;
 
 enum class LinkState {
     Disconnected, ///< not connected, and not trying
     Connecting,   ///< first connection attempt in progress
     Connected,    ///< connected and polling
     Reconnecting, ///< lost the robot; retrying with backoff
-    Error,        ///< gave up (autoReconnect off): see the reason
+    /// Gave up, see the reason: autoReconnect off, or the robot's values cannot be trusted
+    /// (they do not match: a wrong float word order; or non-finite feedback). Not retried.
+    Error,
 };
 
 const char* toString(LinkState state);

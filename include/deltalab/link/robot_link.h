@@ -85,6 +85,8 @@ public:
     QString stateReason() const { return m_stateReason; }
     MapSupport mapSupport() const { return m_support; }
     const RobotFeedback& lastFeedback() const { return m_feedback; }
+    /// The last errorOccurred message (empty before the first since connectTo()).
+    QString lastError() const { return m_lastError; }
     const LinkSettings& settings() const { return m_settings; }
 
 signals:
@@ -108,6 +110,11 @@ signals:
     void holdingRegistersWritten(quint64 requestId, bool ok, int exceptionCode,
                                  const QString& error);
     void trafficLogged(const deltalab::link::TrafficEntry& entry);
+    /// What the robot answered when it went wrong, in one sentence: "unit 7 does not answer
+    /// (exception 0B, gateway target failed to respond)", "the robot answered exception 04
+    /// (server device failure) to the move (holding 0–13)", "malformed reply to …", "no reply
+    /// to … within 500 ms". Emitted when it differs from the previous one.
+    void errorOccurred(const QString& message);
 
 private:
     void onWorkerStateChanged(LinkState state, const QString& reason);
@@ -119,6 +126,7 @@ private:
     QString m_stateReason;
     MapSupport m_support = MapSupport::Unknown;
     RobotFeedback m_feedback;
+    QString m_lastError;
     quint16 m_sequence = 0;
     quint64 m_nextReadId = 1; ///< ids of readHoldingRegisters() and writeHoldingRegisters()
 };
