@@ -21,6 +21,14 @@
 ///                            poll also reads the coils and the discrete inputs for the GUI).
 ///   replay/nopoll/libmodbus  as above, but the status is read right after the write: the
 ///                            floor of what one point costs on this server.
+///   replay/process/deltactl  `deltactl replay FILE.csv` with the default options (50 ms poll),
+///                            300 points, timed from the process start to its exit: the link
+///                            reads the status right after each acknowledged target, so the
+///                            poll period does not pace it.
+///   replay/process/libmodbus the baseline for it: deltalab_libmodbus_replay (a libmodbus-only
+///                            program, bench/replay/libmodbus_replay_client.cpp) replaying the
+///                            same file, status read right after each write, also timed from
+///                            its process start to its exit.
 ///
 /// One benchmark iteration replays the whole list once; its time is the replay's wall time,
 /// with `points` as a counter so that scripts/bench_ratios.py reports time per point, and
@@ -270,6 +278,49 @@ void BM_ReplayDeltactl(benchmark::State& state, int pollMs, std::size_t count) {
     }
 }
 
+/// `program args` as a process timed from its start to its exit (its stdout read and dropped);
+/// 0 s and an error when it fails.
+double timeProcess(benchmark::State& state, const QString& program, const QStringList& args) {
+    QProcess process;
+    process.setProcessChannelMode(QProcess::ForwardedErrorChannel);
+    const auto t0 = Clock::now();
+    process.start(program, args);
+    while (process.state() != QProcess::NotRunning) {
+        process.waitForFinished(kWaitLimitMs);
+        process.readAllStandardOutput(); // keeps the pipe flowing
+    }
+    const auto t1 = Clock::now();
+    if (process.exitStatus() != QProcess::NormalExit || process.exitCode() != 0) {
+        state.SkipWithError(("failed: " + program.toStdString()).c_str());
+        return 0;
+    }
+    return seconds(t1 - t0);
+}
+
+/// A replay of `count` points by a whole program, process start included: deltactl with its
+/// default options (`libmodbus` false), or the libmodbus-only baseline client.
+void BM_ReplayProcess(benchmark::State& state, bool libmodbus, std::size_t count) {
+    QTemporaryDir dir;
+    const QString csv = dir.filePath(QStringLiteral("points.csv"));
+    if (!dir.isValid() || !writeCsv(firstPoints(count), csv)) {
+        state.SkipWithError("cannot write the point list");
+        return;
+    }
+    const QString port = QString::number(g_port);
+    for (auto _ : state) {
+        const double s =
+            libmodbus ? timeProcess(state, QStringLiteral(DELTALAB_LIBMODBUS_REPLAY_PATH),
+                                    {QStringLiteral("127.0.0.1"), port, csv})
+                      : timeProcess(state, QStringLiteral(DELTALAB_DELTACTL_PATH),
+                                    {QStringLiteral("replay"), csv, QStringLiteral("--host"),
+                                     QStringLiteral("127.0.0.1"), QStringLiteral("--port"), port});
+        if (s <= 0) {
+            break;
+        }
+        report(state, count, s);
+    }
+}
+
 /// Starts `deltasim --instant --port 0` and returns its port (0 on failure).
 quint16 startDeltasim(QProcess& sim) {
     sim.setProcessChannelMode(QProcess::ForwardedErrorChannel);
@@ -309,10 +360,11 @@ int main(int argc, char** argv) {
     constexpr std::size_t kPointsPoll5 = 200;
     constexpr std::size_t kPointsPoll50 = 40;
     constexpr std::size_t kPointsNoPoll = 2000;
+    constexpr std::size_t kPointsProcess = 300; // the goal of docs/benchmarks.md: 300 points
     g_points = makePoints(kPointsNoPoll);
 
-    const auto add = [](const char* name, auto fn, int pollMs, std::size_t count) {
-        benchmark::RegisterBenchmark(name, fn, pollMs, count)
+    const auto add = [](const char* name, auto fn, auto arg, std::size_t count) {
+        benchmark::RegisterBenchmark(name, fn, arg, count)
             ->Iterations(1)
             ->UseManualTime()
             ->Unit(benchmark::kMillisecond);
@@ -323,6 +375,8 @@ int main(int argc, char** argv) {
     add("replay/poll5/deltactl", BM_ReplayDeltactl, 5, kPointsPoll5);
     add("replay/poll50/libmodbus", BM_ReplayLibmodbus, 50, kPointsPoll50);
     add("replay/poll50/link", BM_ReplayLink, 50, kPointsPoll50);
+    add("replay/process/libmodbus", BM_ReplayProcess, true, kPointsProcess);
+    add("replay/process/deltactl", BM_ReplayProcess, false, kPointsProcess);
     benchmark::RunSpecifiedBenchmarks();
     benchmark::Shutdown();
 
