@@ -1,4 +1,4 @@
-# One folder per module, one target per folder; dependencies point one way (DESIGN.md §2):
+# One folder per module, one target per folder; dependencies point one way (docs/design.md §2):
 # core <- sim, link <- app; cli uses core, link and sim.
 # DELTALAB_MODULES can narrow the build while working on one module (tests follow it).
 set(DELTALAB_MODULES "core;sim;link;app;cli" CACHE STRING "Modules to build")

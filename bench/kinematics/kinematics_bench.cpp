@@ -1,4 +1,4 @@
-/// Kinematics benchmark (issue 2): deltalab::core's FK, IK and Jacobian against the classic
+/// Kinematics benchmark: deltalab::core's FK, IK and Jacobian against the classic
 /// closed-form formulas (classic_baseline.cpp), on the same inputs in the same run.
 ///
 /// Names are "<op>/<mode>/<impl>[/<points>]" so scripts/bench_ratios.py can pair them:

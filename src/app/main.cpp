@@ -1,4 +1,4 @@
-/// deltalab — the pendant GUI (DESIGN.md §8): deltalab [--host H --port P | --embedded]
+/// deltalab — the pendant GUI (docs/design.md §8): deltalab [--host H --port P | --embedded]
 ///                                              [--print-ready]
 /// --help and --version are answered before the GUI exists, so they work without a display
 /// (the man page is made from them at build time).

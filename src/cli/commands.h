@@ -1,7 +1,7 @@
 #pragma once
 
 /// deltactl's subcommands. Each takes the tokens after its name, writes results to `out` and
-/// messages to `err`, and returns the process exit code (DESIGN.md §8).
+/// messages to `err`, and returns the process exit code (docs/design.md §8).
 
 #include <iosfwd>
 #include <string>

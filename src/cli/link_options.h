@@ -1,7 +1,7 @@
 #pragma once
 
 /// The connection options shared by deltactl's robot commands: --host, --port, --unit,
-/// --timeout, --word-order (DESIGN.md §8).
+/// --timeout, --word-order (docs/design.md §8).
 
 #include <cstdint>
 #include <initializer_list>

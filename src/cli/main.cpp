@@ -1,4 +1,4 @@
-/// deltactl — DeltaLab's command-line tool (DESIGN.md §8).
+/// deltactl — DeltaLab's command-line tool (docs/design.md §8).
 
 #include <clocale>
 #include <cstring>

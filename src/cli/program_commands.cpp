@@ -1,4 +1,4 @@
-/// deltactl check: the static check of a TP program (DESIGN.md §7, §8), and deltactl run: the
+/// deltactl check: the static check of a TP program (docs/design.md §7, §8), and deltactl run: the
 /// same check, then the program on the robot through link::ProgramDriver.
 
 #include <algorithm>

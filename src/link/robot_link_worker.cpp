@@ -17,7 +17,7 @@ namespace regs = core::regs;
 namespace {
 
 /// Margin on top of QModbusClient's own timeout × tries before the watchdog abandons a reply
-/// that never finished (a truncated response can leave one hanging, DESIGN.md §9).
+/// that never finished (a truncated response can leave one hanging, docs/design.md §9).
 constexpr int kWatchdogMarginMs = 250;
 /// A connection attempt that has not succeeded after this many request timeouts is aborted.
 constexpr int kConnectTimeoutFactor = 4;
@@ -883,7 +883,7 @@ void RobotLinkWorker::handleRequestFailure(const InFlight& f, QModbusReply* repl
         break;
     case RequestKind::WriteTarget:
         if (exception && (code == kExceptionServerFailure || code == kExceptionServerBusy)) {
-            // Not a verdict on the target: the server did not take it (DESIGN.md §4 refuses a
+            // Not a verdict on the target: the server did not take it (docs/design.md §4 refuses a
             // bad target with 03). Sent again a poll later, unless a newer target replaces it.
             retryFirst(*f.command, nowMs() + m_settings.pollIntervalMs);
             return;

@@ -1,10 +1,10 @@
-# The virtual robot (DESIGN.md §5), in three layers:
+# The virtual robot (docs/design.md §5), in three layers:
 #   deltalab::sim_model  pure C++17, no Qt: the robot's physics, its register map and the
 #                        Modbus TCP protocol engine (bytes in → bytes out; unit-tested, fuzzable)
 #   deltalab::sim        Qt Core + Network: the TCP transport, real-time clock, config file,
 #                        fault injection — VirtualRobotServer, embeddable by the GUI, and
 #                        LabServer, a lab's robots over worker threads
-#   deltasim             the program (DESIGN.md §8)
+#   deltasim             the program (docs/design.md §8)
 add_library(deltalab_sim_model
     robot_model.cpp
     robot_registers.cpp

@@ -2,7 +2,7 @@
 /// the offscreen platform: the plots receive samples, the actual angle follows a commanded
 /// step like a motor with a PID loop (not a jump), Pause freezes the display while recording
 /// goes on, and the CSV and PNG exports write what was recorded / shown. File choosers are
-/// injected (DESIGN.md §9).
+/// injected (docs/design.md §9).
 
 #include <cmath>
 #include <deque>

@@ -1,5 +1,5 @@
 /// An instructor's pendant on a student's robot through the robot's read-only observer port
-/// (DESIGN.md §5, issue 8): the instructor sees every move the student makes, and whatever the
+/// (docs/design.md §5): the instructor sees every move the student makes, and whatever the
 /// instructor tries to send is refused by the robot with exception 01, shown in the status
 /// bar, and changes nothing.
 

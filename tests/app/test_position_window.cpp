@@ -2,7 +2,7 @@
 /// through the table's delegate editors) on the offscreen platform: CSV open / edit / save /
 /// reload, a bad file, the row edits, the unsaved-changes question, and "Send" replaying points
 /// on the embedded virtual robot with pause / resume / stop, a lost link, and the event loop
-/// timed while it runs. File dialogs and the question are injected (DESIGN.md §9).
+/// timed while it runs. File dialogs and the question are injected (docs/design.md §9).
 
 #include <algorithm>
 #include <iostream>

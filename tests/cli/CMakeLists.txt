@@ -24,7 +24,7 @@ if(TARGET deltasim)
 endif()
 gtest_discover_tests(deltalab_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 
-# The fault campaign for deltactl replay (issue 8): the binary through a fault-injecting proxy
+# The fault campaign for deltactl replay: the binary through a fault-injecting proxy
 # in front of deltasim. ctest -L fault runs it with the link's.
 if(TARGET deltasim)
     add_executable(deltalab_cli_fault_tests test_replay_faults.cpp)
@@ -37,7 +37,7 @@ if(TARGET deltasim)
         PROPERTIES TIMEOUT 150 LABELS fault)
 endif()
 
-# The binary as a user types it (DESIGN.md §8): values, exit codes, messages.
+# The binary as a user types it (docs/design.md §8): values, exit codes, messages.
 set(_expect ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.sh)
 function(deltactl_e2e name code regex)
     add_test(NAME Deltactl.${name} COMMAND ${_expect} ${code} ${regex} $<TARGET_FILE:deltactl> ${ARGN})
@@ -52,7 +52,7 @@ deltactl_e2e(WorkspaceHugeRobotExits2 2 "more than the limit of 20000000 cells. 
     workspace --geometry 1000000,1000000,1000000,1000000)
 deltactl_e2e(UnknownCommandExits2 2 "unknown command 'jog'" jog)
 deltactl_e2e(HelpExits0 0 "deltactl fk|fk A1 A2 A3" --help)
-# deltactl check (issue 7): the shipped example programs are clean; problems are FILE:LINE:COL.
+# deltactl check: the shipped example programs are clean; problems are FILE:LINE:COL.
 set(_programs ${PROJECT_SOURCE_DIR}/resources/programs)
 deltactl_e2e(CheckThesisExampleOk 0 "thesis_example\\.ls: ok$"
     check ${_programs}/thesis_example.ls --points ${_programs}/thesis_points.csv)

@@ -1,6 +1,6 @@
 #pragma once
 
-/// The deltactl binary run to completion by an end-to-end test (DESIGN.md §8): its exit code
+/// The deltactl binary run to completion by an end-to-end test (docs/design.md §8): its exit code
 /// and what it printed. Needs DELTACTL_BINARY and a Qt event loop (the Qt test main).
 
 #include <QFile>

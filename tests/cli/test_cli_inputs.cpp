@@ -1,4 +1,4 @@
-/// deltactl refusing hostile input before it can hang or flood (DESIGN.md §8), end to end
+/// deltactl refusing hostile input before it can hang or flood (docs/design.md §8), end to end
 /// through the real binary: durations above the stated maximum, files that are not regular
 /// files (a FIFO with no writer used to block in open() forever), huge bad CSV fields; and the
 /// original tool's blank rows, skipped and counted. Nothing here needs a robot: every case ends

@@ -1,4 +1,4 @@
-/// deltactl move / replay / monitor end to end (DESIGN.md §8): the real deltactl binary against
+/// deltactl move / replay / monitor end to end (docs/design.md §8): the real deltactl binary against
 /// the real deltasim program (`--instant`), both on 127.0.0.1, started from the test. What the
 /// robot holds afterwards is read with a plain QModbusTcpClient, and "nothing sent" is checked
 /// in deltasim's own connection log (`--verbose`): a rejected command never even connects.

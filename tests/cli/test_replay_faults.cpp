@@ -1,10 +1,10 @@
-/// The fault campaign for `deltactl replay` (issue 8): the real deltactl binary replays a CSV
+/// The fault campaign for `deltactl replay`: the real deltactl binary replays a CSV
 /// through a FaultProxy in front of the real deltasim program, all on 127.0.0.1, under the same
 /// schedule as the GUI link's campaign (tests/link/test_fault_campaign.cpp): exceptions 04 and
 /// 06, truncated replies, an oversized frame, trailing garbage, a slow server, the proxy killed
 /// and restarted, deltasim killed and restarted on the same port.
 ///
-/// What deltactl replay does when the link drops mid-run (DESIGN.md §8, "a dropped link pauses
+/// What deltactl replay does when the link drops mid-run (docs/design.md §8, "a dropped link pauses
 /// work instead of skipping it"): the replay pauses at the unconfirmed point, reconnects on its
 /// own, sends that point again and goes on; --timeout S bounds every wait — connecting, each
 /// point's "reached", and each outage (S from the drop). So it either finishes with exit 0

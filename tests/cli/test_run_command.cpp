@@ -1,4 +1,4 @@
-/// deltactl run end to end (DESIGN.md §8): the real deltactl binary runs the shipped example
+/// deltactl run end to end (docs/design.md §8): the real deltactl binary runs the shipped example
 /// programs (resources/programs) on the real deltasim program started by the test, both on
 /// 127.0.0.1. Exit codes: 0 at END, 2 for a program problem (nothing sent), 3 for a link lost.
 

@@ -1,4 +1,4 @@
-// PointCsv: the point-list file format of DESIGN.md §6 — the original tool's headerless rows,
+// PointCsv: the point-list file format of docs/design.md §6 — the original tool's headerless rows,
 // the header format, world points, and all-or-nothing loading / atomic saving.
 
 #include <chrono>

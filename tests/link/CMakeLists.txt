@@ -21,7 +21,7 @@ if(TARGET deltalab::sim AND TARGET deltasim)
     add_dependencies(deltalab_link_deltasim_tests deltasim)
     gtest_discover_tests(deltalab_link_deltasim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 
-    # The fault campaign (issue 8): the link through a fault-injecting proxy in front of
+    # The fault campaign: the link through a fault-injecting proxy in front of
     # deltasim. ctest -L fault runs it with the deltactl one.
     add_executable(deltalab_link_fault_tests test_fault_campaign.cpp)
     target_link_libraries(deltalab_link_fault_tests PRIVATE deltalab::link

@@ -1,4 +1,4 @@
-/// The fault campaign for the GUI's link (issue 8): RobotLink + ReplayDriver replay a point
+/// The fault campaign for the GUI's link: RobotLink + ReplayDriver replay a point
 /// list through a FaultProxy in front of the real deltasim program, all on 127.0.0.1, while a
 /// scripted schedule hits them with every fault in turn — exceptions 04 and 06, truncated
 /// replies (then silence, then a close), an oversized frame, trailing garbage, a slow server
@@ -322,7 +322,7 @@ protected:
 };
 
 TEST_F(FaultProxyLink, TruncatedReplyIsAbandonedByTheWatchdogAndTheLinkReconnects) {
-    // DESIGN.md §9: QModbusTcpClient stops its own timer once a reply's header is in, so half
+    // docs/design.md §9: QModbusTcpClient stops its own timer once a reply's header is in, so half
     // a reply leaves the request hanging. The link's watchdog must give up on it, and after the
     // silence that follows (the stream is out of step) drop the connection and open a new one.
     QSignalSpy traffic(&link, &RobotLink::trafficLogged);

@@ -38,7 +38,7 @@ add_dependencies(deltalab_sim_server_tests deltasim)
 gtest_discover_tests(deltalab_sim_server_tests DISCOVERY_TIMEOUT 60
     PROPERTIES TIMEOUT 60 LABELS sim)
 
-# Soak (issue 8): 30 libmodbus clients at 100 Hz on one deltasim process while deltactl
+# Soak: 30 libmodbus clients at 100 Hz on one deltasim process while deltactl
 # replays points; ~20 s. Its own label, so `ctest -L soak` runs it alone and `-LE soak` skips
 # it. DELTALAB_SOAK_SECONDS / _CLIENTS / _RATE_HZ in the environment change its size.
 if(TARGET deltactl)

@@ -1,4 +1,4 @@
-// The deltasim program as DESIGN.md §8 specifies it, run as a process.
+// The deltasim program as docs/design.md §8 specifies it, run as a process.
 
 #include <csignal>
 #include <functional>

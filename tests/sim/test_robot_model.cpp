@@ -1,4 +1,4 @@
-// The virtual robot's physics (DESIGN.md §5): step response, limits, gravity, determinism,
+// The virtual robot's physics (docs/design.md §5): step response, limits, gravity, determinism,
 // and when "reached" may rise.
 
 #include <algorithm>

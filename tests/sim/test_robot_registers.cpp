@@ -1,4 +1,4 @@
-// The register map of DESIGN.md §4 over the robot, driven through the protocol engine like a
+// The register map of docs/design.md §4 over the robot, driven through the protocol engine like a
 // client would: moves accepted or refused whole, read-only coils, the parameter block.
 
 #include <cmath>

@@ -1,4 +1,4 @@
-/// Soak (issue 8): 30 clients on 127.0.0.1 poll one real `deltasim` process at 100 Hz each
+/// Soak: 30 clients on 127.0.0.1 poll one real `deltasim` process at 100 Hz each
 /// while `deltactl replay` moves the robot through a point list — no error, no missed reply,
 /// memory flat. Bounded in time and count: every poller sends a fixed number of requests on an
 /// absolute 10 ms schedule, with a hard deadline.

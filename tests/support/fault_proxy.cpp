@@ -327,7 +327,7 @@ void FaultProxy::onServerData(const std::shared_ptr<Pair>& pair) {
         }
         // Half, but never less than the MBAP header and the function code: a client that has
         // the header knows the transaction and waits for the rest (QModbusTcpClient even stops
-        // its timer then, DESIGN.md §9); one with less than a header only sees silence.
+        // its timer then, docs/design.md §9); one with less than a header only sees silence.
         const auto half =
             std::min(frame.size() - 1, std::max<qsizetype>(kMbapHeaderBytes + 1, frame.size() / 2));
         switch (fault) {

@@ -106,7 +106,7 @@ public:
     int repliesRelayed() const { return m_replies; }
     qint64 elapsedMs() const { return m_clock.elapsed(); }
 
-    /// A target write: FC16 covering holding registers 0–5 (DESIGN.md §4 move command).
+    /// A target write: FC16 covering holding registers 0–5 (docs/design.md §4 move command).
     static bool isTargetWrite(const Request& r);
     /// A request writing any of holding registers 0–13 (the move block) in any other way.
     static bool touchesMoveBlockOtherwise(const Request& r);

@@ -1,6 +1,6 @@
 /// main() for GoogleTest suites that need a Qt event loop (QSignalSpy::wait, QTRY_*).
 /// gtest_discover_tests runs the binary without the test's environment, so the offscreen
-/// platform is chosen here when no display is set (DESIGN.md §9).
+/// platform is chosen here when no display is set (docs/design.md §9).
 
 #ifdef DELTALAB_TEST_WIDGETS
 #include <QApplication>

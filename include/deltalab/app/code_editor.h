@@ -2,7 +2,7 @@
 
 /// CodeEditor: a QPlainTextEdit with a line-number gutter, for the Programming window's TP
 /// program. The gutter paints the 1-based file line numbers (what problems and run-time errors
-/// name, DESIGN.md §7) and marks the line the program is running.
+/// name, docs/design.md §7) and marks the line the program is running.
 ///
 /// Threading: GUI thread only.
 

@@ -1,7 +1,7 @@
 #pragma once
 
 /// The modal questions windows ask (which file, save the changes?), as injectable functions:
-/// a modal dialog would block a GUI test (DESIGN.md §9), so each window holds one of these and
+/// a modal dialog would block a GUI test (docs/design.md §9), so each window holds one of these and
 /// tests replace it. The defaults below are the real Qt dialogs.
 
 #include <functional>

@@ -1,6 +1,6 @@
 #pragma once
 
-/// IoWindow: the pendant's I/O panel (issue 6) — lamps for what the robot *reports*: effector
+/// IoWindow: the pendant's I/O panel — lamps for what the robot *reports*: effector
 /// (RO[1]), position reached, effector sensor (RI[1]), moving and fault, the robot outputs
 /// RO[1..8], the digital outputs DO[1..16] and the digital inputs DI[1..16]; a button under
 /// each writable output (RO, DO) asks the robot to toggle it (link::RobotLink::writeCoil with

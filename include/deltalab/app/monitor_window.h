@@ -1,6 +1,6 @@
 #pragma once
 
-/// MonitorWindow: the pendant's live plots (issue 6) — per joint, the target angle against the
+/// MonitorWindow: the pendant's live plots — per joint, the target angle against the
 /// actual angle the robot reports, and the actual joint speeds, over a chosen time window
 /// (5 / 10 / 30 / 60 s), with pause / resume, clear, and export to CSV and PNG. What a trainee
 /// tuning a PID looks at: the step response of each joint.
@@ -23,7 +23,7 @@
 /// time [s] since the first sample after construction or Clear; actual and speed fields are
 /// empty for a robot that does not report actuals (original register block). Both exports go
 /// through a temporary file renamed into place (QSaveFile), so a failed export never leaves a
-/// half-written file. File choosers are injectable (a modal dialog blocks a test, DESIGN.md §9).
+/// half-written file. File choosers are injectable (a modal dialog blocks a test, docs/design.md §9).
 ///
 /// Threading: GUI thread only; reacts to the link's queued signals and a timer, never waits.
 

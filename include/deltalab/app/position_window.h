@@ -1,7 +1,7 @@
 #pragma once
 
-/// PositionWindow: the pendant's Position subwindow (DESIGN.md §1, issue 5) — the taught-point
-/// table of the session (RobotSession::points()) with Open / Save / Save As (CSV of DESIGN.md §6
+/// PositionWindow: the pendant's Position subwindow (docs/design.md §1) — the taught-point
+/// table of the session (RobotSession::points()) with Open / Save / Save As (CSV of docs/design.md §6
 /// through core::PointCsv; Save As also offers the original tool's headerless format), Add / Delete
 /// / Move up / Move down / Touch up / Go to, and "Send": a non-blocking replay of the list through
 /// RobotSession::replay() with the current row highlighted, a progress bar, a "row k of n reached"
@@ -10,7 +10,7 @@
 /// Threading: GUI thread only. Nothing here waits: the replay is core's state machine driven by
 /// the link's queued signals (link::ReplayDriver), and this window only reacts to its events.
 ///
-/// Dialogs are injectable (DESIGN.md §9: a modal dialog blocks a test): the file choosers and
+/// Dialogs are injectable (docs/design.md §9: a modal dialog blocks a test): the file choosers and
 /// the unsaved-changes question default to QFileDialog / QMessageBox and can be replaced.
 /// Errors in the paths tests exercise (a bad file, a refused save, a refused target) go to the
 /// status line, never to a modal box.

@@ -1,6 +1,6 @@
 #pragma once
 
-/// ProgrammingWindow: the pendant's Programming subwindow (DESIGN.md §7, issue 7) — a TP
+/// ProgrammingWindow: the pendant's Programming subwindow (docs/design.md §7) — a TP
 /// program editor with line numbers and syntax colours (CodeEditor, TpHighlighter), its
 /// problems re-checked as you type (core's TpParser + TpChecker after a short pause; wavy
 /// underline at the place, and a LINE:COL list that jumps there), Open / Save / Save As of .ls
@@ -13,7 +13,7 @@
 ///
 /// Threading: GUI thread only. Nothing waits: the runner is a step function ticked by the
 /// driver's timer, and this window only reacts to its signals. File dialogs are injectable
-/// (DESIGN.md §9: a modal dialog blocks a test).
+/// (docs/design.md §9: a modal dialog blocks a test).
 
 #include <functional>
 #include <memory>

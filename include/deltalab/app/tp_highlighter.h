@@ -1,6 +1,6 @@
 #pragma once
 
-/// TpHighlighter: colours a TP program (DESIGN.md §7) in the Programming window's editor —
+/// TpHighlighter: colours a TP program (docs/design.md §7) in the Programming window's editor —
 /// keywords, registers and I/O, labels, comments and `(notes)`, numbers, LS section headers.
 /// Only colour: the program's meaning comes from core's parser, never from these patterns.
 ///

@@ -1,6 +1,6 @@
 #pragma once
 
-/// TrafficLogWindow: every Modbus request the link sent and what came back (issue 6) — time,
+/// TrafficLogWindow: every Modbus request the link sent and what came back — time,
 /// function, address, count, the values decoded in the link's word order (floats where the
 /// register map has floats, raw words and bits elsewhere), the result (ok, the exception or the
 /// error) and the round-trip time. Filters by function code, errors only and a text or address
@@ -12,7 +12,7 @@
 /// scrolled up; column widths are fixed (no per-row size measuring).
 ///
 /// Threading: GUI thread only; the entries come from RobotLink::trafficLogged (queued from the
-/// link thread). The file chooser is injectable (DESIGN.md §9: a modal dialog blocks a test);
+/// link thread). The file chooser is injectable (docs/design.md §9: a modal dialog blocks a test);
 /// a failed save goes to the status line.
 
 #include <functional>

@@ -2,7 +2,7 @@
 
 /// The dimensions and joint limits of a delta robot, and their validation.
 ///
-/// Convention (DESIGN.md §3, mzavatsky 2009 / R. L. Williams II): origin at the centre of the
+/// Convention (docs/design.md §3, mzavatsky 2009 / R. L. Williams II): origin at the centre of the
 /// base triangle, z up, the effector below the base (z < 0). In Williams' notation
 /// f = sB, e = 2·sP, rf = L, re = l.
 

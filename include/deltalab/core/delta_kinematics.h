@@ -1,7 +1,7 @@
 #pragma once
 
 /// Closed-form forward and inverse kinematics of a three-arm delta robot, its Jacobian and a
-/// distance-to-singularity measure (DESIGN.md §3).
+/// distance-to-singularity measure (docs/design.md §3).
 ///
 /// Frame: origin at the centre of the base triangle, z up, effector at z < 0. Motor 1's axis is
 /// parallel to x at y = −f/(2√3) and arm 1 swings in the YZ plane; arm 2 is arm 1 rotated +120°

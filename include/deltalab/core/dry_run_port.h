@@ -1,6 +1,6 @@
 #pragma once
 
-/// A ProgramRobotPort with no robot (DESIGN.md §7; `deltactl run --dry-run`, the runner tests):
+/// A ProgramRobotPort with no robot (docs/design.md §7; `deltactl run --dry-run`, the runner tests):
 /// every joint target is accepted at once and reached after the time its slowest joint needs at
 /// the commanded speed (or at once with Options::instant); outputs are acknowledged at once,
 /// stored and read back;

@@ -1,6 +1,6 @@
 #pragma once
 
-/// Reading and writing point lists as CSV (DESIGN.md §6).
+/// Reading and writing point lists as CSV (docs/design.md §6).
 ///
 /// Written format (one header line, then one row per point, "\n" line endings, UTF-8, no BOM):
 ///
@@ -61,7 +61,7 @@ struct PointCsvError {
     std::size_t line = 0; ///< 1-based line in the file; 0 when the error concerns the whole file
     std::string message;  ///< e.g. "a2 \"abc\" is not a number"
 
-    /// "path:line: message", or "path: message" when line is 0 (DESIGN.md §8's format).
+    /// "path:line: message", or "path: message" when line is 0 (docs/design.md §8's format).
     std::string toString() const;
 };
 

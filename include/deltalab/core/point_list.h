@@ -1,10 +1,10 @@
 #pragma once
 
-/// The Position table as a plain value (DESIGN.md §1, §6): an ordered list of TaughtPoint with
+/// The Position table as a plain value (docs/design.md §1, §6): an ordered list of TaughtPoint with
 /// the edits the Position window offers, and the check of every row against a robot.
 ///
 /// Rows are 0-based in this API; what people see (and what a program's P[n] means when it has
-/// no /POS section, DESIGN.md §7) is row n = index n − 1. Labels are names only: moving a row
+/// no /POS section, docs/design.md §7) is row n = index n − 1. Labels are names only: moving a row
 /// does not renumber them.
 ///
 /// A PointList is a value: copy it to hand a snapshot to a replay while the table is edited.

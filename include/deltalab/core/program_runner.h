@@ -1,6 +1,6 @@
 #pragma once
 
-/// Runs a TP program (DESIGN.md §7) on a ProgramRobotPort: a ruckig-style state machine with a
+/// Runs a TP program (docs/design.md §7) on a ProgramRobotPort: a ruckig-style state machine with a
 /// step function, no threads, no timers, no sleeping. The owner calls tick(now) periodically
 /// (the GUI from a timer, deltactl from its event loop, tests in a loop) and feeds the robot's
 /// events; the runner answers by calling the port and the listener.

@@ -1,6 +1,6 @@
 #pragma once
 
-/// Replays a PointList on a robot (DESIGN.md §1 Position window, §8 `deltactl replay`): send a
+/// Replays a PointList on a robot (docs/design.md §1 Position window, §8 `deltactl replay`): send a
 /// point, wait until the robot reports "position reached" for that move's sequence number, send
 /// the next; pause, resume, stop; N loops or forever; survives a lost link.
 ///

@@ -25,7 +25,7 @@ public:
     virtual ~RobotPort() = default;
 
     /// Commands one joint move: target θ1..θ3 [deg], joint speed limits v1..v3 [deg/s] (0 = robot
-    /// default), and the move's sequence number (holding registers 0–12, DESIGN.md §4). The
+    /// default), and the move's sequence number (holding registers 0–12, docs/design.md §4). The
     /// robot answers accepted or refused for this sequence, then reached when it is there.
     virtual void sendJointTarget(const JointAngles& targetDeg, const Eigen::Vector3d& speedsDegPerS,
                                  std::uint16_t sequence) = 0;

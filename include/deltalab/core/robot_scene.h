@@ -1,6 +1,6 @@
 #pragma once
 
-/// What a drawing of the delta robot shows, as 3D points in the base frame [mm] (DESIGN.md §3:
+/// What a drawing of the delta robot shows, as 3D points in the base frame [mm] (docs/design.md §3:
 /// origin at the base centre, z up): the fixed base triangle, the three motors, the upper arms,
 /// both rods of every parallelogram forearm, the effector triangle and its centre, for the
 /// actual pose and optionally a "ghost" of the target pose; and the outlines of a few z slices

@@ -1,6 +1,6 @@
 #pragma once
 
-/// One taught point of the Position table (DESIGN.md §6): a label, three motor angles and three
+/// One taught point of the Position table (docs/design.md §6): a label, three motor angles and three
 /// joint speed limits. The angles are the truth; x, y, z are derived from them through forward
 /// kinematics whenever they are shown (PointList::check) and are never stored, so a change of
 /// geometry cannot leave a stale position behind.
@@ -16,7 +16,7 @@ namespace deltalab::core {
 struct TaughtPoint {
     /// What the table shows in its first column: "P[3]" for a taught point, or a name such as
     /// "Perch". Any text without a line break (the CSV writer quotes commas and quotes).
-    /// Programs address points by row, not by label (DESIGN.md §7: P[n] is row n).
+    /// Programs address points by row, not by label (docs/design.md §7: P[n] is row n).
     std::string label;
     /// Motor angles θ1..θ3. [deg]
     JointAngles anglesDeg = JointAngles::Zero();

@@ -1,6 +1,6 @@
 #pragma once
 
-/// Static checks of a TP program before it runs (DESIGN.md §7, §8 `deltactl check`): every
+/// Static checks of a TP program before it runs (docs/design.md §7, §8 `deltactl check`): every
 /// problem with its line and column, so a student sees them all at once.
 ///
 /// Reported (messages as in docs/program-language.md):

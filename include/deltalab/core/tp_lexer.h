@@ -1,6 +1,6 @@
 #pragma once
 
-/// Splits TP program text into tokens with their source positions (DESIGN.md §7).
+/// Splits TP program text into tokens with their source positions (docs/design.md §7).
 ///
 /// Tokens: identifiers (letters, digits, `_`, starting with a letter: `UFRAME_NUM`, `CNT100`,
 /// `mm`; or a system variable `$NAME.$FIELD`), unsigned numbers (`12`, `0.5`, `.5`), strings ('…'

@@ -1,6 +1,6 @@
 #pragma once
 
-/// Recursive-descent parser for TP-style programs (DESIGN.md §7; grammar in
+/// Recursive-descent parser for TP-style programs (docs/design.md §7; grammar in
 /// docs/program-language.md). Builds a Program with source positions from either form:
 ///
 /// - a bare instruction list: every line of the file is a body line;

@@ -1,6 +1,6 @@
 #pragma once
 
-/// The syntax tree of a TP-style program (DESIGN.md §7): what TpParser builds, TpPrinter prints,
+/// The syntax tree of a TP-style program (docs/design.md §7): what TpParser builds, TpPrinter prints,
 /// TpChecker checks and ProgramRunner executes. Plain values: copy a Program freely.
 ///
 /// Map of the program-language code (all in deltalab::core::tp, no Qt):

@@ -1,6 +1,6 @@
 #pragma once
 
-/// ProgramDriver: runs core's TP ProgramRunner (DESIGN.md §7) over a RobotLink, as ReplayDriver
+/// ProgramDriver: runs core's TP ProgramRunner (docs/design.md §7) over a RobotLink, as ReplayDriver
 /// runs the ReplayEngine. It is the runner's ProgramRobotPort — joint targets go to
 /// RobotLink::sendJointTarget, RO/DO to RobotLink::writeCoil at the addresses of
 /// core::regs, signals and the current pose come from RobotLink::lastFeedback() — and it feeds

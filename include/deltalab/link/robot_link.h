@@ -10,7 +10,7 @@
 /// getters (state(), lastFeedback()) are updated from those signals, so they are read and
 /// written only in the RobotLink's thread.
 ///
-/// Behaviour (DESIGN.md §4, §9): at most one request in flight; commands (targets, coil and
+/// Behaviour (docs/design.md §4, §9): at most one request in flight; commands (targets, coil and
 /// register writes, register reads) reach the wire in the order they were issued, and only a
 /// target issued directly after another one not yet sent replaces it (jogging: latest wins);
 /// feedback polled on a timer; on connect it detects whether the server has the DeltaLab

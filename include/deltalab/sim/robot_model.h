@@ -1,6 +1,6 @@
 #pragma once
 
-/// The virtual delta robot's physics and drive (DESIGN.md §5), pure C++17, no Qt.
+/// The virtual delta robot's physics and drive (docs/design.md §5), pure C++17, no Qt.
 ///
 /// Per joint: a DC motor (armature circuit R, L, back-EMF Km, torque Kt, rotor inertia J,
 /// viscous friction Bm) behind a gearbox, driven by a voltage-saturated PID position loop with

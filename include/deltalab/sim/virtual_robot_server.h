@@ -1,6 +1,6 @@
 #pragma once
 
-/// VirtualRobotServer: one virtual delta robot on a Modbus TCP port (DESIGN.md §5).
+/// VirtualRobotServer: one virtual delta robot on a Modbus TCP port (docs/design.md §5).
 ///
 /// It owns the robot (RobotRegisters over a RobotModel), a QTcpServer with its client sockets,
 /// and the clock that steps the model: a QTimer that runs as many fixed 1 ms model steps as
@@ -21,7 +21,7 @@
 /// bounded too, so the kernel's TCP window stops the sender), and is closed if none of them
 /// leaves for unreadTimeoutMs. Memory per connection stays bounded whatever the peer does.
 ///
-/// Why our own server and not QModbusTcpServer (DESIGN.md §9): QModbusTcpServer cannot delay a
+/// Why our own server and not QModbusTcpServer (docs/design.md §9): QModbusTcpServer cannot delay a
 /// reply (fault injection), silently drops requests for other unit ids (the client only times
 /// out), barely validates MBAP framing (length 0, protocol id), serves FC08 diagnostics that
 /// can restart it, and with port 0 it listens but does not report the port it got. The

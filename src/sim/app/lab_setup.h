@@ -1,6 +1,6 @@
 #pragma once
 
-/// What deltasim's main does with its options before serving (DESIGN.md §8): each robot's
+/// What deltasim's main does with its options before serving (docs/design.md §8): each robot's
 /// config (its ports), the process's file-descriptor limit, and logging to stderr.
 
 #include <QString>

@@ -1,4 +1,4 @@
-// deltasim: the virtual delta robot as a program (DESIGN.md §5, §8). One process, N robots,
+// deltasim: the virtual delta robot as a program (docs/design.md §5, §8). One process, N robots,
 // each a VirtualRobotServer on its own port (and its own read-only observer port when asked),
 // spread over worker threads by a LabServer; this thread only starts them, prints, and stops.
 

@@ -1,6 +1,6 @@
 #pragma once
 
-/// deltasim's command line (DESIGN.md §8): defaults < --config FILE.json < flags.
+/// deltasim's command line (docs/design.md §8): defaults < --config FILE.json < flags.
 /// An option that takes a value always takes the next token, so negative numbers are values.
 
 /// The most worker threads it serves them from.
