@@ -1,5 +1,5 @@
 # One folder per module, one target per folder; dependencies point one way (docs/design.md §2):
-# core <- sim, link <- app; cli uses core, link and sim.
+# core <- sim, link <- app; cli uses core and link.
 # DELTALAB_MODULES can narrow the build while working on one module (tests follow it).
 set(DELTALAB_MODULES "core;sim;link;app;cli" CACHE STRING "Modules to build")
 foreach(module ${DELTALAB_MODULES})

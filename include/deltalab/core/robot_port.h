@@ -1,8 +1,8 @@
 #pragma once
 
-/// What core's state machines (the point-list replay now, the program runner later) need from
-/// a robot: an abstract, non-blocking output port. core knows no Modbus and no Qt; the link
-/// module implements this over RobotLink, tests implement it with a recording fake.
+/// What core's point-list replay needs from a robot: an abstract, non-blocking output port
+/// (the program runner's wider one, ProgramRobotPort, builds on it). core knows no Modbus and
+/// no Qt; the link module implements this over RobotLink, tests with a recording fake.
 ///
 /// Contract for implementations:
 /// - Calls return at once; they never wait for the robot. The outcome of a command comes back
