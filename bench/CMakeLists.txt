@@ -1,7 +1,9 @@
-# One folder per benchmark binary (bench/<name>/CMakeLists.txt).
-file(GLOB DELTALAB_BENCH_DIRS LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
-foreach(dir ${DELTALAB_BENCH_DIRS})
-    if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
-        add_subdirectory(${dir})
-    endif()
-endforeach()
+# One folder per benchmark binary (bench/<name>/CMakeLists.txt); bench/support holds what
+# they share.
+add_subdirectory(kinematics)
+add_subdirectory(lab)
+add_subdirectory(link)
+add_subdirectory(replay)
+add_subdirectory(robot_view)
+add_subdirectory(sim)
+add_subdirectory(startup)

@@ -1,6 +1,5 @@
-# ASan + UBSan for the whole build when DELTALAB_SANITIZE is on (preset "asan").
-add_library(deltalab_sanitizers INTERFACE)
-add_library(deltalab::sanitizers ALIAS deltalab_sanitizers)
+# ASan + UBSan for the whole build when DELTALAB_SANITIZE is on (preset "asan"): global compile
+# and link options rather than a target to link, so nothing can be left uninstrumented.
 if(DELTALAB_SANITIZE)
     # -fno-sanitize=enum: Qt's inline QModbusPdu::isException() loads an exception function code
     # (0x80 | fc) from its FunctionCode enum, which UBSan reports as an invalid enum value inside

@@ -1,5 +1,5 @@
 # deltalab::app — the pendant GUI (Qt Widgets, .ui forms in ui/, resources in resources/),
-# and the deltalab program. Every .cpp here and every form in ui/ belongs to it.
+# and the deltalab program. Every form in ui/ belongs to it.
 find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets Svg SvgWidgets Charts)
 
 set(CMAKE_AUTOMOC ON)
@@ -7,14 +7,60 @@ set(CMAKE_AUTOUIC ON)
 set(CMAKE_AUTORCC ON)
 set(CMAKE_AUTOUIC_SEARCH_PATHS ${PROJECT_SOURCE_DIR}/ui)
 
-file(GLOB DELTALAB_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
-    ${CMAKE_CURRENT_SOURCE_DIR}/*.h ${PROJECT_SOURCE_DIR}/include/deltalab/app/*.h)
-list(REMOVE_ITEM DELTALAB_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+set(DELTALAB_APP_SOURCES
+    code_editor.cpp
+    communication_window.cpp
+    control_window.cpp
+    data_locations.cpp
+    dimensions_window.cpp
+    io_lamp.cpp
+    io_window.cpp
+    main_window.cpp
+    monitor_window.cpp
+    point_table_model.cpp
+    position_window.cpp
+    programming_window.cpp
+    robot_session.cpp
+    robot_view.cpp
+    robot_view_window.cpp
+    tp_highlighter.cpp
+    traffic_log_filter.cpp
+    traffic_log_model.cpp
+    traffic_log_window.cpp
+    translations.cpp
+    user_guide_window.cpp
+    virtual_robot_window.cpp
+    background_task.h
+    ${PROJECT_SOURCE_DIR}/include/deltalab/app/app_settings.h
+    ${PROJECT_SOURCE_DIR}/include/deltalab/app/code_editor.h
+    ${PROJECT_SOURCE_DIR}/include/deltalab/app/communication_window.h
+    ${PROJECT_SOURCE_DIR}/include/deltalab/app/control_window.h
+    ${PROJECT_SOURCE_DIR}/include/deltalab/app/data_locations.h
+    ${PROJECT_SOURCE_DIR}/include/deltalab/app/dimensions_window.h
+    ${PROJECT_SOURCE_DIR}/include/deltalab/app/file_dialogs.h
+    ${PROJECT_SOURCE_DIR}/include/deltalab/app/io_lamp.h
+    ${PROJECT_SOURCE_DIR}/include/deltalab/app/io_window.h
+    ${PROJECT_SOURCE_DIR}/include/deltalab/app/main_window.h
+    ${PROJECT_SOURCE_DIR}/include/deltalab/app/monitor_window.h
+    ${PROJECT_SOURCE_DIR}/include/deltalab/app/point_table_model.h
+    ${PROJECT_SOURCE_DIR}/include/deltalab/app/position_window.h
+    ${PROJECT_SOURCE_DIR}/include/deltalab/app/programming_window.h
+    ${PROJECT_SOURCE_DIR}/include/deltalab/app/robot_session.h
+    ${PROJECT_SOURCE_DIR}/include/deltalab/app/robot_view.h
+    ${PROJECT_SOURCE_DIR}/include/deltalab/app/robot_view_window.h
+    ${PROJECT_SOURCE_DIR}/include/deltalab/app/tp_highlighter.h
+    ${PROJECT_SOURCE_DIR}/include/deltalab/app/traffic_log_filter.h
+    ${PROJECT_SOURCE_DIR}/include/deltalab/app/traffic_log_model.h
+    ${PROJECT_SOURCE_DIR}/include/deltalab/app/traffic_log_window.h
+    ${PROJECT_SOURCE_DIR}/include/deltalab/app/translations.h
+    ${PROJECT_SOURCE_DIR}/include/deltalab/app/user_guide_window.h
+    ${PROJECT_SOURCE_DIR}/include/deltalab/app/virtual_robot_window.h)
 # Forms are found through AUTOUIC_SEARCH_PATHS from each `#include "ui_<form>.h"`; listing them
 # as sources as well would make two rules for the same header.
 add_library(deltalab_app ${DELTALAB_APP_SOURCES} ${PROJECT_SOURCE_DIR}/resources/deltalab.qrc)
 add_library(deltalab::app ALIAS deltalab_app)
-target_include_directories(deltalab_app PUBLIC ${PROJECT_SOURCE_DIR}/include
+deltalab_public_headers(deltalab_app app)
+target_include_directories(deltalab_app
     PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(deltalab_app
     PUBLIC deltalab::core deltalab::link deltalab::sim Qt6::Widgets Qt6::Svg Qt6::SvgWidgets
@@ -32,8 +78,19 @@ install(TARGETS deltalab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # translations/deltalab_en.ts is the English source a course translates (translations/README.md);
 # `cmake --build build --target update_translations` refreshes it from the sources and forms.
 find_package(Qt6 6.4 REQUIRED COMPONENTS LinguistTools)
-file(GLOB DELTALAB_APP_FORMS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/ui/*.ui)
-file(GLOB DELTALAB_TS_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/translations/*.ts)
+set(DELTALAB_APP_FORMS
+    ${PROJECT_SOURCE_DIR}/ui/communication_window.ui
+    ${PROJECT_SOURCE_DIR}/ui/control_window.ui
+    ${PROJECT_SOURCE_DIR}/ui/dimensions_window.ui
+    ${PROJECT_SOURCE_DIR}/ui/io_window.ui
+    ${PROJECT_SOURCE_DIR}/ui/main_window.ui
+    ${PROJECT_SOURCE_DIR}/ui/monitor_window.ui
+    ${PROJECT_SOURCE_DIR}/ui/position_window.ui
+    ${PROJECT_SOURCE_DIR}/ui/programming_window.ui
+    ${PROJECT_SOURCE_DIR}/ui/robot_view_window.ui
+    ${PROJECT_SOURCE_DIR}/ui/traffic_log_window.ui
+    ${PROJECT_SOURCE_DIR}/ui/virtual_robot_window.ui)
+set(DELTALAB_TS_FILES ${PROJECT_SOURCE_DIR}/translations/deltalab_en.ts)
 set_source_files_properties(${DELTALAB_TS_FILES}
     PROPERTIES OUTPUT_LOCATION ${DELTALAB_BUILD_TRANSLATIONS_DIR})
 qt_add_translations(deltalab

@@ -1,11 +1,36 @@
 # deltalab::core — pure C++17 + Eigen, no Qt: geometry, kinematics, workspace, trajectories,
-# point lists, the program language. Every .cpp in this folder belongs to it.
+# point lists, the program language.
 find_package(Threads REQUIRED)
 
-file(GLOB DELTALAB_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_library(deltalab_core ${DELTALAB_CORE_SOURCES})
+add_library(deltalab_core
+    cartesian_path.cpp
+    delta_geometry.cpp
+    delta_kinematics.cpp
+    dry_run_port.cpp
+    joint_move.cpp
+    orbit_camera.cpp
+    point_csv.cpp
+    point_list.cpp
+    program_robot_port.cpp
+    program_runner.cpp
+    register_table.cpp
+    replay_engine.cpp
+    robot_parameters.cpp
+    robot_scene.cpp
+    text_file.cpp
+    tp_checker.cpp
+    tp_language.cpp
+    tp_lexer.cpp
+    tp_parse_expression.cpp
+    tp_parse_instructions.cpp
+    tp_parse_position.cpp
+    tp_parser.cpp
+    tp_printer.cpp
+    tp_syntax.cpp
+    tp_unsupported.cpp
+    workspace.cpp)
 add_library(deltalab::core ALIAS deltalab_core)
-target_include_directories(deltalab_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
+deltalab_public_headers(deltalab_core core)
 target_compile_features(deltalab_core PUBLIC cxx_std_17)
 target_link_libraries(deltalab_core
     PUBLIC Eigen3::Eigen Threads::Threads

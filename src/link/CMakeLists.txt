@@ -1,10 +1,19 @@
 # deltalab::link — the Modbus TCP client (QModbusTcpClient in a worker thread).
 set(CMAKE_AUTOMOC ON)
-file(GLOB DELTALAB_LINK_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
-    ${CMAKE_CURRENT_SOURCE_DIR}/*.h ${PROJECT_SOURCE_DIR}/include/deltalab/link/*.h)
-add_library(deltalab_link ${DELTALAB_LINK_SOURCES})
+# Headers with a Q_OBJECT are listed so that AUTOMOC sees them.
+add_library(deltalab_link
+    program_driver.cpp
+    replay_driver.cpp
+    robot_link.cpp
+    robot_link_worker.cpp
+    robot_link_worker.h
+    ${PROJECT_SOURCE_DIR}/include/deltalab/link/link_types.h
+    ${PROJECT_SOURCE_DIR}/include/deltalab/link/program_driver.h
+    ${PROJECT_SOURCE_DIR}/include/deltalab/link/replay_driver.h
+    ${PROJECT_SOURCE_DIR}/include/deltalab/link/robot_link.h)
 add_library(deltalab::link ALIAS deltalab_link)
-target_include_directories(deltalab_link PUBLIC ${PROJECT_SOURCE_DIR}/include
+deltalab_public_headers(deltalab_link link)
+target_include_directories(deltalab_link
     PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(deltalab_link
     PUBLIC deltalab::core Qt6::Core Qt6::Network Qt6::SerialBus

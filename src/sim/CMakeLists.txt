@@ -10,7 +10,7 @@ add_library(deltalab_sim_model
     robot_registers.cpp
     modbus_protocol.cpp)
 add_library(deltalab::sim_model ALIAS deltalab_sim_model)
-target_include_directories(deltalab_sim_model PUBLIC ${PROJECT_SOURCE_DIR}/include)
+deltalab_public_headers(deltalab_sim_model sim)
 target_compile_features(deltalab_sim_model PUBLIC cxx_std_17)
 target_link_libraries(deltalab_sim_model PUBLIC deltalab::core PRIVATE deltalab::warnings)
 

@@ -1,7 +1,19 @@
 # GUI tests: the real widgets driven with QTest on the offscreen platform (the test main sets
 # QT_QPA_PLATFORM=offscreen when no display is set), against the embedded virtual robot.
-file(GLOB DELTALAB_APP_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
-add_executable(deltalab_app_tests ${DELTALAB_APP_TESTS}
+add_executable(deltalab_app_tests
+    test_communication_window.cpp
+    test_control_window.cpp
+    test_dimensions_window.cpp
+    test_help_menu.cpp
+    test_io_window.cpp
+    test_main_window.cpp
+    test_monitor_window.cpp
+    test_observer_pendant.cpp
+    test_position_window.cpp
+    test_programming_window.cpp
+    test_robot_view.cpp
+    test_traffic_log_window.cpp
+    test_virtual_robot_window.cpp
     ${PROJECT_SOURCE_DIR}/tests/support/qt_test_main.cpp)
 target_compile_definitions(deltalab_app_tests PRIVATE DELTALAB_TEST_WIDGETS
     DELTALAB_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"

@@ -1,16 +1,14 @@
 # deltactl: its commands as a library (unit tests) and the real binary end to end.
-file(GLOB DELTALAB_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
-list(REMOVE_ITEM DELTALAB_CLI_TESTS ${CMAKE_CURRENT_SOURCE_DIR}/test_link_commands.cpp
-    ${CMAKE_CURRENT_SOURCE_DIR}/test_run_command.cpp
-    ${CMAKE_CURRENT_SOURCE_DIR}/test_replay_faults.cpp
-    ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_inputs.cpp
-    ${CMAKE_CURRENT_SOURCE_DIR}/test_wire_order.cpp)
+set(DELTALAB_CLI_TESTS
+    test_cli_options.cpp
+    test_kinematics_commands.cpp)
 # The link commands are driven end to end against the deltasim program, when it is built.
 if(TARGET deltasim)
-    list(APPEND DELTALAB_CLI_TESTS ${CMAKE_CURRENT_SOURCE_DIR}/test_link_commands.cpp
-        ${CMAKE_CURRENT_SOURCE_DIR}/test_run_command.cpp
-        ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_inputs.cpp
-        ${CMAKE_CURRENT_SOURCE_DIR}/test_wire_order.cpp)
+    list(APPEND DELTALAB_CLI_TESTS
+        test_cli_inputs.cpp
+        test_link_commands.cpp
+        test_run_command.cpp
+        test_wire_order.cpp)
 endif()
 add_executable(deltalab_cli_tests ${DELTALAB_CLI_TESTS})
 # The Qt-aware main: the end-to-end tests wait for processes with an event loop.

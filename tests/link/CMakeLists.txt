@@ -1,10 +1,9 @@
 # deltalab::link against independent peers (pymodbus) and broken servers, on 127.0.0.1.
-file(GLOB DELTALAB_LINK_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
-list(REMOVE_ITEM DELTALAB_LINK_TESTS ${CMAKE_CURRENT_SOURCE_DIR}/test_link_deltasim.cpp
-    ${CMAKE_CURRENT_SOURCE_DIR}/test_program_driver.cpp
-    ${CMAKE_CURRENT_SOURCE_DIR}/test_fault_campaign.cpp
-    ${CMAKE_CURRENT_SOURCE_DIR}/test_wire_order.cpp)
-add_executable(deltalab_link_tests ${DELTALAB_LINK_TESTS})
+add_executable(deltalab_link_tests
+    test_replay_driver.cpp
+    test_robot_link.cpp
+    test_robot_link_read_registers.cpp
+    test_robot_link_write_registers.cpp)
 target_link_libraries(deltalab_link_tests PRIVATE deltalab::link deltalab::test_support
     deltalab_qt_test_main Qt6::Test GTest::gtest deltalab::warnings)
 gtest_discover_tests(deltalab_link_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
