@@ -23,6 +23,7 @@ set(DELTALAB_APP_SOURCES
     robot_session.cpp
     robot_view.cpp
     robot_view_window.cpp
+    status_line.cpp
     tp_highlighter.cpp
     traffic_log_filter.cpp
     traffic_log_model.cpp
@@ -48,6 +49,7 @@ set(DELTALAB_APP_SOURCES
     ${PROJECT_SOURCE_DIR}/include/deltalab/app/robot_session.h
     ${PROJECT_SOURCE_DIR}/include/deltalab/app/robot_view.h
     ${PROJECT_SOURCE_DIR}/include/deltalab/app/robot_view_window.h
+    ${PROJECT_SOURCE_DIR}/include/deltalab/app/status_line.h
     ${PROJECT_SOURCE_DIR}/include/deltalab/app/tp_highlighter.h
     ${PROJECT_SOURCE_DIR}/include/deltalab/app/traffic_log_filter.h
     ${PROJECT_SOURCE_DIR}/include/deltalab/app/traffic_log_model.h

@@ -5,6 +5,7 @@
 #include <deltalab/app/app_settings.h>
 #include <deltalab/app/communication_window.h>
 #include <deltalab/app/robot_session.h>
+#include <deltalab/app/status_line.h>
 
 #include "ui_communication_window.h"
 
@@ -25,16 +26,16 @@ constexpr struct {
 QString stateColor(link::LinkState state) {
     switch (state) {
     case link::LinkState::Connected:
-        return QStringLiteral("#1b7f3b");
+        return toneColor(Tone::Good);
     case link::LinkState::Connecting:
     case link::LinkState::Reconnecting:
-        return QStringLiteral("#a06000");
+        return toneColor(Tone::Pending);
     case link::LinkState::Error:
-        return QStringLiteral("#b00020");
+        return toneColor(Tone::Error);
     case link::LinkState::Disconnected:
         break;
     }
-    return QStringLiteral("#555555");
+    return toneColor(Tone::Unknown);
 }
 
 } // namespace
@@ -186,7 +187,7 @@ void CommunicationWindow::onLinkState(link::LinkState state, const QString& reas
 }
 
 void CommunicationWindow::showError(const QString& message) {
-    m_ui->errorLabel->setStyleSheet(QStringLiteral("color: #b00020;"));
+    m_ui->errorLabel->setStyleSheet(toneStyle(Tone::Error));
     m_ui->errorLabel->setText(QStringLiteral("%1  %2").arg(
         QTime::currentTime().toString(QStringLiteral("HH:mm:ss")), message));
 }

@@ -10,6 +10,7 @@
 #include <deltalab/app/control_window.h>
 #include <deltalab/app/point_table_model.h>
 #include <deltalab/app/robot_session.h>
+#include <deltalab/app/status_line.h>
 #include <deltalab/core/workspace.h>
 
 #include "ui_control_window.h"
@@ -215,7 +216,7 @@ void ControlWindow::markInvalid(Mode mode, int axis, const QString& reason) {
             list[static_cast<std::size_t>(i)].spin->setStyleSheet(kInvalidStyle);
         }
     }
-    m_ui->statusLine->setStyleSheet(QStringLiteral("color: #b00020;"));
+    m_ui->statusLine->setStyleSheet(toneStyle(Tone::Error));
     m_ui->statusLine->setText(tr("Not sent: %1").arg(reason));
 }
 
@@ -275,8 +276,7 @@ void ControlWindow::onFeedback(const link::RobotFeedback& f) {
     }
     const bool reached = f.hasActuals ? (f.status & core::regs::kStatusReached) != 0 : f.reached;
     m_ui->reachedLamp->setText(reached ? QStringLiteral("● reached") : QStringLiteral("○ moving"));
-    m_ui->reachedLamp->setStyleSheet(reached ? QStringLiteral("color: #1b7f3b;")
-                                             : QStringLiteral("color: #a06000;"));
+    m_ui->reachedLamp->setStyleSheet(toneStyle(reached ? Tone::Good : Tone::Pending));
 }
 
 void ControlWindow::saveAsPoint() {

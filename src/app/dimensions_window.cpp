@@ -9,6 +9,7 @@
 #include <deltalab/app/app_settings.h>
 #include <deltalab/app/dimensions_window.h>
 #include <deltalab/app/robot_session.h>
+#include <deltalab/app/status_line.h>
 #include <deltalab/core/register_map.h>
 #include <deltalab/core/register_table.h>
 
@@ -51,10 +52,10 @@ QString mm(double value) {
     return QString::number(value, 'f', 3);
 }
 
-const QString kRed = QStringLiteral("#b00020");
-const QString kGreen = QStringLiteral("#1b7f3b");
-const QString kAmber = QStringLiteral("#a05a00");
-const QString kGrey = QStringLiteral("#555555");
+const QString kRed = toneColor(Tone::Error);
+const QString kGreen = toneColor(Tone::Good);
+const QString kAmber = toneColor(Tone::Pending);
+const QString kGrey = toneColor(Tone::Unknown);
 
 // Keys inside settings::kGeometryGroup.
 const QString kKeyF = QStringLiteral("f");

@@ -6,6 +6,7 @@
 #include <deltalab/app/io_lamp.h>
 #include <deltalab/app/io_window.h>
 #include <deltalab/app/robot_session.h>
+#include <deltalab/app/status_line.h>
 #include <deltalab/core/register_map.h>
 
 #include "ui_io_window.h"
@@ -250,8 +251,7 @@ void IoWindow::onCoilWritten(int address, bool on, bool ok, const QString& error
 }
 
 void IoWindow::setStatus(const QString& text, bool error) {
-    m_ui->statusLabel->setText(text);
-    m_ui->statusLabel->setStyleSheet(error ? QStringLiteral("color: #b00020;") : QString());
+    showStatus(m_ui->statusLabel, text, error);
 }
 
 } // namespace deltalab::app

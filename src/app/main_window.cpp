@@ -23,6 +23,7 @@
 #include <deltalab/app/programming_window.h>
 #include <deltalab/app/robot_session.h>
 #include <deltalab/app/robot_view_window.h>
+#include <deltalab/app/status_line.h>
 #include <deltalab/app/traffic_log_window.h>
 #include <deltalab/app/user_guide_window.h>
 #include <deltalab/app/virtual_robot_window.h>
@@ -244,7 +245,7 @@ void MainWindow::setupStatusBar() {
     m_reachedLamp = new QLabel(QStringLiteral("○ reached"), this);
     m_effectorLabel = new QLabel(tr("Effector off"), this);
     m_errorLabel = new QLabel(this);
-    m_errorLabel->setStyleSheet(QStringLiteral("color: #b00020;"));
+    m_errorLabel->setStyleSheet(toneStyle(Tone::Error));
     statusBar()->addWidget(m_linkLabel);
     statusBar()->addWidget(m_reachedLamp);
     statusBar()->addWidget(m_effectorLabel);
@@ -271,8 +272,7 @@ void MainWindow::setupStatusBar() {
         const bool reached =
             f.hasActuals ? (f.status & core::regs::kStatusReached) != 0 : f.reached;
         m_reachedLamp->setText(reached ? QStringLiteral("● reached") : QStringLiteral("○ moving"));
-        m_reachedLamp->setStyleSheet(reached ? QStringLiteral("color: #1b7f3b;")
-                                             : QStringLiteral("color: #a06000;"));
+        m_reachedLamp->setStyleSheet(toneStyle(reached ? Tone::Good : Tone::Pending));
         m_effectorLabel->setText(f.effectorOn ? tr("Effector ON") : tr("Effector off"));
     });
     auto showError = [this](const QString& message) {

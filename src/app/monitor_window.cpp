@@ -18,6 +18,7 @@
 #include <deltalab/app/monitor_window.h>
 #include <deltalab/app/point_table_model.h>
 #include <deltalab/app/robot_session.h>
+#include <deltalab/app/status_line.h>
 #include <deltalab/core/point_list.h>
 
 #include "ui_monitor_window.h"
@@ -446,8 +447,7 @@ bool MonitorWindow::savePng(const QString& path) {
 }
 
 void MonitorWindow::setStatus(const QString& text, bool error) {
-    m_ui->statusLabel->setText(text);
-    m_ui->statusLabel->setStyleSheet(error ? QStringLiteral("color: #b00020;") : QString());
+    showStatus(m_ui->statusLabel, text, error);
 }
 
 } // namespace deltalab::app

@@ -15,6 +15,7 @@
 #include <deltalab/app/point_table_model.h>
 #include <deltalab/app/position_window.h>
 #include <deltalab/app/robot_session.h>
+#include <deltalab/app/status_line.h>
 #include <deltalab/core/point_csv.h>
 
 #include "ui_position_window.h"
@@ -535,8 +536,7 @@ void PositionWindow::updateControls() {
 }
 
 void PositionWindow::setStatus(const QString& text, bool error) {
-    m_ui->statusLabel->setText(text);
-    m_ui->statusLabel->setStyleSheet(error ? QStringLiteral("color: #b00020;") : QString());
+    showStatus(m_ui->statusLabel, text, error);
 }
 
 } // namespace deltalab::app

@@ -16,6 +16,7 @@
 #include <deltalab/app/point_table_model.h>
 #include <deltalab/app/programming_window.h>
 #include <deltalab/app/robot_session.h>
+#include <deltalab/app/status_line.h>
 #include <deltalab/app/tp_highlighter.h>
 #include <deltalab/core/tp_checker.h>
 #include <deltalab/core/tp_parser.h>
@@ -478,8 +479,7 @@ void ProgrammingWindow::updateFileLabel() {
 }
 
 void ProgrammingWindow::setStatus(const QString& text, bool error) {
-    m_ui->statusLabel->setText(text);
-    m_ui->statusLabel->setStyleSheet(error ? QStringLiteral("color: #c62828;") : QString());
+    showStatus(m_ui->statusLabel, text, error);
 }
 
 } // namespace deltalab::app

@@ -6,6 +6,7 @@
 #include <QStandardPaths>
 
 #include <deltalab/app/robot_session.h>
+#include <deltalab/app/status_line.h>
 #include <deltalab/app/traffic_log_filter.h>
 #include <deltalab/app/traffic_log_model.h>
 #include <deltalab/app/traffic_log_window.h>
@@ -239,7 +240,7 @@ void TrafficLogWindow::updateStatus() {
     }
     m_ui->statusLabel->setText(text);
     m_ui->statusLabel->setStyleSheet(
-        m_messageIsError && !m_message.isEmpty() ? QStringLiteral("color: #b00000;") : QString());
+        m_messageIsError && !m_message.isEmpty() ? toneStyle(Tone::Error) : QString());
 }
 
 } // namespace deltalab::app

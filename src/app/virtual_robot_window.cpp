@@ -10,6 +10,7 @@
 #include <QTime>
 
 #include <deltalab/app/robot_session.h>
+#include <deltalab/app/status_line.h>
 #include <deltalab/app/virtual_robot_window.h>
 #include <deltalab/core/register_map.h>
 
@@ -648,7 +649,7 @@ void VirtualRobotWindow::setAvailability(Availability availability, const QStrin
     m_availability = availability;
     m_ui->availabilityLabel->setText(text);
     m_ui->availabilityLabel->setStyleSheet(
-        availability == Availability::Unavailable ? QStringLiteral("color: #b00000;") : QString());
+        availability == Availability::Unavailable ? toneStyle(Tone::Error) : QString());
     updateControls();
 }
 
@@ -673,8 +674,7 @@ void VirtualRobotWindow::updateControls() {
 }
 
 void VirtualRobotWindow::setStatus(const QString& text, bool error) {
-    m_ui->statusLabel->setText(text);
-    m_ui->statusLabel->setStyleSheet(error ? QStringLiteral("color: #b00000;") : QString());
+    showStatus(m_ui->statusLabel, text, error);
 }
 
 QString VirtualRobotWindow::statusText() const {

@@ -12,6 +12,7 @@ add_executable(deltalab_app_tests
     test_position_window.cpp
     test_programming_window.cpp
     test_robot_view.cpp
+    test_status_line.cpp
     test_traffic_log_window.cpp
     test_virtual_robot_window.cpp
     ${PROJECT_SOURCE_DIR}/tests/support/qt_test_main.cpp)

@@ -1,0 +1,34 @@
+#pragma once
+
+/// The pendant's one palette for states and its one way of showing a window's status line:
+/// every window colours an error, a good state, a pending one and an unknown one alike.
+
+#include <QString>
+
+class QLabel;
+
+namespace deltalab::app {
+
+enum class Tone {
+    Normal,  ///< the platform's text colour
+    Good,    ///< connected, reached, valid (green)
+    Pending, ///< connecting, moving, a warning (amber)
+    Error,   ///< refused, failed, invalid (red)
+    Unknown, ///< no link, no value (grey)
+};
+
+/// The tone's colour as a style-sheet colour ("#b00020"); empty for Normal.
+QString toneColor(Tone tone);
+
+/// `color: …;` for a style sheet; empty for Normal.
+QString toneStyle(Tone tone);
+
+/// Shows `text` on a window's status label in the tone's colour.
+void showStatus(QLabel* label, const QString& text, Tone tone = Tone::Normal);
+
+/// The common case: an error in red, anything else in the normal colour.
+inline void showStatus(QLabel* label, const QString& text, bool error) {
+    showStatus(label, text, error ? Tone::Error : Tone::Normal);
+}
+
+} // namespace deltalab::app
