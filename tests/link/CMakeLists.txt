@@ -1,5 +1,6 @@
 # deltalab::link against independent peers (pymodbus) and broken servers, on 127.0.0.1.
 add_executable(deltalab_link_tests
+    test_original_block.cpp
     test_replay_driver.cpp
     test_robot_link.cpp
     test_robot_link_read_registers.cpp
