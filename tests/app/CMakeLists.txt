@@ -6,6 +6,7 @@ add_executable(deltalab_app_tests
     test_dimensions_window.cpp
     test_help_menu.cpp
     test_io_window.cpp
+    test_layout.cpp
     test_main_window.cpp
     test_monitor_window.cpp
     test_observer_pendant.cpp
