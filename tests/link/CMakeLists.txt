@@ -1,6 +1,8 @@
 # deltalab::link against independent peers (pymodbus) and broken servers, on 127.0.0.1.
 add_executable(deltalab_link_tests
+    test_link_trust.cpp
     test_original_block.cpp
+    test_pace.cpp
     test_replay_driver.cpp
     test_robot_link.cpp
     test_robot_link_read_registers.cpp
