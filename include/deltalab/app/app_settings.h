@@ -1,6 +1,6 @@
 #pragma once
 
-/// QSettings keys and their defaults, in one place (STYLE.md §6). Values are read where they
+/// QSettings keys and their defaults, in one place (docs/design.md §2.2 rule 8). Values are read where they
 /// are used, with the default from here; nothing is cached globally.
 
 #include <QString>

@@ -2,7 +2,7 @@
 
 /// RobotSession: what every pendant window shares — the link to the robot, the embedded
 /// virtual robot, the kinematics of the current geometry, the point table and the replay.
-/// Passed to each window's constructor; there are no globals (STYLE.md §6).
+/// Passed to each window's constructor; there are no globals (docs/design.md §2.2 rule 8).
 ///
 /// Threading: lives in the GUI thread. The RobotLink runs its Modbus client in its own thread;
 /// the embedded VirtualRobotServer runs in another (m_simThread) and is only ever reached with
