@@ -47,6 +47,7 @@ std::vector<std::uint8_t> parameterReadFrame(std::uint16_t transaction) {
 
 TEST(DeltasimMemory, StaysFlatUnderAClientThatNeverReadsItsReplies) {
     PeerProcess sim;
+    sim.setEnvironment(memoryMeasuredEnvironment());
     // The unread timeout is longer than the flood: the stuck client stays connected (and
     // stuck) while memory is measured.
     ASSERT_TRUE(sim.start(DELTALAB_DELTASIM_PATH,

@@ -32,7 +32,6 @@
 
 #include <QFile>
 #include <QProcess>
-#include <QProcessEnvironment>
 #include <QRegularExpression>
 #include <QTemporaryDir>
 #include <gtest/gtest.h>
@@ -282,15 +281,7 @@ TEST(SimSoak, ThirtyClientsAt100HzWhileReplayingNoMissedReplyAndFlatMemory) {
     // the replay's connection and the ones still lingering from the previous replay.
     QProcess sim;
     sim.setProcessChannelMode(QProcess::MergedChannels);
-    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-    // Under ASan, freed blocks sit in a quarantine (256 MiB by default) that shows as RSS growth
-    // (measured: +36 MiB between the first and the last sample); a 1 MiB one fills during the
-    // warm-up and still catches a use right after a free. Other builds ignore the variable.
-    const QString asan = env.value(QStringLiteral("ASAN_OPTIONS"));
-    env.insert(QStringLiteral("ASAN_OPTIONS"),
-               (asan.isEmpty() ? QString() : asan + QLatin1Char(':')) +
-                   QStringLiteral("quarantine_size_mb=1"));
-    sim.setProcessEnvironment(env);
+    sim.setProcessEnvironment(deltalab::test::memoryMeasuredEnvironment());
     sim.start(QStringLiteral(DELTALAB_DELTASIM_PATH),
               {QStringLiteral("--port"), QStringLiteral("0"), QStringLiteral("--speed"),
                QStringLiteral("2"), QStringLiteral("--max-connections"),

@@ -79,6 +79,15 @@ std::optional<long> residentKiB(qint64 pid) {
     return match.captured(1).toLong();
 }
 
+QProcessEnvironment memoryMeasuredEnvironment() {
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    const QString asan = env.value(QStringLiteral("ASAN_OPTIONS"));
+    env.insert(QStringLiteral("ASAN_OPTIONS"),
+               (asan.isEmpty() ? QString() : asan + QLatin1Char(':')) +
+                   QStringLiteral("quarantine_size_mb=1"));
+    return env;
+}
+
 QString robotPeerScript() {
     return QStringLiteral(DELTALAB_ROBOT_PEER_SCRIPT);
 }

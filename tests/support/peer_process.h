@@ -8,6 +8,7 @@
 #include <optional>
 
 #include <QProcess>
+#include <QProcessEnvironment>
 #include <QString>
 #include <QStringList>
 
@@ -27,6 +28,10 @@ public:
     /// "listening on 127.0.0.1:PORT"; returns false on timeout or early exit (see log()).
     bool start(const QString& program, const QStringList& args,
                std::chrono::milliseconds timeout = std::chrono::seconds(15));
+    /// The environment start() gives the child (the test's own by default).
+    void setEnvironment(const QProcessEnvironment& environment) {
+        m_process.setProcessEnvironment(environment);
+    }
     /// The port from the "listening on" line, 0 before it.
     quint16 port() const { return m_port; }
     /// SIGKILL and reap.
@@ -45,6 +50,12 @@ private:
 
 /// Resident set size of a process [KiB] (VmRSS in /proc/PID/status); nullopt once it is gone.
 std::optional<long> residentKiB(qint64 pid);
+
+/// The test's environment for a child whose residentKiB() a test compares over time. Under
+/// AddressSanitizer freed blocks wait in a quarantine (256 MiB by default) and show as RSS
+/// growth of tens of MiB; this asks for a 1 MiB one, which fills during any warm-up and still
+/// catches a use right after a free. Builds without ASan ignore the variable.
+QProcessEnvironment memoryMeasuredEnvironment();
 
 /// Absolute path of the pymodbus robot peer script.
 QString robotPeerScript();
