@@ -306,9 +306,14 @@ void RobotLinkWorker::giveUp(const QString& reason) {
 }
 
 void RobotLinkWorker::scheduleReconnect() {
-    const QString reason =
+    QString reason =
         m_stateReasonPending.isEmpty() ? QStringLiteral("connection closed") : m_stateReasonPending;
     m_stateReasonPending.clear();
+    // Qt's socket errors end in a full stop ("TCP socket error (Connection refused)."); the
+    // reason becomes a clause of a longer sentence here.
+    while (reason.endsWith(QLatin1Char('.'))) {
+        reason.chop(1);
+    }
     if (!m_settings.autoReconnect || m_gaveUp) {
         setState(LinkState::Error, reason);
         return;

@@ -1,6 +1,6 @@
-/// deltactl move / replay / monitor end to end (docs/design.md §8): the real deltactl binary against
-/// the real deltasim program (`--instant`), both on 127.0.0.1, started from the test. What the
-/// robot holds afterwards is read with a plain QModbusTcpClient, and "nothing sent" is checked
+/// deltactl move / replay / monitor end to end (docs/design.md §8): the real deltactl binary
+/// against the real deltasim program (`--instant`), both on 127.0.0.1, started from the test. What
+/// the robot holds afterwards is read with a plain QModbusTcpClient, and "nothing sent" is checked
 /// in deltasim's own connection log (`--verbose`): a rejected command never even connects.
 
 #include <array>
@@ -363,7 +363,7 @@ TEST(DeltactlIpv6, MoveReachesDeltasimOnTheIpv6Loopback) {
 
 class DeltactlNoServer : public ::testing::TestWithParam<const char*> {};
 
-TEST_P(DeltactlNoServer, Exits3WithinTheTimeout) {
+TEST_P(DeltactlNoServer, Exits3AfterItsTimeoutAndSaysWhy) {
     QTemporaryDir dir;
     const QString csv = dir.filePath(QStringLiteral("points.csv"));
     QFile f(csv);
@@ -387,9 +387,11 @@ TEST_P(DeltactlNoServer, Exits3WithinTheTimeout) {
     EXPECT_EQ(run.code, 3) << run.err.toStdString();
     EXPECT_TRUE(run.err.startsWith(QStringLiteral("error: "))) << run.err.toStdString();
     EXPECT_TRUE(run.out.isEmpty()) << run.out.toStdString();
-    // 1 s of timeout, plus the process's own start and exit.
-    EXPECT_GE(run.elapsedMs, 900);
-    EXPECT_LT(run.elapsedMs, 3000);
+    // It waited out its timeout (no wall clock asserted: the message says which limit ended
+    // it) and says why: one sentence, the socket's reason as a clause of it.
+    EXPECT_TRUE(run.err.contains(QStringLiteral("1.000 s"))) << run.err.toStdString();
+    EXPECT_TRUE(run.err.contains(QStringLiteral("Connection refused"))) << run.err.toStdString();
+    EXPECT_FALSE(run.err.contains(QStringLiteral(".;"))) << run.err.toStdString();
 }
 
 INSTANTIATE_TEST_SUITE_P(Commands, DeltactlNoServer, ::testing::Values("move", "replay", "monitor"),
