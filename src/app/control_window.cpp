@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 
 #include <QApplication>
@@ -21,8 +22,6 @@ namespace {
 
 /// Slider steps per unit: 0.01° or 0.01 mm resolution.
 constexpr double kSliderScale = 100.0;
-/// Jog repeat period while a key is held [ms].
-constexpr int kJogPeriodMs = 50;
 const QString kInvalidStyle = QStringLiteral("QDoubleSpinBox { background: #ffc8c8; }");
 
 QString triple(const char* a, const char* b, const char* c, const Eigen::Vector3d& v,
@@ -61,8 +60,11 @@ ControlWindow::ControlWindow(RobotSession& session, QWidget* parent)
     }
 
     m_jogTimer = new QTimer(this);
+    m_jogTimer->setObjectName(QStringLiteral("jogTimer"));
     m_jogTimer->setInterval(kJogPeriodMs);
-    connect(m_jogTimer, &QTimer::timeout, this, &ControlWindow::jogStep);
+    // The rate is the period, not the period give or take a coarse timer's 5 %.
+    m_jogTimer->setTimerType(Qt::PreciseTimer);
+    connect(m_jogTimer, &QTimer::timeout, this, &ControlWindow::onJogTimer);
     // Jog keys are caught before any child (a spin box would swallow the letters).
     for (QWidget* w : findChildren<QWidget*>()) {
         w->installEventFilter(this);
@@ -305,21 +307,50 @@ bool ControlWindow::handleJogKey(QKeyEvent* event, bool pressed) {
         if (event->key() != k.key) {
             continue;
         }
+        // A held key steps on this window's timer only: whatever the window system's
+        // auto-repeat sends is not a new press or release.
         if (event->isAutoRepeat()) {
-            return true; // the timer repeats; the OS's auto-repeat would double the rate
+            return true;
         }
         if (pressed) {
+            if (jogging() && m_jogKey == k.key) {
+                return true; // a repeat sent as a plain press (XKB's detectable auto-repeat)
+            }
+            const bool repeat = m_releasedKey == k.key && event->timestamp() != 0 &&
+                                event->timestamp() == m_releaseTimestamp;
             m_jogKey = k.key;
             m_jogAxis = k.axis;
             m_jogDirection = k.direction;
+            m_releasedKey = 0;
+            if (repeat) {
+                // X sends its auto-repeat as a release and a press with the same timestamp;
+                // when the press reaches Qt after it has handled the release, neither is marked
+                // as a repeat. The hold goes on where its timer was, without an extra step.
+                m_jogTimer->setInterval(std::max(0, m_jogRemainingMs));
+                m_jogTimer->start();
+                return true;
+            }
+            m_jogTimer->setInterval(kJogPeriodMs);
             m_jogTimer->start(); // before the first step, which may stop the jog at once
             jogStep();
         } else if (m_jogKey == k.key) {
+            // Stops at once; a press with this release's timestamp resumes (above).
+            const int remaining = m_jogTimer->remainingTime();
             stopJog();
+            m_releasedKey = k.key;
+            m_releaseTimestamp = event->timestamp();
+            m_jogRemainingMs = remaining;
         }
         return true;
     }
     return false;
+}
+
+void ControlWindow::onJogTimer() {
+    if (m_jogTimer->interval() != kJogPeriodMs) {
+        m_jogTimer->setInterval(kJogPeriodMs); // the first tick after a resumed hold
+    }
+    jogStep();
 }
 
 void ControlWindow::jogStep() {
@@ -345,6 +376,7 @@ void ControlWindow::stopJog() {
     m_jogTimer->stop();
     m_jogKey = 0;
     m_jogAxis = -1;
+    m_releasedKey = 0; // a jog stopped for any reason but its key's release never resumes
 }
 
 bool ControlWindow::eventFilter(QObject* watched, QEvent* event) {

@@ -1,14 +1,19 @@
 /// ControlWindow driven through its real spin boxes, sliders, keys and buttons.
 
+#include <QApplication>
 #include <QDoubleSpinBox>
 #include <QFile>
+#include <QKeyEvent>
 #include <QLabel>
 #include <QPushButton>
+#include <QSignalSpy>
 #include <QSlider>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTimer>
 #include <gtest/gtest.h>
 
+#include <deltalab/app/app_settings.h>
 #include <deltalab/app/control_window.h>
 #include <deltalab/app/point_table_model.h>
 #include <deltalab/app/robot_session.h>
@@ -27,6 +32,13 @@ void typeInto(QDoubleSpinBox* spin, double value) {
     spin->selectAll();
     QTest::keyClicks(spin, QString::number(value, 'f', 3));
     QTest::keyClick(spin, Qt::Key_Return);
+}
+
+/// A key event as the window system delivers it: with its timestamp and its auto-repeat mark.
+void sendKey(QWidget* to, QEvent::Type type, int key, bool autoRepeat, quint64 timestampMs) {
+    QKeyEvent event(type, key, Qt::NoModifier, QKeySequence(key).toString().toLower(), autoRepeat);
+    event.setTimestamp(timestampMs);
+    QApplication::sendEvent(to, &event);
 }
 
 class ControlWindowTest : public ::testing::Test {
@@ -132,6 +144,90 @@ TEST_F(ControlWindowTest, HeldKeyJogsAndReleaseStops) {
     QTest::keyPress(window.spinBox(Mode::Joint, 2), Qt::Key_D);
     QTest::keyRelease(window.spinBox(Mode::Joint, 2), Qt::Key_D);
     EXPECT_DOUBLE_EQ(window.spinBox(Mode::Joint, 2)->value(), -1.0);
+}
+
+TEST_F(ControlWindowTest, AHeldKeyStepsOnTheWindowsTimerWhateverTheAutoRepeatSends) {
+    // What X11 sends for a held key once its auto-repeat starts, mixed: release + press pairs
+    // marked as repeats, pairs with one timestamp that Qt could not mark (it read the release
+    // before the press had arrived), and plain presses (XKB's detectable auto-repeat). None of
+    // them is a new press: the robot gets one step at the press and one per tick of the jog
+    // timer, counted at the wire by the robot itself.
+    ASSERT_TRUE(test::connectFastEmbedded(session));
+    window.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+    window.setFocus();
+    auto* jogStep = window.findChild<QDoubleSpinBox*>(QStringLiteral("jogStep"));
+    ASSERT_NE(jogStep, nullptr);
+    ASSERT_EQ(jogStep->value(), settings::kDefaultJogStepDeg); // the default jog step
+    auto* timer = window.findChild<QTimer*>(QStringLiteral("jogTimer"));
+    ASSERT_NE(timer, nullptr);
+    ASSERT_EQ(window.spinBox(Mode::Joint, 0)->value(), 0.0);
+    const test::EmbeddedTarget before = test::embeddedTarget(session);
+    ASSERT_EQ(before.targetDeg[0], 0.0);
+
+    QSignalSpy ticks(timer, &QTimer::timeout);
+    quint64 t = 100000;
+    sendKey(&window, QEvent::KeyPress, Qt::Key_Q, false, t);
+    ASSERT_TRUE(window.jogging());
+    constexpr int kRepeats = 30;
+    for (int i = 0; i < kRepeats; ++i) {
+        // Between two ticks of the timer, the desktop's auto-repeat (every 33 ms here).
+        ASSERT_TRUE(QTest::qWaitFor([&] { return ticks.size() > i; }, 10000));
+        t += 33;
+        switch (i % 3) {
+        case 0:
+            sendKey(&window, QEvent::KeyRelease, Qt::Key_Q, true, t);
+            sendKey(&window, QEvent::KeyPress, Qt::Key_Q, true, t);
+            break;
+        case 1:
+            sendKey(&window, QEvent::KeyRelease, Qt::Key_Q, false, t);
+            EXPECT_FALSE(window.jogging()); // a real release stops at once…
+            sendKey(window.spinBox(Mode::Joint, 1), QEvent::KeyPress, Qt::Key_Q, false, t);
+            EXPECT_TRUE(window.jogging()); // …and a press at its very time was its repeat
+            break;
+        default:
+            sendKey(window.spinBox(Mode::Joint, 2), QEvent::KeyPress, Qt::Key_Q, false, t);
+            break;
+        }
+    }
+    sendKey(&window, QEvent::KeyRelease, Qt::Key_Q, false, t + 20);
+    EXPECT_FALSE(window.jogging());
+    const int ticksHeld = static_cast<int>(ticks.size());
+    ASSERT_GE(ticksHeld, kRepeats);
+
+    // Held for ticksHeld periods at one step per period, plus the step of the press.
+    const int holdMs = ticksHeld * ControlWindow::kJogPeriodMs;
+    const int steps = 1 + holdMs / ControlWindow::kJogPeriodMs;
+    const double expectedDeg = steps * settings::kDefaultJogStepDeg;
+    EXPECT_EQ(window.spinBox(Mode::Joint, 0)->value(), expectedDeg);
+    ASSERT_EVENTUALLY(test::embeddedTarget(session).targetDeg[0] == expectedDeg, 10000)
+        << "the robot holds " << test::embeddedTarget(session).targetDeg[0] << "°, " << steps
+        << " steps of " << settings::kDefaultJogStepDeg << "° expected";
+    const test::EmbeddedTarget after = test::embeddedTarget(session);
+    EXPECT_EQ(after.acceptedMoves - before.acceptedMoves, static_cast<std::uint64_t>(steps));
+    EXPECT_EQ(after.targetDeg[1], 0.0);
+    EXPECT_EQ(after.targetDeg[2], 0.0);
+    // Nothing follows the release.
+    QTest::qWait(3 * ControlWindow::kJogPeriodMs);
+    EXPECT_EQ(ticks.size(), ticksHeld);
+    EXPECT_EQ(test::embeddedTarget(session).acceptedMoves, after.acceptedMoves);
+}
+
+TEST_F(ControlWindowTest, ATapAfterAReleaseIsANewPress) {
+    // Two taps of a key are two steps: only a press at the release's very timestamp is an
+    // auto-repeat, and no other stop (focus, hide) ever resumes.
+    window.show();
+    window.setFocus();
+    sendKey(&window, QEvent::KeyPress, Qt::Key_W, false, 5000);
+    sendKey(&window, QEvent::KeyRelease, Qt::Key_W, false, 5010);
+    sendKey(&window, QEvent::KeyPress, Qt::Key_W, false, 5011);
+    sendKey(&window, QEvent::KeyRelease, Qt::Key_W, false, 5020);
+    EXPECT_DOUBLE_EQ(window.spinBox(Mode::Joint, 1)->value(), 2.0);
+    EXPECT_FALSE(window.jogging());
+    // QTest's synthetic events carry no timestamp (0): they are never taken for repeats.
+    QTest::keyClick(&window, Qt::Key_W);
+    QTest::keyClick(&window, Qt::Key_W);
+    EXPECT_DOUBLE_EQ(window.spinBox(Mode::Joint, 1)->value(), 4.0);
 }
 
 TEST_F(ControlWindowTest, JogStopsWhenTheWindowLosesFocus) {

@@ -4,6 +4,10 @@
 /// α1..α3) with spin boxes bound to sliders, speed settings, a jog step, keyboard jogging
 /// (Q/A, W/S, E/D while held) and "Save as P[n]".
 ///
+/// A held jog key moves one jog step at the press and one more every kJogPeriodMs on the
+/// window's own timer (object name "jogTimer") until its release: a hold of T ms is
+/// 1 + T / kJogPeriodMs steps, whatever the desktop's key auto-repeat sends meanwhile.
+///
 /// Every change is checked by the session's kinematics before anything is sent: an
 /// unreachable pose or one outside the limits turns the field red, the status line says why,
 /// and the last good target stays. GUI thread only.
@@ -38,6 +42,8 @@ class ControlWindow : public QWidget {
     Q_OBJECT
 public:
     enum class Mode { Joint, World };
+    /// Period of the steps of a held jog key [ms] (20 steps/s).
+    static constexpr int kJogPeriodMs = 50;
 
     explicit ControlWindow(RobotSession& session, QWidget* parent = nullptr);
     ~ControlWindow() override;
@@ -76,6 +82,7 @@ private:
     void onFeedback(const link::RobotFeedback& feedback);
     void saveAsPoint();
     bool handleJogKey(QKeyEvent* event, bool pressed);
+    void onJogTimer();
     void jogStep();
     void stopJog();
     Eigen::Vector3d speeds(Mode mode) const;
@@ -91,6 +98,12 @@ private:
     int m_jogAxis = -1;
     int m_jogAxisBefore = 0; ///< axis of the step in progress (jogStep may stop the jog)
     double m_jogDirection = 0;
+    /// The jog key just released, its event's timestamp and the time left to the next step
+    /// then [ms]: a press of that key with the same timestamp is the window system's
+    /// auto-repeat and resumes the hold (0: none).
+    int m_releasedKey = 0;
+    quint64 m_releaseTimestamp = 0;
+    int m_jogRemainingMs = 0;
 };
 
 } // namespace deltalab::app
