@@ -327,6 +327,11 @@ std::vector<RegisterInfo> buildTable() {
                             "RO[2]…RO[8]", "", "robot outputs 2–8"),
                     0),
         Writer::Student));
+    add(writableBy(withDefault(reading(T::Coils, kCoilHold, Type::Bit, 1, 0, "HOLD", "",
+                                       "1 stops the robot where it is and holds it; reads 1 "
+                                       "until a new target is accepted (0 changes nothing)"),
+                               0),
+                   Writer::Student));
     add(writableBy(
         withDefault(reading(T::Coils, kCoilDigitalOutputs, Type::Bit, kDigitalOutputCount, 0,
                             "DO[1]…DO[16]", "", "digital outputs"),
@@ -355,7 +360,7 @@ std::vector<RegisterInfo> buildTable() {
     }
     add(reading(T::InputRegisters, kInputStatus, Type::Bits, 1, 0, "status", "",
                 "bit 0 moving, 1 reached, 2 fault (following error above its limit), 3 effector "
-                "on, 4 sensor"));
+                "on, 4 sensor, 5 held (HOLD)"));
     add(withChoices(reading(T::InputRegisters, kInputReason, Type::UInt16, 1, 0, "refusal reason",
                             "", "why the last write was refused"),
                     "none|NaN/Inf|outside limits|unreachable|bad speed|bad override|bad "

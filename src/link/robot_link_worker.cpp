@@ -1043,16 +1043,18 @@ void RobotLinkWorker::handleRead(const InFlight& f, const QModbusDataUnit& resul
     switch (f.kind) {
     case RequestKind::Detect:
         if (const quint16 version = result.value(regs::kInputMapVersion);
-            version != regs::kMapVersion) {
+            version < regs::kFirstMapVersion || version > regs::kMapVersion) {
             // Input registers, but not DeltaLab's (a generic server answering zeros, say): its
             // zeros are no sequence numbers to wait for.
-            detectedOriginal(QStringLiteral("input register %1 holds %2, not the map version %3")
+            detectedOriginal(QStringLiteral("input register %1 holds %2, not a map version %3–%4")
                                  .arg(regs::kInputMapVersion)
                                  .arg(version)
+                                 .arg(regs::kFirstMapVersion)
                                  .arg(regs::kMapVersion));
             return;
         }
         m_support = MapSupport::Extended;
+        m_feedback.mapVersion = result.value(regs::kInputMapVersion);
         [[fallthrough]];
     case RequestKind::ReadInputs: {
         m_feedback.support = m_support;

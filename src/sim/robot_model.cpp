@@ -50,7 +50,7 @@ std::string RobotModel::setParameters(const RobotParameters& parameters) {
     if (seedChanged) {
         m_rng = m_p.faults.seed;
     }
-    if (!m_moveCompleted) {
+    if (!m_moveCompleted && !m_held) {
         planProfiles();
     }
     return {};
@@ -83,6 +83,7 @@ RejectReason RobotModel::setTarget(const std::array<double, 3>& targetDeg, std::
     m_target = targetDeg;
     m_moveSequence = sequence;
     m_moveCompleted = false;
+    m_held = false;
     m_reached = false;
     m_settledSteps = 0;
     planProfiles();
@@ -94,16 +95,42 @@ void RobotModel::setSpeedLimits(const std::array<double, 3>& degPerS) {
         const double v = degPerS[idx(k)];
         m_speedLimit[idx(k)] = finite(v) && v > 0 ? v : 0.0;
     }
-    if (!m_moveCompleted) {
+    if (!m_moveCompleted && !m_held) {
         planProfiles();
     }
 }
 
 void RobotModel::setOverride(int percent) {
     m_override = std::clamp(percent, 1, 100);
-    if (!m_moveCompleted) {
+    if (!m_moveCompleted && !m_held) {
         planProfiles();
     }
+}
+
+void RobotModel::hold() {
+    // The braking time of the joint that needs longest at its own acceleration limit; every
+    // joint brakes over that same time, so they stop together and the pose stays on the line
+    // the move was following.
+    double brakeS = 0;
+    for (int k = 0; k < 3; ++k) {
+        const double a = m_p.motion.accelerationDegPerS2[idx(k)];
+        brakeS = std::max(brakeS, std::abs(m_joints[idx(k)].setpointSpeed) / a);
+    }
+    for (int k = 0; k < 3; ++k) {
+        Joint& j = m_joints[idx(k)];
+        const core::JointLimits& l = m_p.geometry.limits[idx(k)];
+        const double v = j.setpointSpeed;
+        // Braking uniformly from v to 0 over brakeS covers v·brakeS/2.
+        const double stop = brakeS > 0 ? j.setpoint + 0.5 * v * brakeS : j.setpoint;
+        m_target[idx(k)] = std::clamp(stop, l.minDeg, l.maxDeg);
+        j.profileSpeed = std::max(1e-9, std::abs(v));
+        j.profileAccel = brakeS > 0 ? std::max(1e-9, std::abs(v) / brakeS)
+                                    : m_p.motion.accelerationDegPerS2[idx(k)];
+    }
+    m_held = true;
+    m_moveCompleted = false; // the held move is never completed: no sequence number is reached
+    m_reached = false;
+    m_settledSteps = 0;
 }
 
 void RobotModel::resetAt(const std::array<double, 3>& anglesDeg) {
@@ -119,6 +146,7 @@ void RobotModel::resetAt(const std::array<double, 3>& anglesDeg) {
         j.measured = a;
     }
     m_moveCompleted = true;
+    m_held = false;
     holdAtRest();
     m_reached = true;
     m_settledSteps = 0;
@@ -415,8 +443,9 @@ void RobotModel::updateOutputsAndReached() {
     m_fault = lagging;
     const auto settleSteps = static_cast<std::uint64_t>(std::ceil(m_p.motion.settleTimeS / kStepS));
     m_settledSteps = settled ? m_settledSteps + 1 : 0;
-    // "In position": within tolerance and slow for the whole settle time.
-    m_reached = settled && m_settledSteps >= settleSteps;
+    // "In position": within tolerance and slow for the whole settle time. A held robot is
+    // never "reached": it stands where HOLD stopped it, not where a move was sent.
+    m_reached = !m_held && settled && m_settledSteps >= settleSteps;
     if (m_reached && !m_moveCompleted) {
         m_moveCompleted = true;
         m_completedSequence = m_moveSequence;
@@ -472,6 +501,9 @@ std::uint16_t RobotModel::statusBits() const {
     }
     if (m_sensor) {
         bits |= core::regs::kStatusSensor;
+    }
+    if (m_held) {
+        bits |= core::regs::kStatusHeld;
     }
     return static_cast<std::uint16_t>(bits);
 }

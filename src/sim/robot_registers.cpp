@@ -73,6 +73,8 @@ ExceptionCode RobotRegisters::readCoils(std::uint16_t address, std::uint16_t cou
             v = m_model.reached();
         } else if (a == regs::kCoilSensor) {
             v = m_model.sensor();
+        } else if (a == regs::kCoilHold) {
+            v = m_model.held();
         } else if (a >= regs::kCoilRobotOutputs &&
                    a < regs::kCoilRobotOutputs + regs::kRobotOutputCount - 1u) {
             v = m_model.robotOutput(static_cast<int>(a - regs::kCoilRobotOutputs) + 2);
@@ -180,8 +182,7 @@ ExceptionCode RobotRegisters::writeCoils(std::uint16_t address, const std::vecto
         if (a == regs::kCoilReached || a == regs::kCoilSensor) {
             return reject(RejectReason::ReadOnly, ExceptionCode::IllegalDataAddress);
         }
-        const bool gap = a >= regs::kCoilRobotOutputs + regs::kRobotOutputCount - 1u &&
-                         a < regs::kCoilDigitalOutputs;
+        const bool gap = a > regs::kCoilHold && a < regs::kCoilDigitalOutputs;
         if (gap) {
             return ExceptionCode::IllegalDataAddress;
         }
@@ -190,6 +191,10 @@ ExceptionCode RobotRegisters::writeCoils(std::uint16_t address, const std::vecto
         const bool v = values[a - address];
         if (a == regs::kCoilEffector) {
             m_model.setRobotOutput(1, v);
+        } else if (a == regs::kCoilHold) {
+            if (v) { // 0 changes nothing: only a new target ends a hold
+                m_model.hold();
+            }
         } else if (a < regs::kCoilDigitalOutputs) {
             m_model.setRobotOutput(static_cast<int>(a - regs::kCoilRobotOutputs) + 2, v);
         } else {

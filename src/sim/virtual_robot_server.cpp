@@ -385,7 +385,8 @@ bool VirtualRobotServer::answer(Connection* c, const std::uint8_t* frame, std::s
             frame, size, static_cast<modbus::ExceptionCode>(m_config.transport.exceptionCode));
     } else {
         reply = modbus::answerFrame(m_registers, m_config.unitId, frame, size, c->access());
-        if (m_config.timeFactor <= 0 && !m_registers.model().reached()) {
+        if (m_config.timeFactor <= 0 && !m_registers.model().reached() &&
+            !m_registers.model().held()) {
             // Instant mode: the move completes before the next request is read, so the
             // reply to the write still comes first and "reached" is never stale.
             m_registers.model().jumpToTarget();

@@ -12,6 +12,7 @@ from pymodbus.client import ModbusTcpClient
 
 host, port = sys.argv[1], int(sys.argv[2])
 UNIT = 1
+MAP_VERSION = 2  # input register 21 (docs/register-map.md)
 
 
 def floats_abcd(*values):
@@ -59,7 +60,7 @@ def worker():
     if c.connect():
         for _ in range(READS):
             rr = c.read_input_registers(0, 22, slave=UNIT)
-            if not rr.isError() and len(rr.registers) == 22 and rr.registers[21] == 1:
+            if not rr.isError() and len(rr.registers) == 22 and rr.registers[21] == MAP_VERSION:
                 good += 1
         c.close()
     with lock:

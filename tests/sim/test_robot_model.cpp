@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -222,6 +223,107 @@ TEST(RobotModel, ReachedRisesOnlyAfterSettling) {
     }
     EXPECT_FALSE(calm[risenAt - settleSteps]) << "reached rose as soon as it could, not later";
     EXPECT_EQ(model.completedSequence(), 9);
+}
+
+// ---- HOLD ----
+
+struct HoldCase {
+    const char* name;
+    std::array<double, 3> targetDeg;
+    double holdAfterS; ///< simulated time into the move when HOLD comes [s]
+};
+
+class RobotModelHold : public ::testing::TestWithParam<HoldCase> {};
+
+TEST_P(RobotModelHold, StopsWithinTheBrakingDistanceOnThePathAndNeverReportsReached) {
+    const HoldCase c = GetParam();
+    RobotModel model;
+    ASSERT_EQ(model.setTarget(c.targetDeg, 7), RejectReason::None);
+    model.run(steps(c.holdAfterS) - 1);
+    std::array<double, 3> before{};
+    for (int k = 0; k < 3; ++k) {
+        before[static_cast<std::size_t>(k)] = model.joint(k).setpointDeg;
+    }
+    model.step();
+    ASSERT_FALSE(model.reached()) << "HOLD must come mid-move";
+    // The setpoints' speeds at HOLD [deg/s], from their last step, and the longest braking
+    // distance among the joints at their acceleration limits: v²/(2a) [deg].
+    const auto& motion = model.parameters().motion;
+    std::array<double, 3> atHold{};
+    double brakingDeg = 0;
+    for (int k = 0; k < 3; ++k) {
+        const auto i = static_cast<std::size_t>(k);
+        atHold[i] = model.joint(k).setpointDeg;
+        const double v = (atHold[i] - before[i]) * kStepsPerSecond;
+        brakingDeg = std::max(brakingDeg, v * v / (2 * motion.accelerationDegPerS2[i]));
+    }
+    ASSERT_GT(brakingDeg, 0.0);
+
+    model.hold();
+    EXPECT_TRUE(model.held());
+    EXPECT_FALSE(model.reached());
+    bool everReached = false;
+    bool heldBitAlways = true;
+    for (std::uint64_t n = 0; n < steps(3.0); ++n) {
+        model.step();
+        everReached = everReached || model.reached();
+        heldBitAlways = heldBitAlways && (model.statusBits() & deltalab::core::regs::kStatusHeld);
+    }
+    EXPECT_FALSE(everReached) << "a held robot is not where its move was sent";
+    EXPECT_TRUE(heldBitAlways);
+    EXPECT_NE(model.completedSequence(), 7) << "the held move never completes";
+    EXPECT_FALSE(model.moving()) << "it stands still";
+    std::array<double, 3> fraction{};
+    for (int k = 0; k < 3; ++k) {
+        const auto i = static_cast<std::size_t>(k);
+        const double travelled = model.joint(k).angleDeg - atHold[i];
+        const double direction = c.targetDeg[i] >= 0 ? 1.0 : -1.0;
+        // Onward from where the setpoint was, never back, and no further than braking allows
+        // (plus the tolerance of the position loop and one step at the joint's speed).
+        EXPECT_GE(travelled * direction, -motion.toleranceDeg) << "joint " << k + 1;
+        EXPECT_LE(std::abs(travelled), brakingDeg + motion.toleranceDeg + 0.05)
+            << "joint " << k + 1;
+        EXPECT_NEAR(model.joint(k).angleDeg, model.targetDeg()[i], motion.toleranceDeg)
+            << "it holds the pose it stopped at";
+        fraction[i] = model.targetDeg()[i] / c.targetDeg[i];
+    }
+    // Braking together keeps the joint-interpolated line: every joint stopped at the same
+    // fraction of its move.
+    EXPECT_NEAR(fraction[1], fraction[0], 1e-3);
+    EXPECT_NEAR(fraction[2], fraction[0], 1e-3);
+
+    // A new target ends the hold and is reached as usual.
+    ASSERT_EQ(model.setTarget({10, 10, 10}, 8), RejectReason::None);
+    EXPECT_FALSE(model.held());
+    model.run(steps(5.0));
+    EXPECT_TRUE(model.reached());
+    EXPECT_EQ(model.completedSequence(), 8);
+}
+
+INSTANTIATE_TEST_SUITE_P(Moments, RobotModelHold,
+                         ::testing::Values(HoldCase{"accelerating", {60, 60, 60}, 0.06},
+                                           HoldCase{"cruising", {60, 60, 60}, 0.8},
+                                           HoldCase{"braking", {60, 60, 60}, 1.56},
+                                           HoldCase{"unequal joints", {60, 20, -15}, 0.7}),
+                         [](const ::testing::TestParamInfo<HoldCase>& p) {
+                             std::string name = p.param.name;
+                             std::replace(name.begin(), name.end(), ' ', '_');
+                             return name;
+                         });
+
+TEST(RobotModel, HoldAtRestStaysWhereItStandsAndIsNotReached) {
+    RobotModel model;
+    ASSERT_EQ(model.setTarget({20, 30, 40}, 3), RejectReason::None);
+    model.run(steps(4.0));
+    ASSERT_TRUE(model.reached());
+    model.hold();
+    EXPECT_FALSE(model.reached());
+    model.run(steps(1.0));
+    EXPECT_FALSE(model.reached());
+    EXPECT_TRUE(model.held());
+    EXPECT_NEAR(model.joint(0).angleDeg, 20.0, 0.05);
+    EXPECT_NEAR(model.joint(2).angleDeg, 40.0, 0.05);
+    EXPECT_EQ(model.completedSequence(), 3) << "the completed move stays completed";
 }
 
 // ---- targets refused whole ----

@@ -184,6 +184,34 @@ TEST(RobotRegisters, OutputCoilsWriteAndReadBack) {
     EXPECT_EQ(status, regs::kStatusReached | regs::kStatusEffectorOn);
 }
 
+TEST(RobotRegisters, HoldCoilStopsTheMoveAndOnlyANewTargetEndsIt) {
+    RobotRegisters robot;
+    ASSERT_EQ(call(robot, writeFloats(0, {50.f, 50.f, 50.f}))[0], 0x10);
+    robot.model().run(500); // 0.5 s into a 1.35 s move
+    EXPECT_FALSE(coil(robot, regs::kCoilHold));
+    EXPECT_EQ(call(robot, pduFor({0x05, 0, regs::kCoilHold, 0xFF, 0})),
+              (Bytes{0x05, 0, regs::kCoilHold, 0xFF, 0}));
+    EXPECT_TRUE(robot.model().held());
+    EXPECT_TRUE(coil(robot, regs::kCoilHold));
+    robot.model().run(2000);
+    EXPECT_FALSE(coil(robot, regs::kCoilReached));
+    const auto status = readRegs(robot, 0x04, regs::kInputStatus, 1)[0];
+    EXPECT_EQ(status & (regs::kStatusHeld | regs::kStatusReached | regs::kStatusMoving),
+              regs::kStatusHeld);
+    EXPECT_LT(robot.model().anglesDeg()[0], 30.0) << "it stopped well short of the target";
+    // Writing 0 changes nothing; an FC15 over the outputs and HOLD is taken, 11–15 are not.
+    EXPECT_EQ(call(robot, pduFor({0x05, 0, regs::kCoilHold, 0, 0}))[0], 0x05);
+    EXPECT_TRUE(robot.model().held());
+    EXPECT_EQ(call(robot, pduFor({0x0F, 0, 3, 0, 8, 1, 0x80}))[0], 0x0F);
+    EXPECT_EQ(call(robot, pduFor({0x0F, 0, 3, 0, 9, 2, 0x80, 0})), (Bytes{0x8F, 0x02}));
+    EXPECT_EQ(call(robot, pduFor({0x05, 0, 11, 0xFF, 0})), (Bytes{0x85, 0x02}));
+    // A new target ends the hold.
+    ASSERT_EQ(call(robot, writeFloats(0, {10.f, 10.f, 10.f}))[0], 0x10);
+    EXPECT_FALSE(coil(robot, regs::kCoilHold));
+    robot.model().jumpToTarget();
+    EXPECT_TRUE(coil(robot, regs::kCoilReached));
+}
+
 TEST(RobotRegisters, InputRegistersShowForwardKinematicsOfTheActualAngles) {
     RobotRegisters robot;
     call(robot, writeFloats(0, {15.f, 40.f, 25.f}));

@@ -133,6 +133,66 @@ TEST(SimPeers, MbpollWritesAbcdFloatsWaitsForReachedAndReadsTheAngles) {
     EXPECT_NEAR(v.at(4), 35.0, 0.05);
 }
 
+TEST(SimPeers, MbpollWritesTheHoldCoilAndTheRobotStopsShortOfItsTarget) {
+    if (!haveMbpoll()) {
+        GTEST_SKIP() << "mbpoll is not installed (scripts/deps.sh installs it)";
+    }
+    SimConfig config = testConfig();
+    config.timeFactor = 1; // real time: an 80° move takes 2.1 s, HOLD comes long before
+    ServerThread server(config);
+    ASSERT_NE(server.port(), 0);
+    const QString host = "127.0.0.1";
+    int rc = 0;
+    const QString written =
+        runMbpoll(mbpollBase(server.port()) +
+                      QStringList{"-t", "4:float", "-r", "0", "-1", host, "--", "80", "80", "80"},
+                  &rc);
+    ASSERT_EQ(rc, 0) << written.toStdString();
+    // Coil 10 = 1: HOLD.
+    const QString hold = runMbpoll(
+        mbpollBase(server.port()) + QStringList{"-t", "0", "-r", "10", "-1", host, "--", "1"}, &rc);
+    ASSERT_EQ(rc, 0) << hold.toStdString();
+    EXPECT_TRUE(hold.contains("Written 1 references")) << hold.toStdString();
+    // Poll until it stands still (status bit 0 clear), bounded; it never reads reached.
+    QProcess poll;
+    poll.start(DELTALAB_MBPOLL_PATH,
+               mbpollBase(server.port()) + QStringList{"-t", "3", "-r", "18", "-l", "20", host});
+    ASSERT_TRUE(poll.waitForStarted(5000));
+    QString seen;
+    int status = -1;
+    static const QRegularExpression statusLine(R"(\[18\]:\s+(\d+))");
+    while (poll.waitForReadyRead(10000)) {
+        seen += QString::fromLocal8Bit(poll.readAllStandardOutput());
+        QRegularExpressionMatchIterator it = statusLine.globalMatch(seen);
+        while (it.hasNext()) {
+            status = it.next().captured(1).toInt();
+        }
+        if (status >= 0 && (status & 1) == 0) {
+            break;
+        }
+    }
+    poll.kill();
+    poll.waitForFinished(2000);
+    ASSERT_GE(status, 0) << seen.toStdString();
+    EXPECT_EQ(status & 1, 0) << "still moving: " << seen.toStdString();
+    EXPECT_EQ(status & (1 << 5), 1 << 5) << "held";
+    EXPECT_EQ(status & (1 << 1), 0) << "not reached";
+    const QString coils = runMbpoll(
+        mbpollBase(server.port()) + QStringList{"-t", "0", "-r", "0", "-c", "11", "-1", host}, &rc);
+    ASSERT_EQ(rc, 0) << coils.toStdString();
+    const auto c = mbpollValues(coils);
+    EXPECT_EQ(c.at(1), 0) << "coil 1, reached";
+    EXPECT_EQ(c.at(10), 1) << "coil 10, HOLD";
+    const QString angles = runMbpoll(
+        mbpollBase(server.port()) + QStringList{"-t", "3:float", "-r", "0", "-c", "3", "-1", host},
+        &rc);
+    ASSERT_EQ(rc, 0) << angles.toStdString();
+    const auto v = mbpollValues(angles);
+    ASSERT_EQ(v.size(), 3u) << angles.toStdString();
+    EXPECT_LT(v.at(0), 70.0) << "it stopped short of 80°";
+    EXPECT_NEAR(v.at(2), v.at(0), 0.05) << "on the path, all joints alike";
+}
+
 TEST(SimPeers, PymodbusSeesExceptionsAndManyClientsAreServed) {
     ServerThread server;
     ASSERT_NE(server.port(), 0);

@@ -95,6 +95,49 @@ TEST(SimServer, RealTimeMoveIsReachedAfterThePhysicsSettles) {
     EXPECT_NEAR(getFloatAbcd(angles + 4), 10.0, 0.05);
 }
 
+TEST(SimServer, HoldCoilStopsARealTimeMoveWithinTheBrakingDistance) {
+    SimConfig config = testConfig();
+    config.timeFactor = 2;
+    ServerThread server(config);
+    auto client = connectClient(server.port());
+    ASSERT_TRUE(client);
+    ASSERT_TRUE(writeTarget(client.get(), 60, 60, 60)); // 1.6 simulated seconds
+    std::uint16_t angles[6];
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+    float before = 0;
+    while (before < 20 && std::chrono::steady_clock::now() < deadline) {
+        ASSERT_EQ(modbus_read_input_registers(client.get(), regs::kInputAngles, 6, angles), 6);
+        before = getFloatAbcd(angles);
+    }
+    ASSERT_GE(before, 20.f);
+    ASSERT_LT(before, 40.f) << "mid-move, at its 40 °/s";
+    ASSERT_EQ(modbus_write_bit(client.get(), regs::kCoilHold, 1), 1);
+    // Until it stands still, and a while after: never "reached".
+    bool everReached = false;
+    int still = 0;
+    while (still < 50 && std::chrono::steady_clock::now() < deadline) {
+        std::uint8_t coils[11];
+        ASSERT_EQ(modbus_read_bits(client.get(), 0, 11, coils), 11);
+        everReached = everReached || coils[regs::kCoilReached] != 0;
+        EXPECT_EQ(coils[regs::kCoilHold], 1);
+        const int status = readInput(client.get(), regs::kInputStatus);
+        ASSERT_NE(status & regs::kStatusHeld, 0);
+        still = (status & regs::kStatusMoving) != 0 ? 0 : still + 1;
+    }
+    ASSERT_EQ(still, 50) << "it did not come to rest";
+    EXPECT_FALSE(everReached);
+    ASSERT_EQ(modbus_read_input_registers(client.get(), regs::kInputAngles, 6, angles), 6);
+    const float travelled = getFloatAbcd(angles) - before;
+    // 40 °/s braking at 400 °/s² covers 2°; add the arm's lag behind its setpoint and what it
+    // moved while the write was on its way.
+    EXPECT_GT(travelled, 0.f);
+    EXPECT_LT(travelled, 2.5f);
+    EXPECT_NEAR(getFloatAbcd(angles + 2), getFloatAbcd(angles), 0.05) << "on the path";
+    // A new target ends the hold and is reached.
+    ASSERT_TRUE(writeTarget(client.get(), 10, 10, 10));
+    EXPECT_EQ(readInput(client.get(), regs::kInputStatus) & regs::kStatusHeld, 0);
+}
+
 TEST(SimServer, LibmodbusSeesExceptions01_02_03) {
     ServerThread server;
     auto client = connectClient(server.port());

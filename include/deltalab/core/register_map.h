@@ -17,8 +17,13 @@
 namespace deltalab::core::regs {
 
 constexpr std::uint8_t kDefaultUnitId = 1;
-/// Version of the extension block, in input register kInputMapVersion.
-constexpr std::uint16_t kMapVersion = 1;
+/// Version of the extension block, in input register kInputMapVersion. Version 2 added HOLD
+/// (kCoilHold, kStatusHeld); every version keeps the registers of the ones before it.
+constexpr std::uint16_t kMapVersion = 2;
+/// The oldest version a client still drives as the extension block (version 1: no HOLD).
+constexpr std::uint16_t kFirstMapVersion = 1;
+/// The first version with the HOLD coil.
+constexpr std::uint16_t kHoldMapVersion = 2;
 
 // ---- holding registers (FC03 read, FC06/FC16 write, FC23 read/write) ----
 /// θ1..θ3 target [deg], float ×3. An FC16 covering 0–5 (alone or with 6–13) is one move.
@@ -78,11 +83,15 @@ constexpr std::uint16_t kParReadOnlyBegin = 190;
 constexpr std::uint16_t kHoldParametersEnd = 202;
 
 // ---- coils (FC01 read, FC05/FC15 write) ----
-constexpr std::uint16_t kCoilEffector = 0;        ///< RO[1], RW
-constexpr std::uint16_t kCoilReached = 1;         ///< position reached, R
-constexpr std::uint16_t kCoilSensor = 2;          ///< effector sensor, RI[1], R
-constexpr std::uint16_t kCoilRobotOutputs = 3;    ///< RO[2]..RO[8] at 3–9, RW
-constexpr std::uint16_t kRobotOutputCount = 8;    ///< RO[1]..RO[8]
+constexpr std::uint16_t kCoilEffector = 0;     ///< RO[1], RW
+constexpr std::uint16_t kCoilReached = 1;      ///< position reached, R
+constexpr std::uint16_t kCoilSensor = 2;       ///< effector sensor, RI[1], R
+constexpr std::uint16_t kCoilRobotOutputs = 3; ///< RO[2]..RO[8] at 3–9, RW
+constexpr std::uint16_t kRobotOutputCount = 8; ///< RO[1]..RO[8]
+/// HOLD, RW (map version 2): writing 1 stops the robot where it is (it brakes at its
+/// acceleration limits and holds); it reads 1 until a new target is accepted. Writing 0 changes
+/// nothing: only a new target ends a hold.
+constexpr std::uint16_t kCoilHold = 10;
 constexpr std::uint16_t kCoilDigitalOutputs = 16; ///< DO[1]..DO[16] at 16–31, RW
 constexpr std::uint16_t kDigitalOutputCount = 16;
 constexpr std::uint16_t kCoilCount = 32;
@@ -110,6 +119,7 @@ enum StatusBit : std::uint16_t {
     kStatusFault = 1u << 2,
     kStatusEffectorOn = 1u << 3,
     kStatusSensor = 1u << 4,
+    kStatusHeld = 1u << 5, ///< HOLD is on (coil kCoilHold); map version 2
 };
 
 /// Why the last write was refused (input register kInputReason).

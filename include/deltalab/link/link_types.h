@@ -68,7 +68,9 @@ enum class MapSupport {
     /// server whose input register 21 does not hold core::regs::kMapVersion, or that has no
     /// input registers at all.
     Original,
-    Extended, ///< the full DeltaLab map (input registers, sequence numbers, I/O)
+    /// The DeltaLab map (input registers, sequence numbers, I/O): input register 21 holds a
+    /// version from core::regs::kFirstMapVersion to kMapVersion (RobotFeedback::mapVersion).
+    Extended,
 };
 
 /// One poll's view of the robot. Fields the server does not offer stay zero/false.
@@ -85,13 +87,22 @@ struct RobotFeedback {
     std::uint16_t status = 0;            ///< core::regs::StatusBit flags
     std::uint16_t rejectReason = 0;      ///< core::regs::RejectReason of the last refusal
     std::uint16_t completedSequence = 0; ///< sequence of the last completed move
-    bool effectorOn = false;             ///< coil 0
-    bool reached = false;                ///< coil 1 as read (not yet trusted for any move)
-    bool sensor = false;                 ///< coil 2
+    /// Input register 21 on the extended map (version 2 has HOLD); 0 on the original block.
+    std::uint16_t mapVersion = 0;
+    bool effectorOn = false; ///< coil 0
+    bool reached = false;    ///< coil 1 as read (not yet trusted for any move)
+    bool sensor = false;     ///< coil 2
     std::array<bool, core::regs::kRobotOutputCount> robotOutputs{};     ///< RO[1..8]
     std::array<bool, core::regs::kDigitalOutputCount> digitalOutputs{}; ///< DO[1..16]
     std::array<bool, core::regs::kDigitalInputCount> digitalInputs{};   ///< DI[1..16]
     qint64 timestampMs = 0; ///< when the poll completed (ms since the link started)
+
+    /// The robot has the HOLD coil (core::regs::kCoilHold): map version 2 or later.
+    bool hasHoldCoil() const {
+        return support == MapSupport::Extended && mapVersion >= core::regs::kHoldMapVersion;
+    }
+    /// HOLD is on (status bit 5): the robot stands where a HOLD stopped it.
+    bool held() const { return (status & core::regs::kStatusHeld) != 0; }
 
     /// Where the robot is, as far as it says [deg]: its actual angles (extension block), else
     /// the target it holds (original block); nullopt before either was read. Motion starts

@@ -52,6 +52,15 @@ public:
     /// "reached" at once; `sequence` becomes completedSequence() when this move is reached.
     core::regs::RejectReason setTarget(const std::array<double, 3>& targetDeg,
                                        std::uint16_t sequence = 0);
+    /// HOLD: stops the current move now. Every joint's setpoint brakes from the speed it has,
+    /// the joints together (so the effector stays on its path) and the fastest-stopping one
+    /// at its acceleration limit, and the robot holds where the setpoints stop: targetDeg()
+    /// becomes that pose. reached() stays false, and the move's sequence number is never
+    /// completed, until the next setTarget() (which also ends the hold). At rest, it holds
+    /// where it stands.
+    void hold();
+    /// HOLD is on: hold() was called and no target has been set since.
+    bool held() const { return m_held; }
     /// Per-joint speed limits [deg/s]; 0 = the parameters' default speed. Must be ≥ 0.
     void setSpeedLimits(const std::array<double, 3>& degPerS);
     /// Speed override [%], clamped to 1–100.
@@ -135,6 +144,7 @@ private:
     std::uint16_t m_moveSequence = 0;
     std::uint16_t m_completedSequence = 0;
     bool m_moveCompleted = true;
+    bool m_held = false; ///< HOLD is on (see hold())
     bool m_reached = true;
     bool m_fault = false;
     bool m_sensor = false;
