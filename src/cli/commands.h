@@ -24,6 +24,10 @@ int runDemo(const Tokens& args, std::ostream& out, std::ostream& err);
 int runMove(const Tokens& args, std::ostream& out, std::ostream& err);
 int runReplay(const Tokens& args, std::ostream& out, std::ostream& err);
 int runMonitor(const Tokens& args, std::ostream& out, std::ostream& err);
+/// deltactl stop --host H --port P: HOLD (RobotLink::hold()): the HOLD coil on map version 2,
+/// else the pose the robot reports sent as its target. Exit 0 once the robot acknowledged it,
+/// 3 when it could not be sent or was refused.
+int runStop(const Tokens& args, std::ostream& out, std::ostream& err);
 /// deltactl check PROGRAM.ls [--points FILE.csv]: problems as FILE:LINE:COL: message, exit 2.
 int runCheck(const Tokens& args, std::ostream& out, std::ostream& err);
 /// deltactl run PROGRAM.ls [--points FILE.csv] --host H --port P [--timeout S]: the check, then

@@ -35,6 +35,8 @@ constexpr const char* kMoveUsage =
 constexpr const char* kReplayUsage =
     "deltactl replay FILE.csv --host H --port P [--unit U] [--timeout S] [--loops N] "
     "[--geometry f,e,rf,re] [--limits MIN,MAX]";
+constexpr const char* kStopUsage =
+    "deltactl stop --host H --port P [--unit U] [--timeout S] [--word-order ABCD|CDAB|BADC|DCBA]";
 constexpr const char* kMonitorUsage =
     "deltactl monitor --host H --port P [--unit U] [--count N] [--poll MS] [--timeout S]";
 
@@ -344,6 +346,67 @@ int runMonitor(const Tokens& tokens, std::ostream& out, std::ostream& err) {
     silence.start(link->timeoutMs());
     robot.connectTo(link->settings);
     return loop.exec();
+}
+
+int runStop(const Tokens& tokens, std::ostream& out, std::ostream& err) {
+    const CliArgs args(tokens, robotCommandValueOptions({}), {});
+    if (!args.error().empty() || !args.positionals().empty()) {
+        err << "error: "
+            << (args.error().empty() ? "stop takes no positional arguments" : args.error())
+            << "\nusage: " << kStopUsage << "\n";
+        return kExitBadInput;
+    }
+    std::string error;
+    const auto link = linkOptionsFromArgs(args, 10.0, &error);
+    if (!link) {
+        err << "error: " << error << "\n";
+        return kExitBadInput;
+    }
+
+    AppGuard app;
+    link::RobotLink robot;
+    CommandLoop loop(link->timeoutMs());
+    endOnLinkError(robot, loop.loop(), err);
+    link::RobotLink::HoldMethod method = link::RobotLink::HoldMethod::None;
+    core::JointAngles pose = core::JointAngles::Zero();
+    QObject::connect(&robot, &link::RobotLink::stateChanged, &loop.loop(),
+                     [&](link::LinkState state, const QString&) {
+                         if (state != link::LinkState::Connected ||
+                             method != link::RobotLink::HoldMethod::None) {
+                             return;
+                         }
+                         pose = robot.lastFeedback().poseDeg().value_or(pose);
+                         method = robot.hold();
+                         if (method == link::RobotLink::HoldMethod::None) {
+                             err << "error: the robot's pose is not known; nothing sent\n";
+                             loop.done(kExitCommunication);
+                         }
+                     });
+    QObject::connect(
+        &robot, &link::RobotLink::holdDone, &loop.loop(), [&](bool ok, const QString& why) {
+            if (!ok) {
+                err << "error: the robot did not take the HOLD: " << why.toStdString() << "\n";
+                loop.done(kExitCommunication);
+                return;
+            }
+            if (method == link::RobotLink::HoldMethod::Coil) {
+                out << "held (HOLD coil " << core::regs::kCoilHold << ")\n";
+            } else {
+                out << "held at " << formatValue(pose[0]) << ' ' << formatValue(pose[1]) << ' '
+                    << formatValue(pose[2])
+                    << " (sent as the target: the robot has no HOLD coil)\n";
+            }
+            loop.done(kExitOk);
+        });
+    robot.connectTo(link->settings);
+    const int code = loop.exec();
+    if (loop.timedOut()) {
+        err << "error: timeout after " << formatValue(link->timeoutS) << " s: "
+            << (method == link::RobotLink::HoldMethod::None ? "no connection"
+                                                            : "the HOLD was not acknowledged")
+            << "; link " << describeLink(robot) << "\n";
+    }
+    return code;
 }
 
 } // namespace deltalab::cli

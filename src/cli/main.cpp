@@ -31,6 +31,9 @@ constexpr const char* kUsage =
     "                         check a point list, then move to each point in turn\n"
     "  monitor --host H --port P [--count N] [--poll MS]\n"
     "                         print the robot's angles, position and flags live\n"
+    "  stop --host H --port P [--unit U] [--timeout S]\n"
+    "                         HOLD: halt the robot where it is (the HOLD coil; on a robot\n"
+    "                         without one, its pose sent as the target)\n"
     "  check PROGRAM.ls [--points FILE.csv]\n"
     "                         static check of a program: FILE:LINE:COL: problem\n"
     "  run PROGRAM.ls [--points FILE.csv] --host H --port P [--timeout S] [--time-limit S]\n"
@@ -65,6 +68,7 @@ constexpr Command kCommands[] = {
     {"move", deltalab::cli::runMove},
     {"replay", deltalab::cli::runReplay},
     {"monitor", deltalab::cli::runMonitor},
+    {"stop", deltalab::cli::runStop},
     {"check", deltalab::cli::runCheck},
     {"run", deltalab::cli::runRun},
 };

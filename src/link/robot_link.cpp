@@ -8,6 +8,10 @@ namespace deltalab::link {
 
 namespace {
 
+/// The sequence number of hold()'s pose target: 0 is "no move", so nobody waiting for a move
+/// of their own mistakes it for theirs.
+constexpr quint16 kHoldSequence = 0;
+
 void registerMetaTypes() {
     static const bool done = [] {
         qRegisterMetaType<LinkSettings>();
@@ -40,10 +44,30 @@ RobotLink::RobotLink(QObject* parent)
         m_feedback = f;
         emit feedbackReceived(f);
     });
-    connect(m_worker, &RobotLinkWorker::targetAccepted, this, &RobotLink::targetAccepted);
-    connect(m_worker, &RobotLinkWorker::targetRefused, this, &RobotLink::targetRefused);
+    connect(m_worker, &RobotLinkWorker::targetAccepted, this, [this](quint16 sequence) {
+        if (sequence == kHoldSequence && m_holdTargetPending) {
+            m_holdTargetPending = false;
+            emit holdDone(true, {});
+        }
+        emit targetAccepted(sequence);
+    });
+    connect(m_worker, &RobotLinkWorker::targetRefused, this,
+            [this](quint16 sequence, int code, const QString& reason) {
+                if (sequence == kHoldSequence && m_holdTargetPending) {
+                    m_holdTargetPending = false;
+                    emit holdDone(false, reason);
+                }
+                emit targetRefused(sequence, code, reason);
+            });
     connect(m_worker, &RobotLinkWorker::positionReached, this, &RobotLink::positionReached);
-    connect(m_worker, &RobotLinkWorker::coilWritten, this, &RobotLink::coilWritten);
+    connect(m_worker, &RobotLinkWorker::coilWritten, this,
+            [this](int address, bool on, bool ok, const QString& error, quint64 id) {
+                if (id == m_holdCoilId) {
+                    m_holdCoilId = 0;
+                    emit holdDone(ok, error);
+                }
+                emit coilWritten(address, on, ok, error, id);
+            });
     connect(m_worker, &RobotLinkWorker::holdingRegistersRead, this,
             &RobotLink::holdingRegistersRead);
     connect(m_worker, &RobotLinkWorker::holdingRegistersWritten, this,
@@ -124,6 +148,23 @@ void RobotLink::setPollInterval(int milliseconds) {
         Qt::QueuedConnection);
 }
 
+RobotLink::HoldMethod RobotLink::hold() {
+    if (m_state != LinkState::Connected) {
+        return HoldMethod::None;
+    }
+    if (m_feedback.hasHoldCoil()) {
+        m_holdCoilId = writeCoil(core::regs::kCoilHold, true);
+        return HoldMethod::Coil;
+    }
+    const std::optional<core::JointAngles> pose = m_feedback.poseDeg();
+    if (!pose) {
+        return HoldMethod::None;
+    }
+    m_holdTargetPending = true;
+    sendJointTarget(*pose, Eigen::Vector3d::Zero(), kHoldSequence);
+    return HoldMethod::PoseTarget;
+}
+
 quint16 RobotLink::nextSequence() {
     m_sequence = static_cast<quint16>(m_sequence + 1);
     if (m_sequence == 0) {
@@ -135,6 +176,11 @@ quint16 RobotLink::nextSequence() {
 void RobotLink::onWorkerStateChanged(LinkState state, const QString& reason) {
     m_state = state;
     m_stateReason = reason;
+    if (state != LinkState::Connected && m_holdTargetPending) {
+        // A target not yet acknowledged when the link drops is discarded by the worker.
+        m_holdTargetPending = false;
+        emit holdDone(false, reason.isEmpty() ? QString::fromLatin1(toString(state)) : reason);
+    }
     if (state != LinkState::Connected) {
         m_support = state == LinkState::Disconnected ? MapSupport::Unknown : m_support;
     }

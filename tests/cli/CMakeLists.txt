@@ -8,6 +8,7 @@ if(TARGET deltasim)
         test_cli_inputs.cpp
         test_link_commands.cpp
         test_run_command.cpp
+        test_stop_command.cpp
         test_wire_order.cpp)
 endif()
 add_executable(deltalab_cli_tests ${DELTALAB_CLI_TESTS})

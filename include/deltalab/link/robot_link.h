@@ -78,6 +78,21 @@ public:
     /// the answer always comes, ok = false when not Connected or lost with the connection.
     quint64 writeHoldingRegisters(int address, const QVector<quint16>& values);
 
+    /// How hold() stops the robot.
+    enum class HoldMethod {
+        None,       ///< nothing sent: not Connected, or the robot's pose is not known yet
+        Coil,       ///< the HOLD coil (core::regs::kCoilHold, map version 2)
+        PoseTarget, ///< the pose the robot reports, sent as its target (sequence 0)
+    };
+    /// HOLD: stops the robot where it is (docs/register-map.md, coil 10). On map version 2 it
+    /// writes the HOLD coil, which the robot obeys at once (it brakes at its acceleration limits
+    /// and holds; "reached" stays 0 until the next target). On map version 1 and the original
+    /// block, which have no such coil, it sends the pose the robot reports as the target: the
+    /// actual angles on version 1; on the original block, which reports none, the target the
+    /// robot holds. It goes to the wire in its place after what was issued before it. Every
+    /// call that returns other than None is answered by one holdDone().
+    HoldMethod hold();
+
     /// A fresh sequence number for a move (1…65535, never 0), for callers that jog.
     quint16 nextSequence();
 
@@ -109,6 +124,9 @@ signals:
     /// timeout, not connected) and a one-line `error`.
     void holdingRegistersWritten(quint64 requestId, bool ok, int exceptionCode,
                                  const QString& error);
+    /// The answer to hold(): the robot acknowledged the HOLD coil or the pose target (ok), or
+    /// refused it / the link lost it, with a one-line `error`.
+    void holdDone(bool ok, const QString& error);
     void trafficLogged(const deltalab::link::TrafficEntry& entry);
     /// What the robot answered when it went wrong, in one sentence: "unit 7 does not answer
     /// (exception 0B, gateway target failed to respond)", "the robot answered exception 04
@@ -128,7 +146,9 @@ private:
     RobotFeedback m_feedback;
     QString m_lastError;
     quint16 m_sequence = 0;
-    quint64 m_nextReadId = 1; ///< ids of readHoldingRegisters() and writeHoldingRegisters()
+    quint64 m_holdCoilId = 0;         ///< the pending hold()'s coil write, 0 when none
+    bool m_holdTargetPending = false; ///< a hold()'s pose target awaits its acknowledgement
+    quint64 m_nextReadId = 1;         ///< ids of readHoldingRegisters() and writeHoldingRegisters()
 };
 
 } // namespace deltalab::link
