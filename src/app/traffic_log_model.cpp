@@ -48,7 +48,14 @@ void TrafficLogModel::setCapacity(int rows) {
     }
 }
 
+int TrafficLogModel::trimBatch() const {
+    return m_capacity / kTrimDivisor;
+}
+
 void TrafficLogModel::dropOldest(int count) {
+    if (count <= 0) {
+        return;
+    }
     beginRemoveRows({}, 0, count - 1);
     m_rows.erase(m_rows.begin(), m_rows.begin() + count);
     endRemoveRows();
@@ -65,7 +72,9 @@ void TrafficLogModel::append(const QVector<link::TrafficEntry>& entries, regs::W
     m_dropped += static_cast<quint64>(skipped);
     const int excess = static_cast<int>(m_rows.size()) + fresh - m_capacity;
     if (excess > 0) {
-        dropOldest(excess);
+        // A whole batch at once: every removal costs the proxy and the view a pass over all
+        // their rows, so a full buffer pays it once per trimBatch() entries, not per append.
+        dropOldest(std::min(static_cast<int>(m_rows.size()), std::max(excess, trimBatch())));
     }
     const int first = static_cast<int>(m_rows.size());
     beginInsertRows({}, first, first + fresh - 1);

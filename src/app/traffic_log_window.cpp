@@ -91,7 +91,7 @@ TrafficLogWindow::TrafficLogWindow(RobotSession& session, QWidget* parent)
             &TrafficLogWindow::onTrafficLogged);
     m_flushTimer.setInterval(kFlushIntervalMs);
     connect(&m_flushTimer, &QTimer::timeout, this, &TrafficLogWindow::flush);
-    m_flushTimer.start();
+    // The timer runs only while the window is shown (showEvent, hideEvent).
     updateStatus();
 }
 
@@ -101,13 +101,27 @@ void TrafficLogWindow::setSaveFileChooser(FileChooser chooser) {
     m_saveChooser = std::move(chooser);
 }
 
+int TrafficLogWindow::pendingLimit() const {
+    return m_model->capacity() + m_model->capacity() / 8 + 1;
+}
+
+void TrafficLogWindow::showEvent(QShowEvent* event) {
+    QWidget::showEvent(event);
+    flush(); // what came while hidden
+    m_flushTimer.start();
+}
+
+void TrafficLogWindow::hideEvent(QHideEvent* event) {
+    m_flushTimer.stop();
+    QWidget::hideEvent(event);
+}
+
 void TrafficLogWindow::onTrafficLogged(const link::TrafficEntry& entry) {
     m_pending.push_back(entry);
-    // Paused for long: keep the newest entries only (the buffer would drop the rest anyway).
-    // Trimmed in bulk, so each entry costs O(1) on average.
-    const qsizetype capacity = m_model->capacity();
-    if (m_pending.size() > 2 * capacity) {
-        m_pending.remove(0, m_pending.size() - capacity);
+    // Hidden or paused for long: keep the newest entries only (the buffer would drop the rest
+    // anyway). Trimmed in bulk, so each entry costs O(1) on average.
+    if (m_pending.size() > pendingLimit()) {
+        m_pending.remove(0, m_pending.size() - m_model->capacity());
     }
 }
 
@@ -239,8 +253,12 @@ void TrafficLogWindow::updateStatus() {
         text += QStringLiteral(". ") + m_message;
     }
     m_ui->statusLabel->setText(text);
-    m_ui->statusLabel->setStyleSheet(
-        m_messageIsError && !m_message.isEmpty() ? toneStyle(Tone::Error) : QString());
+    // setStyleSheet re-polishes even when nothing changed: only on a change (flushes are 10/s).
+    const QString style =
+        m_messageIsError && !m_message.isEmpty() ? toneStyle(Tone::Error) : QString();
+    if (m_ui->statusLabel->styleSheet() != style) {
+        m_ui->statusLabel->setStyleSheet(style);
+    }
 }
 
 } // namespace deltalab::app

@@ -187,6 +187,40 @@ TEST_F(TrafficLogWindowTest, PauseHoldsTheTableAndResumeCatchesUp) {
     EXPECT_EQ(w.model().rowCount(), 0);
 }
 
+TEST_F(TrafficLogWindowTest, AHiddenLogDoesNoTableWorkAndShowsTheNewestEntriesWhenOpened) {
+    // The default layout keeps the Traffic log hidden for a whole lab session: the link's
+    // entries must not cost it a table insert, a trim or a view update each, only a bounded
+    // queue of the newest ones, which appear at once when the window is opened.
+    TrafficLogWindow w(session); // never shown yet
+    w.model().setCapacity(40);
+    QSignalSpy arrived(&session.link(), &link::RobotLink::trafficLogged);
+    QSignalSpy inserted(&w.model(), &QAbstractItemModel::rowsInserted);
+    QSignalSpy removed(&w.model(), &QAbstractItemModel::rowsRemoved);
+    ASSERT_EVENTUALLY(arrived.size() >= 200, 20000); // five times the capacity
+    EXPECT_EQ(inserted.size(), 0);
+    EXPECT_EQ(removed.size(), 0);
+    EXPECT_EQ(w.model().rowCount(), 0);
+    EXPECT_LE(w.pendingCount(), w.pendingLimit());
+    EXPECT_GE(w.pendingCount(), w.model().capacity());
+
+    w.show();
+    ASSERT_EQ(w.model().rowCount(), w.model().capacity());
+    EXPECT_EQ(inserted.size(), 1); // one batch
+    EXPECT_EQ(w.pendingCount(), 0);
+    // The newest entry the link reported is the last row.
+    const auto last = arrived.last().at(0).value<link::TrafficEntry>();
+    EXPECT_EQ(w.model().entry(w.model().rowCount() - 1).timestampMs, last.timestampMs);
+    // Shown, it follows the traffic again.
+    const int before = static_cast<int>(inserted.size());
+    ASSERT_EVENTUALLY(inserted.size() > before, 5000);
+    // Hidden again, it stops.
+    w.hide();
+    const qsizetype atHide = inserted.size();
+    const qsizetype arrivedAtHide = arrived.size();
+    ASSERT_EVENTUALLY(arrived.size() >= arrivedAtHide + 30, 10000);
+    EXPECT_EQ(inserted.size(), atHide);
+}
+
 // ---- the model on its own ----
 
 TEST(TrafficLogModel, DecodesFloatsInTheWordOrderWhereTheMapHasFloats) {
@@ -272,6 +306,37 @@ TEST(TrafficLogModel, KeepsTheNewestEntriesWithinItsCapacity) {
     model.clear();
     EXPECT_EQ(model.rowCount(), 0);
     EXPECT_EQ(model.droppedCount(), 0u);
+}
+
+TEST(TrafficLogModel, AFullBufferDropsItsOldestRowsInBatches) {
+    // Polls arrive three entries at a time; each removal costs a proxy and a view a pass over
+    // all their rows, so a full buffer must not remove rows on every append.
+    TrafficLogModel model;
+    model.setCapacity(100);
+    ASSERT_EQ(model.trimBatch(), 5);
+    QSignalSpy removed(&model, &QAbstractItemModel::rowsRemoved);
+    int appended = 0;
+    for (int i = 0; i < 400; ++i) {
+        QVector<TrafficEntry> batch(3);
+        for (TrafficEntry& e : batch) {
+            e.functionCode = 4;
+            e.address = appended++;
+            e.ok = true;
+        }
+        model.append(batch, regs::WordOrder::ABCD);
+        ASSERT_LE(model.rowCount(), model.capacity());
+        if (appended >= model.capacity()) {
+            ASSERT_GE(model.rowCount(), model.capacity() - model.trimBatch());
+        }
+        // The newest entry is always the last row, and the rows are in order.
+        ASSERT_EQ(model.entry(model.rowCount() - 1).address, appended - 1);
+        ASSERT_EQ(model.entry(0).address, appended - model.rowCount());
+    }
+    const auto dropped = static_cast<qsizetype>(model.droppedCount());
+    EXPECT_EQ(dropped, appended - model.rowCount());
+    // 1100 rows dropped: in removals of at least trimBatch() rows, not one per append (300).
+    EXPECT_LE(removed.size(), dropped / model.trimBatch());
+    EXPECT_GE(removed.size(), dropped / (model.trimBatch() + 2));
 }
 
 } // namespace

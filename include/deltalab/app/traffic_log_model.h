@@ -2,7 +2,9 @@
 
 /// TrafficLogModel: the Modbus requests and replies the RobotLink reported (link::TrafficEntry),
 /// as a table for the Traffic log window — time, function, address, count, values decoded,
-/// result, round-trip time. A bounded ring buffer: beyond capacity() the oldest rows go.
+/// result, round-trip time. A bounded buffer: it never holds more than capacity() rows; when an
+/// append would overflow it, the oldest rows go, at least trimBatch() of them at once (so a
+/// full buffer holds between capacity() − trimBatch() and capacity() rows).
 ///
 /// Values are decoded once, when an entry is appended, in the word order it was sent with:
 /// registers that are float pairs in the register map (core::regs::startsFloat — targets,
@@ -40,12 +42,16 @@ public:
     };
 
     static constexpr int kDefaultCapacity = 10000;
+    /// A full buffer drops capacity() / kTrimDivisor rows at a time (500 of the default).
+    static constexpr int kTrimDivisor = 20;
 
     explicit TrafficLogModel(QObject* parent = nullptr);
 
     /// Most rows kept (≥ 1); shrinking drops the oldest at once.
     void setCapacity(int rows);
     int capacity() const { return m_capacity; }
+    /// Fewest rows an overflowing append drops: capacity() / kTrimDivisor.
+    int trimBatch() const;
 
     /// Appends `entries` (sent with `order`), dropping the oldest rows beyond capacity.
     void append(const QVector<link::TrafficEntry>& entries, core::regs::WordOrder order);

@@ -9,7 +9,11 @@
 ///
 /// Cheap at 60+ entries/s: the link's entries are collected in a vector and appended to the
 /// model in one batch per kFlushIntervalMs; the table follows the newest row unless the user
-/// scrolled up; column widths are fixed (no per-row size measuring).
+/// scrolled up; column widths are fixed (no per-row size measuring); a full buffer drops its
+/// oldest rows in batches (TrafficLogModel::trimBatch()). While the window is hidden (the
+/// default layout) it does no table work at all: the flush timer stops, the entries wait as
+/// they came (at most pendingLimit(), the newest kept, trimmed in bulk) and go into the table
+/// when it is shown.
 ///
 /// Threading: GUI thread only; the entries come from RobotLink::trafficLogged (queued from the
 /// link thread). The file chooser is injectable (docs/design.md §9: a modal dialog blocks a test);
@@ -55,8 +59,11 @@ public:
     /// The rows shown (filtered).
     TrafficLogFilter& filter() { return *m_filter; }
     bool isPaused() const { return m_paused; }
-    /// Entries received and not yet in the table (between flushes, or while paused).
+    /// Entries received and not yet in the table (between flushes, or while paused or hidden).
     int pendingCount() const { return static_cast<int>(m_pending.size()); }
+    /// Most entries kept waiting: the model's capacity and an eighth more (so that trimming
+    /// the oldest happens in bulk).
+    int pendingLimit() const;
     /// The status line's text (also what tests check).
     QString statusText() const;
 
@@ -72,6 +79,10 @@ public slots:
     /// Moves the collected entries into the table now (the timer does it every
     /// kFlushIntervalMs).
     void flush();
+
+protected:
+    void showEvent(QShowEvent* event) override;
+    void hideEvent(QHideEvent* event) override;
 
 private:
     void onTrafficLogged(const link::TrafficEntry& entry);
