@@ -118,7 +118,12 @@ TEST(DeltasimMemory, StaysFlatUnderAClientThatNeverReadsItsReplies) {
                 static_cast<long long>(kFlood.count()));
     EXPECT_FALSE(closed) << "the server is not to close it before the unread timeout";
     EXPECT_GT(sent, std::size_t{64 * 1024}) << "the flood did reach the server";
-    EXPECT_LT(peakKiB - *idleKiB, 4 * 1024) << "memory stays within 4 MiB of the idle size";
+    // The replies to what was sent come to about 76 MiB: without back-pressure the process
+    // holds most of them. Measured with it: +20 KiB (RelWithDebInfo), +3.1 MiB under ASan (its
+    // 1 MiB quarantine and per-allocation bookkeeping).
+    const long boundKiB = kAddressSanitizer ? 12 * 1024 : 4 * 1024;
+    EXPECT_LT(peakKiB - *idleKiB, boundKiB)
+        << "memory stays within " << boundKiB / 1024 << " MiB of the idle size";
 }
 
 } // namespace

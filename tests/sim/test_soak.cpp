@@ -458,12 +458,13 @@ TEST(SimSoak, ThirtyClientsAt100HzWhileReplayingNoMissedReplyAndFlatMemory) {
 
     // Memory flat: every connection is open at the first sample and still open at the last, so
     // a request allocates and frees the same blocks and the heap stops growing after the warm-up.
-    // Measured growth: 4 KiB of 12.6 MiB (RelWithDebInfo), 112 KiB of 29 MiB (ASan with the small
-    // quarantine). 1 MiB (8 % of the plain build's RSS) is far above that noise and below what
-    // leaking one heap block per request leaves after the default 45 000 requests (glibc's
-    // smallest chunk is 32 B: 1.4 MiB).
+    // Measured growth over the default 45 000 requests: 0-4 KiB of 12.6 MiB (RelWithDebInfo).
+    // 1 MiB (8 % of that RSS) is far above that noise and below what leaking one heap block per
+    // request would leave (glibc's smallest chunk is 32 B: 1.4 MiB). Under ASan the sanitizer's
+    // own bookkeeping grows by about 30 B a request (1.3 MiB of 30 MiB, with the heap flat:
+    // LeakSanitizer checks it at the exit below), so there the bound only catches gross growth.
     ASSERT_TRUE(baseline && endRss) << "no RSS samples of deltasim (pid " << pid << ")";
-    constexpr long kMaxGrowthKiB = 1024;
+    constexpr long kMaxGrowthKiB = deltalab::test::kAddressSanitizer ? 8 * 1024 : 1024;
     EXPECT_LE(*endRss - *baseline, kMaxGrowthKiB)
         << "deltasim grew from " << *baseline << " KiB to " << *endRss << " KiB";
 

@@ -57,6 +57,22 @@ std::optional<long> residentKiB(qint64 pid);
 /// catches a use right after a free. Builds without ASan ignore the variable.
 QProcessEnvironment memoryMeasuredEnvironment();
 
+/// True in a build under AddressSanitizer (the test and the programs it starts are built
+/// alike). There, RSS also holds the sanitizer's own per-allocation bookkeeping, which grows
+/// slowly with the number of requests served even when the heap does not (LeakSanitizer
+/// checks the heap at exit instead), so RSS bounds are looser.
+#if defined(__SANITIZE_ADDRESS__)
+inline constexpr bool kAddressSanitizer = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+inline constexpr bool kAddressSanitizer = true;
+#else
+inline constexpr bool kAddressSanitizer = false;
+#endif
+#else
+inline constexpr bool kAddressSanitizer = false;
+#endif
+
 /// Absolute path of the pymodbus robot peer script.
 QString robotPeerScript();
 
