@@ -172,7 +172,7 @@ bool ProgrammingWindow::loadFile(const QString& path) {
     return true;
 }
 
-bool ProgrammingWindow::saveFile(const QString& path) {
+bool ProgrammingWindow::saveToFile(const QString& path) {
     QSaveFile file(path);
     if (!file.open(QIODevice::WriteOnly)) {
         setStatus(tr("Cannot write %1: %2").arg(QDir::toNativeSeparators(path), file.errorString()),
@@ -212,7 +212,7 @@ void ProgrammingWindow::onOpen() {
 }
 
 bool ProgrammingWindow::onSave() {
-    return m_path.isEmpty() ? onSaveAs() : saveFile(m_path);
+    return m_path.isEmpty() ? onSaveAs() : saveToFile(m_path);
 }
 
 bool ProgrammingWindow::onSaveAs() {
@@ -225,7 +225,7 @@ bool ProgrammingWindow::onSaveAs() {
     if (QFileInfo(path).suffix().isEmpty()) {
         path += QStringLiteral(".ls");
     }
-    return saveFile(path);
+    return saveToFile(path);
 }
 
 void ProgrammingWindow::checkNow() {

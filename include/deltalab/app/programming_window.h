@@ -60,7 +60,7 @@ public:
     /// Loads a .ls file into the editor; false (reason in the status line) when unreadable.
     bool loadFile(const QString& path);
     /// Writes the editor's text to `path` atomically; false with the reason in the status line.
-    bool saveFile(const QString& path);
+    bool saveToFile(const QString& path);
 
     CodeEditor& editor() { return *m_editor; }
     const link::ProgramDriver& driver() const { return *m_driver; }
