@@ -256,7 +256,8 @@ void BM_CycleLink(benchmark::State& state, bool callerView) {
         for (int i = 0; i < kCycles; ++i) {
             const auto& pose = kPoses[static_cast<std::size_t>(i % 2)];
             const std::size_t first = traffic.size();
-            const quint16 sequence = link.nextSequence();
+            // The bench is the link's only client: its own numbers, 1…65535.
+            const quint16 sequence = static_cast<quint16>(i % 65535 + 1);
             const auto t0 = Clock::now();
             link.sendJointTarget({pose[0], pose[1], pose[2]}, Eigen::Vector3d::Zero(), sequence);
             // The FC16 of this target, then the first FC04 sent after it.
@@ -313,7 +314,7 @@ void BM_JogLink(benchmark::State& state) {
             const float theta1 = 10.0f + 0.01f * static_cast<float>((base + sent) % 5000);
             sentAt[theta1] = Clock::now();
             link.sendJointTarget({theta1, 20.0, 30.0}, Eigen::Vector3d::Zero(),
-                                 link.nextSequence());
+                                 static_cast<quint16>((base + sent) % 65535 + 1));
             ++sent;
         });
         tick.start(kJogPeriodMs);

@@ -102,6 +102,8 @@ ControlWindow::ControlWindow(RobotSession& session, QWidget* parent)
     connect(&m_session, &RobotSession::lastTargetAdopted, this, &ControlWindow::showLastTarget);
     connect(&m_session.link(), &link::RobotLink::feedbackReceived, this,
             &ControlWindow::onFeedback);
+    connect(&m_session.motion(), &link::MotionControl::motionOwnerChanged, this,
+            &ControlWindow::onMotionOwnerChanged);
 
     applyGeometry(m_session.geometry());
 }
@@ -167,6 +169,10 @@ Eigen::Vector3d ControlWindow::speeds(Mode mode) const {
 void ControlWindow::sendFromJoint() {
     const core::JointAngles angles(m_joint[0].spin->value(), m_joint[1].spin->value(),
                                    m_joint[2].spin->value());
+    if (const QString busy = m_session.jogRefusal(); !busy.isEmpty()) {
+        markInvalid(Mode::Joint, -1, busy); // a jog then stops at the last target
+        return;
+    }
     const core::FkResult r = m_session.sendJointTarget(angles, speeds(Mode::Joint));
     if (!r.ok()) {
         markInvalid(Mode::Joint, r.joint - 1,
@@ -179,6 +185,10 @@ void ControlWindow::sendFromJoint() {
 void ControlWindow::sendFromWorld() {
     const core::Position p(m_world[0].spin->value(), m_world[1].spin->value(),
                            m_world[2].spin->value());
+    if (const QString busy = m_session.jogRefusal(); !busy.isEmpty()) {
+        markInvalid(Mode::World, -1, busy);
+        return;
+    }
     const core::IkResult r = m_session.sendWorldTarget(p, speeds(Mode::World));
     if (!r.ok()) {
         // A world pose fails as a whole: every coordinate field is marked.
@@ -279,6 +289,23 @@ void ControlWindow::onFeedback(const link::RobotFeedback& f) {
     const bool reached = f.hasActuals ? (f.status & core::regs::kStatusReached) != 0 : f.reached;
     m_ui->reachedLamp->setText(reached ? QStringLiteral("● reached") : QStringLiteral("○ moving"));
     m_ui->reachedLamp->setStyleSheet(toneStyle(reached ? Tone::Good : Tone::Pending));
+}
+
+void ControlWindow::onMotionOwnerChanged() {
+    const QString busy = m_session.jogRefusal();
+    const bool locked = !busy.isEmpty();
+    if (locked) {
+        stopJog();
+        m_ui->modeTabs->setEnabled(false);
+        showBusyReason(m_ui->modeTabs, tr("%1: jogging is off until it ends").arg(busy));
+        m_ui->statusLine->setStyleSheet(toneStyle(Tone::Pending));
+        m_ui->statusLine->setText(tr("%1: jogging is off until it ends").arg(busy));
+    } else if (m_motionLocked) {
+        m_ui->modeTabs->setEnabled(true);
+        showBusyReason(m_ui->modeTabs, {});
+        showLastTarget(); // where the session says the robot is (it adopted its pose)
+    }
+    m_motionLocked = locked;
 }
 
 void ControlWindow::saveAsPoint() {

@@ -135,6 +135,15 @@ PositionWindow::PositionWindow(RobotSession& session, QWidget* parent)
     link::ReplayDriver& replay = m_session.replay();
     connect(&replay, &link::ReplayDriver::replayEvent, this, &PositionWindow::onReplayEvent);
     connect(&replay, &link::ReplayDriver::replayEnded, this, &PositionWindow::onReplayEnded);
+    // Send and Go to are off while another source moves the robot, saying which.
+    connect(&m_session.motion(), &link::MotionControl::motionOwnerChanged, this,
+            [this](link::MotionSource owner, const QString& reason) {
+                if (owner != link::MotionSource::None && owner != link::MotionSource::Replay &&
+                    !m_session.replay().engine().active()) {
+                    setStatus(reason);
+                }
+                updateControls();
+            });
 
     updateFileLabel();
     updateControls();
@@ -379,6 +388,10 @@ void PositionWindow::goToSelected() {
         setStatus(tr("%1 not sent: not connected to a robot").arg(label), true);
         return;
     }
+    if (const QString busy = m_session.jogRefusal(); !busy.isEmpty()) {
+        setStatus(tr("%1 not sent: %2").arg(label, busy), true);
+        return;
+    }
     const core::FkResult fk = m_session.sendJointTarget(point.anglesDeg, point.speedsDegPerS);
     if (!fk.ok()) {
         setStatus(tr("%1 not sent: %2").arg(label, toQString(m_session.kinematics().describe(fk))),
@@ -419,6 +432,10 @@ void PositionWindow::send() {
         break;
     case core::ReplayResult::InvalidPoint:
         // The engine reported Failed (status line and selection set in onReplayEvent/Ended).
+        break;
+    case core::ReplayResult::Busy:
+        setStatus(tr("Not sent: %1").arg(m_session.motion().refusal(link::MotionSource::Replay)),
+                  true);
         break;
     }
     updateControls();
@@ -525,8 +542,13 @@ void PositionWindow::updateControls() {
     m_ui->moveUpButton->setEnabled(editable && row > 0);
     m_ui->moveDownButton->setEnabled(editable && row >= 0 && row < rows - 1);
     m_ui->touchUpButton->setEnabled(editable && row >= 0);
-    m_ui->goToButton->setEnabled(editable && row >= 0);
-    m_ui->sendButton->setEnabled(editable && rows > 0);
+    // Go to is a jog; Send starts the replay: each only while no other source moves the robot.
+    const QString jogBusy = m_session.jogRefusal();
+    const QString replayBusy = m_session.motion().refusal(link::MotionSource::Replay);
+    m_ui->goToButton->setEnabled(editable && row >= 0 && jogBusy.isEmpty());
+    showBusyReason(m_ui->goToButton, jogBusy);
+    m_ui->sendButton->setEnabled(editable && rows > 0 && replayBusy.isEmpty());
+    showBusyReason(m_ui->sendButton, replayBusy);
     m_ui->loopsSpinBox->setEnabled(editable);
     m_ui->pauseButton->setEnabled(state == core::ReplayState::Running);
     m_ui->resumeButton->setEnabled(state == core::ReplayState::Pausing ||

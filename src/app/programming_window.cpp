@@ -66,7 +66,7 @@ ProgrammingWindow::ProgrammingWindow(RobotSession& session, QWidget* parent)
     : QWidget(parent)
     , m_session(session)
     , m_ui(std::make_unique<Ui::ProgrammingWindow>())
-    , m_driver(std::make_unique<link::ProgramDriver>(session.link(), session.kinematics()))
+    , m_driver(std::make_unique<link::ProgramDriver>(session.motion(), session.kinematics()))
     , m_openChooser(openFileDialog())
     , m_saveChooser(saveFileDialog())
     , m_unsavedQuestion(unsavedChangesDialog(tr("Programming"),
@@ -124,6 +124,14 @@ ProgrammingWindow::ProgrammingWindow(RobotSession& session, QWidget* parent)
             });
     connect(&m_session.link(), &link::RobotLink::stateChanged, this,
             [this](link::LinkState, const QString&) { updateButtons(); });
+    // Run and Step are off while another source moves the robot, saying which.
+    connect(&m_session.motion(), &link::MotionControl::motionOwnerChanged, this,
+            [this](link::MotionSource owner, const QString& reason) {
+                if (owner != link::MotionSource::None && owner != link::MotionSource::Program) {
+                    setStatus(reason);
+                }
+                updateButtons();
+            });
 
     updateFileLabel();
     refreshRegisters();
@@ -351,9 +359,11 @@ bool ProgrammingWindow::startProgram(bool paused) {
     const core::tp::RunResult r =
         m_driver->start(parsed.program, m_session.points().points(), loader, paused);
     if (r != core::tp::RunResult::Ok) {
-        setStatus(tr("The program could not start (%1).")
-                      .arg(r == core::tp::RunResult::LinkDown ? tr("link down") : tr("busy")),
-                  true);
+        const QString why = r == core::tp::RunResult::LinkDown ? tr("link down")
+                            : r == core::tp::RunResult::Busy
+                                ? m_session.motion().refusal(link::MotionSource::Program).toLower()
+                                : tr("busy");
+        setStatus(tr("The program could not start (%1).").arg(why), true);
         return false;
     }
     m_editor->setReadOnly(true);
@@ -464,9 +474,17 @@ void ProgrammingWindow::updateButtons() {
     const core::tp::RunState state = m_driver->runner().state();
     const bool active = m_driver->runner().active();
     const bool connected = m_session.link().state() == link::LinkState::Connected;
-    m_ui->runButton->setEnabled(connected && (!active || state == core::tp::RunState::Paused));
+    // Another source moving the robot keeps a program from starting (not from resuming: a
+    // paused program still owns the robot).
+    const QString busy = m_session.motion().refusal(link::MotionSource::Program);
+    const bool free = busy.isEmpty();
+    m_ui->runButton->setEnabled(connected && free &&
+                                (!active || state == core::tp::RunState::Paused));
+    showBusyReason(m_ui->runButton, busy);
+    showBusyReason(m_ui->stepButton, busy);
     m_ui->runButton->setText(state == core::tp::RunState::Paused ? tr("Resume") : tr("Run"));
-    m_ui->stepButton->setEnabled(connected && (!active || state == core::tp::RunState::Paused));
+    m_ui->stepButton->setEnabled(connected && free &&
+                                 (!active || state == core::tp::RunState::Paused));
     m_ui->pauseButton->setEnabled(state == core::tp::RunState::Running);
     m_ui->abortButton->setEnabled(active);
     m_ui->openButton->setEnabled(!active);

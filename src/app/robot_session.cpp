@@ -19,6 +19,21 @@ RobotSession::RobotSession(QObject* parent)
             emit lastTargetAdopted(m_lastTarget);
         }
     });
+    // A replay or a program leaves the robot elsewhere than the last jog: the next jog starts
+    // where the robot is, not from a stale target.
+    connect(&m_motion, &link::MotionControl::motionOwnerChanged, this,
+            [this, previous = link::MotionSource::None](link::MotionSource owner) mutable {
+                const bool handedBack = owner == link::MotionSource::None &&
+                                        previous != link::MotionSource::None &&
+                                        previous != link::MotionSource::Jog;
+                previous = owner;
+                if (handedBack) {
+                    if (const auto pose = m_link.lastFeedback().poseDeg()) {
+                        m_lastTarget = *pose;
+                        emit lastTargetAdopted(m_lastTarget);
+                    }
+                }
+            });
 }
 
 RobotSession::~RobotSession() {
@@ -139,9 +154,13 @@ core::FkResult RobotSession::sendJointTarget(const core::JointAngles& anglesDeg,
         emit targetRejected(QString::fromStdString(m_kinematics.describe(fk)));
         return fk;
     }
+    const quint16 sequence =
+        m_motion.sendJointTarget(link::MotionSource::Jog, anglesDeg, speedsDegPerS);
+    if (sequence == 0) {
+        emit targetRejected(jogRefusal());
+        return fk;
+    }
     m_lastTarget = anglesDeg;
-    const quint16 sequence = m_link.nextSequence();
-    m_link.sendJointTarget(anglesDeg, speedsDegPerS, sequence);
     emit targetSent(anglesDeg, sequence);
     return fk;
 }
@@ -153,9 +172,13 @@ core::IkResult RobotSession::sendWorldTarget(const core::Position& positionMm,
         emit targetRejected(QString::fromStdString(m_kinematics.describe(ik)));
         return ik;
     }
+    const quint16 sequence =
+        m_motion.sendJointTarget(link::MotionSource::Jog, ik.angles, speedsDegPerS);
+    if (sequence == 0) {
+        emit targetRejected(jogRefusal());
+        return ik;
+    }
     m_lastTarget = ik.angles;
-    const quint16 sequence = m_link.nextSequence();
-    m_link.sendJointTarget(ik.angles, speedsDegPerS, sequence);
     emit targetSent(ik.angles, sequence);
     return ik;
 }

@@ -1,4 +1,6 @@
 #include <QLabel>
+#include <QVariant>
+#include <QWidget>
 
 #include <deltalab/app/status_line.h>
 
@@ -28,6 +30,19 @@ QString toneStyle(Tone tone) {
 void showStatus(QLabel* label, const QString& text, Tone tone) {
     label->setText(text);
     label->setStyleSheet(toneStyle(tone));
+}
+
+void showBusyReason(QWidget* control, const QString& reason) {
+    static const char* const kOwnTip = "deltalabOwnToolTip";
+    if (!control->property(kOwnTip).isValid()) {
+        control->setProperty(kOwnTip, control->toolTip());
+    }
+    const QString own = control->property(kOwnTip).toString();
+    if (reason.isEmpty()) {
+        control->setToolTip(own);
+    } else {
+        control->setToolTip(own.isEmpty() ? reason : own + QLatin1Char('\n') + reason);
+    }
 }
 
 } // namespace deltalab::app

@@ -38,6 +38,8 @@ const char* toString(ReplayResult result) {
         return "the point list is empty";
     case ReplayResult::InvalidPoint:
         return "a point is not usable";
+    case ReplayResult::Busy:
+        return "another source moves the robot";
     }
     return "?";
 }

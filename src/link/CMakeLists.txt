@@ -2,12 +2,14 @@
 set(CMAKE_AUTOMOC ON)
 # Headers with a Q_OBJECT are listed so that AUTOMOC sees them.
 add_library(deltalab_link
+    motion_control.cpp
     program_driver.cpp
     replay_driver.cpp
     robot_link.cpp
     robot_link_worker.cpp
     robot_link_worker.h
     ${PROJECT_SOURCE_DIR}/include/deltalab/link/link_types.h
+    ${PROJECT_SOURCE_DIR}/include/deltalab/link/motion_control.h
     ${PROJECT_SOURCE_DIR}/include/deltalab/link/program_driver.h
     ${PROJECT_SOURCE_DIR}/include/deltalab/link/replay_driver.h
     ${PROJECT_SOURCE_DIR}/include/deltalab/link/robot_link.h)

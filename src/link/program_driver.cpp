@@ -27,10 +27,17 @@ QString withLine(const core::tp::RunError& e) {
 
 ProgramDriver::ProgramDriver(RobotLink& link, const core::DeltaKinematics& kinematics,
                              core::tp::RunnerOptions options, QObject* parent)
+    : ProgramDriver(*new MotionControl(link), kinematics, options, parent) {
+    m_ownMotion.reset(&m_motion);
+}
+
+ProgramDriver::ProgramDriver(MotionControl& motion, const core::DeltaKinematics& kinematics,
+                             core::tp::RunnerOptions options, QObject* parent)
     : QObject(parent)
-    , m_link(link)
+    , m_motion(motion)
+    , m_link(motion.link())
     , m_options(options)
-    , m_linkUp(link.state() == LinkState::Connected) {
+    , m_linkUp(m_link.state() == LinkState::Connected) {
     qRegisterMetaType<core::tp::RunEvent>();
     qRegisterMetaType<core::tp::RunState>();
     makeRunner(kinematics);
@@ -124,11 +131,8 @@ RunResult ProgramDriver::start(const core::tp::Program& program, const core::Poi
     if (m_runner->active()) {
         return RunResult::InvalidState;
     }
-    // Continue after both the robot's last completed move and this driver's last target (an
-    // aborted run's hold target may still be on its way).
-    const quint16 completed = m_link.lastFeedback().completedSequence;
-    if (static_cast<quint16>(completed - m_linkSequence) < 32768u) {
-        m_linkSequence = completed;
+    if (!m_motion.acquire(MotionSource::Program)) {
+        return RunResult::Busy;
     }
     m_sequences.clear();
     m_outputWrites.clear();
@@ -142,6 +146,7 @@ RunResult ProgramDriver::start(const core::tp::Program& program, const core::Poi
     }
     const RunResult r = m_runner->start(program, points, std::move(loader), startPaused);
     if (r != RunResult::Ok) {
+        m_motion.release(MotionSource::Program);
         return r;
     }
     m_endReason = EndReason::None;
@@ -188,26 +193,29 @@ void ProgramDriver::onTick() {
 
 void ProgramDriver::sendJointTarget(const core::JointAngles& targetDeg,
                                     const Eigen::Vector3d& speedsDegPerS, std::uint16_t sequence) {
-    m_linkSequence = static_cast<quint16>(m_linkSequence == 65535 ? 1 : m_linkSequence + 1);
-    m_sequences[m_linkSequence] = sequence;
+    const quint16 linkSequence =
+        m_motion.sendJointTarget(MotionSource::Program, targetDeg, speedsDegPerS);
+    if (linkSequence == 0) {
+        return; // the program owns the robot while it runs: cannot happen
+    }
+    m_sequences[linkSequence] = sequence;
     while (m_sequences.size() > kRememberedSequences) {
         // Evict the oldest: the one furthest behind the newest (numbers wrap).
         auto oldest = m_sequences.begin();
         for (auto it = m_sequences.begin(); it != m_sequences.end(); ++it) {
-            if (static_cast<quint16>(m_linkSequence - it->first) >
-                static_cast<quint16>(m_linkSequence - oldest->first)) {
+            if (static_cast<quint16>(linkSequence - it->first) >
+                static_cast<quint16>(linkSequence - oldest->first)) {
                 oldest = it;
             }
         }
         m_sequences.erase(oldest);
     }
-    m_lastLinkSequence = m_linkSequence;
+    m_lastLinkSequence = linkSequence;
     m_commanded = targetDeg;
     m_moving = true;
     if (m_motionTimeoutMs > 0) {
         m_motionTimer.start(m_motionTimeoutMs);
     }
-    m_link.sendJointTarget(targetDeg, speedsDegPerS, m_linkSequence);
 }
 
 std::uint16_t ProgramDriver::runnerSequence(quint16 linkSequence) const {
@@ -316,9 +324,9 @@ void ProgramDriver::holdRobot() {
     }
     m_moving = false;
     m_motionTimer.stop();
-    m_linkSequence = static_cast<quint16>(m_linkSequence == 65535 ? 1 : m_linkSequence + 1);
-    m_lastLinkSequence = m_linkSequence; // not the runner's: its events are ignored
-    m_link.sendJointTarget(f.anglesDeg, Eigen::Vector3d::Zero(), m_linkSequence);
+    // Not the runner's: its events are ignored.
+    m_lastLinkSequence =
+        m_motion.sendJointTarget(MotionSource::Program, f.anglesDeg, Eigen::Vector3d::Zero());
 }
 
 void ProgramDriver::onRunnerEvent(const RunEvent& e) {
@@ -366,6 +374,7 @@ void ProgramDriver::end(EndReason reason, bool ok, const QString& message) {
     m_endReason = reason;
     m_motionTimer.stop();
     m_tick.stop();
+    m_motion.release(MotionSource::Program); // before `finished`: its slots may move the robot
     emit finished(ok, message);
     emit stateChanged(m_runner->state());
 }

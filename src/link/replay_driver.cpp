@@ -2,11 +2,24 @@
 
 namespace deltalab::link {
 
+namespace {
+/// Link → engine sequences remembered (stale events of older targets are ignored anyway).
+constexpr std::size_t kRememberedSequences = 64;
+} // namespace
+
 ReplayDriver::ReplayDriver(RobotLink& link, QObject* parent)
+    : ReplayDriver(*new MotionControl(link), parent) {
+    m_ownMotion.reset(&m_motion);
+}
+
+ReplayDriver::~ReplayDriver() = default;
+
+ReplayDriver::ReplayDriver(MotionControl& motion, QObject* parent)
     : QObject(parent)
-    , m_link(link)
+    , m_motion(motion)
+    , m_link(motion.link())
     , m_engine(*this)
-    , m_linkUp(link.state() == LinkState::Connected) {
+    , m_linkUp(m_link.state() == LinkState::Connected) {
     qRegisterMetaType<core::ReplayEvent>();
     m_pointTimer.setSingleShot(true);
     connect(&m_pointTimer, &QTimer::timeout, this, &ReplayDriver::onPointTimeout);
@@ -15,16 +28,23 @@ ReplayDriver::ReplayDriver(RobotLink& link, QObject* parent)
         m_engine.onLinkLost();
     }
 
-    connect(&m_link, &RobotLink::targetAccepted, this,
-            [this](quint16 sequence) { m_engine.onTargetAccepted(sequence); });
+    connect(&m_link, &RobotLink::targetAccepted, this, [this](quint16 sequence) {
+        if (const std::uint16_t s = engineSequence(sequence)) {
+            m_engine.onTargetAccepted(s);
+        }
+    });
     connect(&m_link, &RobotLink::targetRefused, this,
             [this](quint16 sequence, int code, const QString& reason) {
-                m_engine.onTargetRefused(
-                    sequence,
-                    QStringLiteral("exception %1 (%2)").arg(code).arg(reason).toStdString());
+                if (const std::uint16_t s = engineSequence(sequence)) {
+                    m_engine.onTargetRefused(
+                        s, QStringLiteral("exception %1 (%2)").arg(code).arg(reason).toStdString());
+                }
             });
-    connect(&m_link, &RobotLink::positionReached, this,
-            [this](quint16 sequence) { m_engine.onReached(sequence); });
+    connect(&m_link, &RobotLink::positionReached, this, [this](quint16 sequence) {
+        if (const std::uint16_t s = engineSequence(sequence)) {
+            m_engine.onReached(s);
+        }
+    });
     connect(&m_link, &RobotLink::stateChanged, this,
             [this](LinkState state, const QString&) { onLinkStateChanged(state); });
 }
@@ -32,12 +52,26 @@ ReplayDriver::ReplayDriver(RobotLink& link, QObject* parent)
 core::ReplayResult ReplayDriver::start(const core::PointList& points,
                                        const core::DeltaKinematics& kinematics,
                                        core::ReplayOptions options) {
+    // The engine numbers its own targets; the link sees the MotionControl's numbers, which
+    // continue after the robot's last completed move.
     if (options.firstSequence == 0) {
-        options.firstSequence =
-            static_cast<std::uint16_t>(m_link.lastFeedback().completedSequence + 1u);
+        options.firstSequence = 1;
     }
+    if (!m_engine.active() && !m_motion.acquire(MotionSource::Replay)) {
+        return core::ReplayResult::Busy;
+    }
+    m_sequences.clear();
     m_timedOut = false;
-    return m_engine.start(points, kinematics, options);
+    const core::ReplayResult result = m_engine.start(points, kinematics, options);
+    if (!m_engine.active()) {
+        m_motion.release(MotionSource::Replay);
+    }
+    return result;
+}
+
+std::uint16_t ReplayDriver::engineSequence(quint16 linkSequence) const {
+    const auto it = m_sequences.find(linkSequence);
+    return it == m_sequences.end() ? 0 : it->second;
 }
 
 core::ReplayResult ReplayDriver::stop() {
@@ -47,7 +81,23 @@ core::ReplayResult ReplayDriver::stop() {
 
 void ReplayDriver::sendJointTarget(const core::JointAngles& targetDeg,
                                    const Eigen::Vector3d& speedsDegPerS, std::uint16_t sequence) {
-    m_link.sendJointTarget(targetDeg, speedsDegPerS, sequence);
+    const quint16 linkSequence =
+        m_motion.sendJointTarget(MotionSource::Replay, targetDeg, speedsDegPerS);
+    if (linkSequence == 0) {
+        return; // the replay owns the robot while it sends: cannot happen
+    }
+    m_sequences[linkSequence] = sequence;
+    while (m_sequences.size() > kRememberedSequences) {
+        // Evict the oldest: the one furthest behind the newest (numbers wrap).
+        auto oldest = m_sequences.begin();
+        for (auto it = m_sequences.begin(); it != m_sequences.end(); ++it) {
+            if (static_cast<quint16>(linkSequence - it->first) >
+                static_cast<quint16>(linkSequence - oldest->first)) {
+                oldest = it;
+            }
+        }
+        m_sequences.erase(oldest);
+    }
 }
 
 void ReplayDriver::onLinkStateChanged(LinkState state) {
@@ -85,6 +135,10 @@ void ReplayDriver::onEngineEvent(const core::ReplayEvent& e) {
         break;
     default:
         break;
+    }
+    if (e.type == ReplayEventType::Finished || e.type == ReplayEventType::Stopped ||
+        e.type == ReplayEventType::Failed) {
+        m_motion.release(MotionSource::Replay); // before replayEnded: its slots may move it
     }
     emit replayEvent(e);
     switch (e.type) {

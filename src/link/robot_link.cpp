@@ -165,14 +165,6 @@ RobotLink::HoldMethod RobotLink::hold() {
     return HoldMethod::PoseTarget;
 }
 
-quint16 RobotLink::nextSequence() {
-    m_sequence = static_cast<quint16>(m_sequence + 1);
-    if (m_sequence == 0) {
-        m_sequence = 1;
-    }
-    return m_sequence;
-}
-
 void RobotLink::onWorkerStateChanged(LinkState state, const QString& reason) {
     m_state = state;
     m_stateReason = reason;

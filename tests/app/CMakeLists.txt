@@ -9,6 +9,7 @@ add_executable(deltalab_app_tests
     test_layout.cpp
     test_main_window.cpp
     test_monitor_window.cpp
+    test_motion_owner.cpp
     test_observer_pendant.cpp
     test_position_window.cpp
     test_programming_window.cpp

@@ -559,6 +559,8 @@ TEST_F(PositionWindowTest, GoToMovesTheRobotAndRefusesAPoseOutsideTheLimits) {
                               .cwiseAbs()
                               .maxCoeff() < 0.1,
                       kReplayTimeoutMs);
+    // The jog owns the robot until it is reached: then Send may start a replay.
+    ASSERT_EVENTUALLY(session.motion().owner() == link::MotionSource::None, kReplayTimeoutMs);
 
     table()->selectRow(1);
     click("goToButton");

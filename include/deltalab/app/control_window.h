@@ -80,6 +80,9 @@ private:
     /// Shows the session's last target in both modes without sending it.
     void showLastTarget();
     void onFeedback(const link::RobotFeedback& feedback);
+    /// Jogging and the fields are off while a replay or a program moves the robot, with the
+    /// reason in the status line; back on (showing the last target) when it is free.
+    void onMotionOwnerChanged();
     void saveAsPoint();
     bool handleJogKey(QKeyEvent* event, bool pressed);
     void onJogTimer();
@@ -104,6 +107,7 @@ private:
     int m_releasedKey = 0;
     quint64 m_releaseTimestamp = 0;
     int m_jogRemainingMs = 0;
+    bool m_motionLocked = false; ///< another source moves the robot (onMotionOwnerChanged)
 };
 
 } // namespace deltalab::app

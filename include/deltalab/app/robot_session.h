@@ -17,6 +17,7 @@
 #include <QThread>
 
 #include <deltalab/core/delta_kinematics.h>
+#include <deltalab/link/motion_control.h>
 #include <deltalab/link/replay_driver.h>
 #include <deltalab/link/robot_link.h>
 #include <deltalab/sim/sim_config.h>
@@ -66,6 +67,9 @@ public:
     quint64 setEmbeddedValues(const std::vector<std::pair<std::uint16_t, double>>& values);
 
     link::RobotLink& link() { return m_link; }
+    /// The one owner of motion: every target of every window goes through it, and it says who
+    /// moves the robot (motionOwnerChanged) so windows can disable what may not move it now.
+    link::MotionControl& motion() { return m_motion; }
     link::ReplayDriver& replay() { return m_replay; }
     PointTableModel& points() { return *m_points; }
 
@@ -76,21 +80,30 @@ public:
     void setGeometry(const core::DeltaGeometry& geometry);
 
     // ---- targets: validated here, so an unreachable pose is never sent ----
-    /// Sends θ [deg] when FK succeeds; returns the FK result either way.
+    // They are jog targets (link::MotionSource::Jog): while a replay or a program moves the
+    // robot they are refused with targetRejected and jogRefusal() says why.
+    /// Why a jog may not move the robot now ("The replay is moving the robot"); empty when it
+    /// may.
+    QString jogRefusal() const { return m_motion.refusal(link::MotionSource::Jog); }
+    /// Sends θ [deg] when FK succeeds and a jog may move the robot; returns the FK result
+    /// either way (check jogRefusal() first to tell a refused jog from a sent one).
     core::FkResult sendJointTarget(const core::JointAngles& anglesDeg,
                                    const Eigen::Vector3d& speedsDegPerS);
-    /// Sends the IK solution of p [mm] when it exists; returns the IK result either way.
+    /// Sends the IK solution of p [mm] when it exists and a jog may move the robot; returns
+    /// the IK result either way.
     core::IkResult sendWorldTarget(const core::Position& positionMm,
                                    const Eigen::Vector3d& speedsDegPerS);
-    /// The last target that passed validation and was sent [deg]; on connect, the pose the
-    /// robot holds (RobotFeedback::poseDeg()), so that a jog starts where the robot is.
+    /// The last target that passed validation and was sent [deg]; on connect and when a replay
+    /// or a program ends, the pose the robot holds (RobotFeedback::poseDeg()), so that a jog
+    /// starts where the robot is.
     const core::JointAngles& lastTarget() const { return m_lastTarget; }
 
 signals:
     void geometryChanged(const deltalab::core::DeltaGeometry& geometry);
     /// A target passed validation and went to the link.
     void targetSent(const deltalab::core::JointAngles& anglesDeg, quint16 sequence);
-    /// On connect, lastTarget() became the pose the robot holds (nothing was sent).
+    /// lastTarget() became the pose the robot holds (nothing was sent): on connect, and when a
+    /// replay or a program hands the robot back.
     void lastTargetAdopted(const deltalab::core::JointAngles& anglesDeg);
     /// A target was refused before sending; `reason` is one sentence.
     void targetRejected(const QString& reason);
@@ -104,7 +117,8 @@ private:
     void stopEmbeddedServer();
 
     link::RobotLink m_link;
-    link::ReplayDriver m_replay{m_link};
+    link::MotionControl m_motion{m_link};
+    link::ReplayDriver m_replay{m_motion};
     core::DeltaKinematics m_kinematics;
     PointTableModel* m_points = nullptr;
     core::JointAngles m_lastTarget = core::JointAngles::Zero();

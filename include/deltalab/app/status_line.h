@@ -6,6 +6,7 @@
 #include <QString>
 
 class QLabel;
+class QWidget;
 
 namespace deltalab::app {
 
@@ -30,5 +31,10 @@ void showStatus(QLabel* label, const QString& text, Tone tone = Tone::Normal);
 inline void showStatus(QLabel* label, const QString& text, bool error) {
     showStatus(label, text, error ? Tone::Error : Tone::Normal);
 }
+
+/// A control that is off because another source moves the robot: its own tooltip followed
+/// by `reason` ("The replay is moving the robot"); its own tooltip again when `reason` is
+/// empty.
+void showBusyReason(QWidget* control, const QString& reason);
 
 } // namespace deltalab::app

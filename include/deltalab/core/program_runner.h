@@ -70,6 +70,7 @@ enum class RunResult {
     Ok,
     InvalidState, ///< not possible in this state
     LinkDown,     ///< start()/resume()/step() while the link is down
+    Busy,         ///< start() while another source moves the robot (link::MotionControl)
 };
 
 struct RunnerOptions {

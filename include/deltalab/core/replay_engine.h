@@ -72,6 +72,7 @@ enum class ReplayResult {
     LinkDown,     ///< start() or resume() while the link is down: nothing sent
     EmptyList,    ///< start() with no rows: nothing to replay
     InvalidPoint, ///< start() with a row that is not a usable pose: see error()
+    Busy, ///< start() while another source moves the robot (link::MotionControl): nothing sent
 };
 
 const char* toString(ReplayResult result);

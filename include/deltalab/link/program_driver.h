@@ -1,7 +1,7 @@
 #pragma once
 
-/// ProgramDriver: runs core's TP ProgramRunner (docs/design.md §7) over a RobotLink, as ReplayDriver
-/// runs the ReplayEngine. It is the runner's ProgramRobotPort — joint targets go to
+/// ProgramDriver: runs core's TP ProgramRunner (docs/design.md §7) over a RobotLink, as
+/// ReplayDriver runs the ReplayEngine. It is the runner's ProgramRobotPort — joint targets go to
 /// RobotLink::sendJointTarget, RO/DO to RobotLink::writeCoil at the addresses of
 /// core::regs, signals and the current pose come from RobotLink::lastFeedback() — and it feeds
 /// the runner the link's events (accepted, refused, reached by sequence; link lost / restored
@@ -14,10 +14,12 @@
 /// of its commands), and the program ends at END only once the robot acknowledged every
 /// output; against the original register block only RO[1] and RI[1] exist (signalProblem).
 ///
-/// Sequence numbers: the runner numbers its targets from 1 in every driver; the link gets
-/// numbers continuing after the robot's last completed move (taken at start()), mapped back to
-/// the runner's, so a reached flag from before this program is never mistaken for one of its
-/// moves.
+/// Motion goes through a MotionControl (the session's, or one of its own): a program owns the
+/// robot from start() to its end, and start() is refused (Busy) while another source moves it.
+/// Sequence numbers: the runner numbers its targets from 1 in every driver; the link gets the
+/// MotionControl's numbers, which continue after the robot's last completed move, mapped back
+/// to the runner's, so a reached flag from before this program, or of another source, is never
+/// mistaken for one of its moves.
 ///
 /// abort() (or a motion timeout) also stops the robot where it is: one target at its actual
 /// angles, so an aborted long move does not carry on to its end.
@@ -37,6 +39,7 @@
 
 #include <deltalab/core/delta_kinematics.h>
 #include <deltalab/core/program_runner.h>
+#include <deltalab/link/motion_control.h>
 #include <deltalab/link/robot_link.h>
 
 namespace deltalab::link {
@@ -55,7 +58,11 @@ public:
         Timeout,      ///< a target not reached within the motion timeout
     };
 
-    /// The link must outlive the driver. `kinematics` and `options` are the runner's.
+    /// Moves the robot through `motion`, which must outlive the driver (a pendant's session).
+    /// `kinematics` and `options` are the runner's.
+    ProgramDriver(MotionControl& motion, const core::DeltaKinematics& kinematics,
+                  core::tp::RunnerOptions options = {}, QObject* parent = nullptr);
+    /// The only source on `link` (deltactl, tests): the driver keeps a MotionControl of its own.
     ProgramDriver(RobotLink& link, const core::DeltaKinematics& kinematics,
                   core::tp::RunnerOptions options = {}, QObject* parent = nullptr);
     ~ProgramDriver() override;
@@ -118,6 +125,8 @@ private:
     std::uint16_t runnerSequence(quint16 linkSequence) const;
     static int coilAddress(core::IoSignal signal, int index);
 
+    std::unique_ptr<MotionControl> m_ownMotion; ///< when constructed on a bare RobotLink
+    MotionControl& m_motion;
     RobotLink& m_link;
     core::tp::RunnerOptions m_options;
     std::unique_ptr<core::tp::ProgramRunner> m_runner;
@@ -130,7 +139,6 @@ private:
     EndReason m_endReason = EndReason::None;
     EndReason m_pendingReason = EndReason::None; ///< why the driver itself stopped the runner
     QString m_pendingMessage;
-    quint16 m_linkSequence = 0;                   ///< last link sequence used
     quint16 m_lastLinkSequence = 0;               ///< of the target in flight
     std::map<quint16, std::uint16_t> m_sequences; ///< link → runner, recent targets only
     /// The last write of a coil, until the robot answered it.

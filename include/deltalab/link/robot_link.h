@@ -50,7 +50,9 @@ public:
 
     /// Commands a joint move: target θ [deg], joint speed limits [deg/s] (0 = robot default),
     /// sequence number. Replaces the target issued just before it if that one is not yet sent
-    /// and nothing was issued in between (jogging: latest wins).
+    /// and nothing was issued in between (jogging: latest wins). A pendant's windows do not
+    /// call this: their targets go through the session's MotionControl, which numbers them and
+    /// lends the robot to one source at a time.
     void sendJointTarget(const core::JointAngles& targetDeg, const Eigen::Vector3d& speedsDegPerS,
                          quint16 sequence);
     /// Speed override [%] (1–100) written with every following move.
@@ -92,9 +94,6 @@ public:
     /// robot holds. It goes to the wire in its place after what was issued before it. Every
     /// call that returns other than None is answered by one holdDone().
     HoldMethod hold();
-
-    /// A fresh sequence number for a move (1…65535, never 0), for callers that jog.
-    quint16 nextSequence();
 
     LinkState state() const { return m_state; }
     QString stateReason() const { return m_stateReason; }
@@ -145,7 +144,6 @@ private:
     MapSupport m_support = MapSupport::Unknown;
     RobotFeedback m_feedback;
     QString m_lastError;
-    quint16 m_sequence = 0;
     quint64 m_holdCoilId = 0;         ///< the pending hold()'s coil write, 0 when none
     bool m_holdTargetPending = false; ///< a hold()'s pose target awaits its acknowledgement
     quint64 m_nextReadId = 1;         ///< ids of readHoldingRegisters() and writeHoldingRegisters()
