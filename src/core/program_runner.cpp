@@ -763,7 +763,7 @@ bool ProgramRunner::resolveP(int index, JointAngles* angles) {
     const Program& program = m_programs[m_stack.back().program].program;
     if (!program.positions.empty()) {
         const PositionEntry* p = program.position(index);
-        if (!p) {
+        if (!p || !p->taught) {
             fail(name + " is not taught");
             return false;
         }

@@ -313,8 +313,11 @@ private:
         }
         const std::string p = "P[" + std::to_string(index) + "]";
         if (!m_program.positions.empty()) {
-            if (!m_program.position(index)) { // a refused entry was reported where it is
+            const PositionEntry* entry = m_program.position(index);
+            if (!entry) { // a refused entry was reported where it is
                 report(pos, p + " is not taught (not in the program's /POS section)");
+            } else if (!entry->taught) {
+                report(pos, p + " is not taught (its /POS entry is ********)");
             }
             return;
         }

@@ -429,9 +429,30 @@ bool LineParser::parseTermination(MotionStatement* m) {
 }
 
 bool LineParser::parseFrame(Statement* s, Word which) {
+    const std::string shown = which == Word::UFRAME_NUM ? "UFRAME_NUM" : "UTOOL_NUM";
+    if (acceptSymbol("[")) { // UFRAME_NUM[GP1]=…: the frame of one motion group
+        const Token group = m_lx.peek();
+        if (group.kind == TokenKind::Identifier && upper(group.text) != "GP1" &&
+            upper(group.text).rfind("GP", 0) == 0) {
+            return unsupported(group.pos, shown + "[" + group.text + "]", "GP2..GP5",
+                               "a frame of another motion group");
+        }
+        if (!expectName("GP1") || !expectSymbol("]")) {
+            return false;
+        }
+    }
+    if (!expectSymbol("=")) {
+        return false;
+    }
+    if (isWord(Word::R)) { // UFRAME_NUM=R[n]: plant programs keep the cell's frames in registers
+        const Token r = m_lx.peek();
+        m_lx.next();
+        return unsupported(r.pos, shown + "=" + shownWithBracket("R"), "UFRAME_NUM/UTOOL_NUM=R[]",
+                           "a frame number from a register");
+    }
     int index = 0;
     SourcePos pos;
-    if (!expectSymbol("=") || !parseInt(&index, &pos, "a frame number")) {
+    if (!parseInt(&index, &pos, "a frame number")) {
         return false;
     }
     if (which == Word::UFRAME_NUM) {

@@ -59,14 +59,28 @@ bool LineParser::parsePosition(PositionEntry* p) {
             }
             m_lx.next();
             p->config = v.text;
-        } else {
-            const bool negative = acceptSymbol("-");
-            const Token v = m_lx.peek();
-            if (v.kind != TokenKind::Number) {
-                return failAtNext("a number");
-            }
+        } else if ((k == "UF" || k == "UT") && isName("F")) {
+            // UF : F: FANUC records no frame (a joint position, or one never taught).
             m_lx.next();
-            const double value = negative ? -v.number : v.number;
+            (k == "UF" ? p->userFrame : p->userTool) = PositionEntry::kNoFrame;
+        } else {
+            double value = 0.0;
+            if (isSymbol("*")) {
+                // ********: the field of a position that was never taught (FANUC writes the
+                // entry when a move is recorded with no position yet).
+                while (isSymbol("*")) {
+                    m_lx.next();
+                }
+                p->taught = false;
+            } else {
+                const bool negative = acceptSymbol("-");
+                const Token v = m_lx.peek();
+                if (v.kind != TokenKind::Number) {
+                    return failAtNext("a number");
+                }
+                m_lx.next();
+                value = negative ? -v.number : v.number;
+            }
             static const char* const kAxes[] = {"J1", "J2", "J3", "X", "Y", "Z"};
             bool known = false;
             for (std::size_t i = 0; i < 6; ++i) {

@@ -260,8 +260,21 @@ void LineParser::parseLine(ProgramLine* line) {
         m_lx.next(); // an unnumbered line ` : INSTR ;`, as some exports write them
     }
     if (isSymbol("-")) {
-        // `------ ;` closes the point logic written under a motion line.
+        // `------ ;` closes the point logic written under a motion line; `--eg:text ;` is the
+        // multi-language comment FANUC writes (eg English, jp Japanese, …), often continued
+        // over several lines: kept as one.
+        const SourcePos first = m_lx.peek().pos;
+        int dashes = 0;
         while (acceptSymbol("-")) {
+            ++dashes;
+        }
+        if (dashes == 2 && !isSymbol(";") && !m_lx.atLineEnd()) {
+            std::string text = m_lx.rawUntil(';');
+            while (!isSymbol(";") && m_lx.peek().kind != TokenKind::End) {
+                text += " " + m_lx.rawUntil(';'); // the next continued line
+            }
+            s.pos = first;
+            s.instruction = ins::Comment{text, true};
         }
         if (!expectSymbol(";")) {
             invalidate(s, s.pos);

@@ -92,7 +92,9 @@ namespace {
 struct InstructionPrinter {
     std::string operator()(const ins::Empty&) const { return {}; }
     std::string operator()(const ins::Invalid&) const { return {}; }
-    std::string operator()(const ins::Comment& c) const { return "!" + c.text; }
+    std::string operator()(const ins::Comment& c) const {
+        return (c.multiLanguage ? "--" : "!") + c.text;
+    }
     std::string operator()(const ins::Disabled& d) const { return "//" + d.text; }
     std::string operator()(const ins::Label& l) const {
         return bracket(word(Word::LBL), l.index, l.name);
@@ -278,8 +280,13 @@ std::string TpPrinter::print(const Program& program) {
                 const bool quote = p.name.find('"') == std::string::npos;
                 out += quote ? ":\"" + p.name + "\"" : ":" + p.name;
             }
-            out += "]{\n   GP1:\n\tUF : " + std::to_string(p.userFrame) +
-                   ", UT : " + std::to_string(p.userTool);
+            const auto frame = [](int f) {
+                return f == PositionEntry::kNoFrame ? std::string("F") : std::to_string(f);
+            };
+            const auto value = [&p](double v) {
+                return p.taught ? number(v) : std::string("********");
+            };
+            out += "]{\n   GP1:\n\tUF : " + frame(p.userFrame) + ", UT : " + frame(p.userTool);
             if (!p.config.empty()) {
                 out += ",\tCONFIG : '" + p.config + "'";
             }
@@ -288,13 +295,13 @@ std::string TpPrinter::print(const Program& program) {
                                          p.joint ? "J3" : "Z"};
             const char* unit = p.joint ? " deg" : " mm";
             for (Eigen::Index i = 0; i < 3; ++i) {
-                out += std::string(i == 0 ? "\t" : ",\t") + names[i] + " = " + number(p.values[i]) +
+                out += std::string(i == 0 ? "\t" : ",\t") + names[i] + " = " + value(p.values[i]) +
                        unit;
             }
             if (!p.joint) {
-                out += ",\n\tW = " + number(p.orientation[0]) +
-                       " deg,\tP = " + number(p.orientation[1]) +
-                       " deg,\tR = " + number(p.orientation[2]) + " deg";
+                out += ",\n\tW = " + value(p.orientation[0]) +
+                       " deg,\tP = " + value(p.orientation[1]) +
+                       " deg,\tR = " + value(p.orientation[2]) + " deg";
             }
             out += "\n};\n";
         }

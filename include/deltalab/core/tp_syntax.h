@@ -1,7 +1,7 @@
 #pragma once
 
-/// The syntax tree of a TP-style program (docs/design.md §7): what TpParser builds, TpPrinter prints,
-/// TpChecker checks and ProgramRunner executes. Plain values: copy a Program freely.
+/// The syntax tree of a TP-style program (docs/design.md §7): what TpParser builds, TpPrinter
+/// prints, TpChecker checks and ProgramRunner executes. Plain values: copy a Program freely.
 ///
 /// Map of the program-language code (all in deltalab::core::tp, no Qt):
 ///
@@ -204,9 +204,10 @@ struct Empty { ///< blank line (or a line holding only a line number)
 struct Invalid { ///< a syntax error was reported for this line
     static constexpr StatementKind kind = StatementKind::Invalid;
 };
-struct Comment { ///< ! text
+struct Comment { ///< ! text, or --eg:text (a multi-language comment: eg, jp, …)
     static constexpr StatementKind kind = StatementKind::Comment;
     std::string text;
+    bool multiLanguage = false; ///< written as --text
 };
 struct Disabled { ///< // text (not executed)
     static constexpr StatementKind kind = StatementKind::Disabled;
@@ -437,6 +438,7 @@ struct PositionEntry {
     int index = 0;
     std::string name; ///< P[n:"name"]
     SourcePos pos;
+    static constexpr int kNoFrame = -1;                    ///< UF : F / UT : F (no frame recorded)
     int userFrame = 0;                                     ///< UF
     int userTool = 0;                                      ///< UT
     bool joint = true;                                     ///< J1..J3 [deg] (else X, Y, Z [mm])
@@ -446,6 +448,9 @@ struct PositionEntry {
     /// Read but refused (a six-axis or second-group position): reported once where it is, and
     /// not reported again as "not taught" where a move names it.
     bool refused = false;
+    /// False for an entry whose values are `********`: recorded but never taught, so a move to
+    /// it is reported as not taught.
+    bool taught = true;
 };
 
 struct Program {

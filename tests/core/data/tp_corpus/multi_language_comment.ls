@@ -1,0 +1,34 @@
+/PROG  MULTI_LANGUAGE_COMMENT
+/ATTR
+OWNER		= MNEDITOR;
+COMMENT		= "DISPLY PAGE";
+PROG_SIZE	= 612;
+CREATE		= DATE 24-03-11  TIME 17:10:42;
+MODIFIED	= DATE 24-03-12  TIME 08:14:06;
+FILE_NAME	= ;
+VERSION		= 0;
+LINE_COUNT	= 3;
+MEMORY_SIZE	= 1024;
+PROTECT		= READ_WRITE;
+TCD:  STACK_SIZE	= 0,
+      TASK_PRIORITY	= 50,
+      TIME_SLICE	= 0,
+      BUSY_LAMP_OFF	= 0,
+      ABORT_REQUEST	= 0,
+      PAUSE_REQUEST	= 0;
+DEFAULT_GROUP	= 1,*,*,*,*;
+CONTROL_CODE	= 00000000 00000000;
+/APPL
+/MN
+   1:  --eg:DISPLAYPAGE(#of
+    :  screens,Screen1Page,Screen1id,
+    :  Screen2Page,Screen2id) ;
+   2:   ;
+   3:J P[1] 50% FINE    ;
+/POS
+P[1]{
+   GP1:
+	UF : 0, UT : 0,	
+	J1=     30.000 deg,	J2=     30.000 deg,	J3=     30.000 deg
+};
+/END
