@@ -205,6 +205,18 @@ TEST(ProgramRunner, UntaughtPositionIsARunTimeErrorAtTheLine) {
     EXPECT_EQ(rig.runner.error().toString(), "2:1: P[7] is not taught");
 }
 
+TEST(ProgramRunner, APositionRecordedButNeverTaughtIsNotMovedTo) {
+    // A controller writes ******** for a position that was declared but never taught. The
+    // Position table's P[1] must not stand in for it: the program's /POS section decides.
+    Rig rig;
+    EXPECT_EQ(rig.run("/PROG UNTAUGHT\n/MN\n 1: J P[1] 50% FINE ;\n/POS\n"
+                      "P[1]{\n GP1:\n UF : F, UT : F,\n X = ******** mm, Y = ******** mm, "
+                      "Z = ******** mm\n};\n/END\n"),
+              RunState::Failed);
+    EXPECT_EQ(rig.runner.error().message, "P[1] is not taught");
+    EXPECT_EQ(rig.targets(), 0u);
+}
+
 TEST(ProgramRunner, LinkLostDuringAMoveStopsTheProgramWithTheLine) {
     Rig rig;
     ASSERT_EQ(rig.runner.start(parseOk("R[1]=1 ;\nJ P[2] 10% FINE ;\nR[1]=2 ;\n"), rig.points),
