@@ -10,6 +10,7 @@
 #include <QScreen>
 #include <QSettings>
 #include <QTime>
+#include <QToolBar>
 #include <QUrl>
 
 #include <deltalab/app/app_settings.h>
@@ -83,8 +84,30 @@ MainWindow::MainWindow(RobotSession& session, QWidget* parent, const DataLocatio
     connect(m_ui->actionExamples, &QAction::triggered, this, &MainWindow::showExamples);
     connect(m_ui->actionAbout, &QAction::triggered, this, &MainWindow::showAbout);
 
+    setupHold();
     setupStatusBar();
     restoreLayout();
+}
+
+void MainWindow::setupHold() {
+    // One action for the whole pendant: its Esc works in every subwindow (they are all in this
+    // window), and a dialog of its own keeps its Esc.
+    m_holdAction = new QAction(tr("HOLD"), this);
+    m_holdAction->setObjectName(QStringLiteral("actionHold"));
+    m_holdAction->setShortcut(QKeySequence(Qt::Key_Escape));
+    m_holdAction->setShortcutContext(Qt::WindowShortcut);
+    m_holdAction->setToolTip(tr("HOLD (Esc): stop the robot where it is, and the replay or "
+                                "program that moves it"));
+    connect(m_holdAction, &QAction::triggered, this, [this] { m_session.hold(); });
+    QToolBar* bar = addToolBar(tr("Robot"));
+    bar->setObjectName(QStringLiteral("robotToolBar"));
+    bar->setMovable(false);
+    bar->addAction(m_holdAction);
+    if (QWidget* button = bar->widgetForAction(m_holdAction)) {
+        button->setObjectName(QStringLiteral("holdButton"));
+        button->setStyleSheet(QStringLiteral("QToolButton { color: white; background: #b00020; "
+                                             "font-weight: bold; padding: 2px 14px; }"));
+    }
 }
 
 MainWindow::~MainWindow() = default;
@@ -271,8 +294,14 @@ void MainWindow::setupStatusBar() {
     connect(&robot, &link::RobotLink::feedbackReceived, this, [this](const link::RobotFeedback& f) {
         const bool reached =
             f.hasActuals ? (f.status & core::regs::kStatusReached) != 0 : f.reached;
-        m_reachedLamp->setText(reached ? QStringLiteral("● reached") : QStringLiteral("○ moving"));
-        m_reachedLamp->setStyleSheet(toneStyle(reached ? Tone::Good : Tone::Pending));
+        if (f.held()) {
+            m_reachedLamp->setText(tr("■ held"));
+            m_reachedLamp->setStyleSheet(toneStyle(Tone::Pending));
+        } else {
+            m_reachedLamp->setText(reached ? QStringLiteral("● reached")
+                                           : QStringLiteral("○ moving"));
+            m_reachedLamp->setStyleSheet(toneStyle(reached ? Tone::Good : Tone::Pending));
+        }
         m_effectorLabel->setText(f.effectorOn ? tr("Effector ON") : tr("Effector off"));
     });
     auto showError = [this](const QString& message) {
@@ -287,6 +316,16 @@ void MainWindow::setupStatusBar() {
                     tr("The robot refused the target: exception %1 (%2)").arg(code).arg(reason));
             });
     connect(&m_session, &RobotSession::targetSent, this, [this] { m_errorLabel->clear(); });
+    connect(&m_session, &RobotSession::holdSent, this,
+            [this, showError](bool ok, const QString& how) {
+                if (ok) {
+                    m_errorLabel->setStyleSheet(toneStyle(Tone::Pending));
+                    m_errorLabel->setText(how);
+                } else {
+                    m_errorLabel->setStyleSheet(toneStyle(Tone::Error));
+                    showError(how);
+                }
+            });
 }
 
 QString MainWindow::statusText() const {

@@ -19,6 +19,21 @@ RobotSession::RobotSession(QObject* parent)
             emit lastTargetAdopted(m_lastTarget);
         }
     });
+    // After a HOLD the robot stands short of the last target: the next jog starts where it
+    // stopped (the first poll that shows it held and at rest).
+    connect(&m_link, &link::RobotLink::feedbackReceived, this,
+            [this](const link::RobotFeedback& f) {
+                if (!m_adoptAfterHold || !f.held() || (f.status & core::regs::kStatusMoving) != 0) {
+                    return;
+                }
+                m_adoptAfterHold = false;
+                if (const auto pose = f.poseDeg()) {
+                    m_lastTarget = *pose;
+                    emit lastTargetAdopted(m_lastTarget);
+                }
+            });
+    connect(&m_motion, &link::MotionControl::holdRequested, this,
+            [this] { m_adoptAfterHold = true; });
     // A replay or a program leaves the robot elsewhere than the last jog: the next jog starts
     // where the robot is, not from a stale target.
     connect(&m_motion, &link::MotionControl::motionOwnerChanged, this,
@@ -145,6 +160,23 @@ void RobotSession::setGeometry(const core::DeltaGeometry& geometry) {
     m_kinematics = core::DeltaKinematics(geometry);
     m_points->setKinematics(m_kinematics);
     emit geometryChanged(geometry);
+}
+
+bool RobotSession::hold() {
+    const link::RobotLink::HoldMethod method = m_motion.hold();
+    switch (method) {
+    case link::RobotLink::HoldMethod::None:
+        emit holdSent(false, tr("HOLD not sent: not connected to a robot"));
+        return false;
+    case link::RobotLink::HoldMethod::Coil:
+        emit holdSent(true, tr("HOLD: the robot stops where it is"));
+        break;
+    case link::RobotLink::HoldMethod::PoseTarget:
+        emit holdSent(true, tr("HOLD: this robot has no HOLD coil; its pose was sent as the "
+                               "target"));
+        break;
+    }
+    return true;
 }
 
 core::FkResult RobotSession::sendJointTarget(const core::JointAngles& anglesDeg,

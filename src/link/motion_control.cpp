@@ -114,6 +114,12 @@ quint16 MotionControl::sendJointTarget(MotionSource source, const core::JointAng
 }
 
 RobotLink::HoldMethod MotionControl::hold() {
+    if (m_holding) {
+        return RobotLink::HoldMethod::None; // the HOLD under way covers it
+    }
+    m_holding = true;
+    emit holdRequested();
+    m_holding = false;
     const RobotLink::HoldMethod method = m_link.hold();
     if (m_owner == MotionSource::Jog) {
         setOwner(MotionSource::None);

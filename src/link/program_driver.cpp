@@ -92,6 +92,12 @@ ProgramDriver::ProgramDriver(MotionControl& motion, const core::DeltaKinematics&
             });
     connect(&m_link, &RobotLink::stateChanged, this,
             [this](LinkState state, const QString&) { onLinkStateChanged(state); });
+    // A HOLD from anywhere (the pendant's HOLD, Esc) aborts the program.
+    connect(&m_motion, &MotionControl::holdRequested, this, [this] {
+        if (m_runner->active()) {
+            m_runner->abort();
+        }
+    });
 }
 
 ProgramDriver::~ProgramDriver() = default;
@@ -318,15 +324,13 @@ void ProgramDriver::onMotionTimeout() {
 }
 
 void ProgramDriver::holdRobot() {
-    const RobotFeedback& f = m_link.lastFeedback();
-    if (!m_moving || !m_linkUp || !f.hasActuals) {
+    if (!m_moving || !m_linkUp) {
         return;
     }
     m_moving = false;
     m_motionTimer.stop();
-    // Not the runner's: its events are ignored.
-    m_lastLinkSequence =
-        m_motion.sendJointTarget(MotionSource::Program, f.anglesDeg, Eigen::Vector3d::Zero());
+    m_lastLinkSequence = 0;
+    m_motion.hold(); // HOLD: the robot stops where it is (nothing when a HOLD is under way)
 }
 
 void ProgramDriver::onRunnerEvent(const RunEvent& e) {

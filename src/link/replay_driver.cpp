@@ -47,6 +47,13 @@ ReplayDriver::ReplayDriver(MotionControl& motion, QObject* parent)
     });
     connect(&m_link, &RobotLink::stateChanged, this,
             [this](LinkState state, const QString&) { onLinkStateChanged(state); });
+    // A HOLD from anywhere (the pendant's HOLD, Esc) ends the replay; the robot is halted by it.
+    connect(&m_motion, &MotionControl::holdRequested, this, [this] {
+        if (m_engine.active()) {
+            m_pointTimer.stop();
+            m_engine.stop();
+        }
+    });
 }
 
 core::ReplayResult ReplayDriver::start(const core::PointList& points,
@@ -76,7 +83,13 @@ std::uint16_t ReplayDriver::engineSequence(quint16 linkSequence) const {
 
 core::ReplayResult ReplayDriver::stop() {
     m_pointTimer.stop();
-    return m_engine.stop();
+    const core::ReplayState state = m_engine.state();
+    const bool moving = state == core::ReplayState::Running || state == core::ReplayState::Pausing;
+    const core::ReplayResult result = m_engine.stop();
+    if (moving && m_linkUp) {
+        m_motion.hold(); // the point on its way is not finished: the robot stops now
+    }
+    return result;
 }
 
 void ReplayDriver::sendJointTarget(const core::JointAngles& targetDeg,

@@ -5,6 +5,7 @@ add_executable(deltalab_app_tests
     test_control_window.cpp
     test_dimensions_window.cpp
     test_help_menu.cpp
+    test_hold.cpp
     test_io_window.cpp
     test_layout.cpp
     test_main_window.cpp

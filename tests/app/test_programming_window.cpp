@@ -132,9 +132,13 @@ TEST_F(ProgrammingWindowTest, AbortStopsTheProgramMidMove) {
     EXPECT_TRUE(window->statusText().contains(QStringLiteral("aborted at line 8")))
         << window->statusText().toStdString();
     EXPECT_FALSE(window->editor().isReadOnly());
-    // One more target (the hold where it is), then nothing more of the square.
-    QTest::qWait(500);
-    EXPECT_LE(test::embeddedTarget(session).acceptedMoves, accepted + 1);
+    // HOLD (no target more), then nothing more of the square: the robot is held where it
+    // stopped, short of the corner, never "reached".
+    ASSERT_EVENTUALLY(session.link().lastFeedback().held() &&
+                          (session.link().lastFeedback().status & core::regs::kStatusMoving) == 0,
+                      5000);
+    EXPECT_EQ(test::embeddedTarget(session).acceptedMoves, accepted);
+    EXPECT_EQ(session.link().lastFeedback().status & core::regs::kStatusReached, 0);
 }
 
 TEST_F(ProgrammingWindowTest, ASyntaxErrorIsListedWithLineAndColumnAsYouType) {

@@ -246,10 +246,12 @@ TEST_F(ProgramDriverOnDeltasim, AbortMidMoveStopsTheRobotWhereItIs) {
     EXPECT_TRUE(ended);
     EXPECT_EQ(endMessage, "aborted at line 2");
     EXPECT_EQ(driver->endReason(), ProgramDriver::EndReason::Aborted);
-    // The robot got a hold target at its actual angles, not P[2].
-    ASSERT_EVENTUALLY(server->registers().acceptedMoves() == 3u, 5000);
+    // The robot got a HOLD: it stops where it is, short of P[2], and is never "reached".
+    ASSERT_EVENTUALLY(server->registers().model().held(), 5000);
+    EXPECT_EQ(server->registers().acceptedMoves(), 2u) << "no target more";
     const auto target = server->registers().model().targetDeg();
     EXPECT_GT(std::abs(target[2] - 50.0), 1.0);
+    EXPECT_FALSE(server->registers().model().reached());
 }
 
 TEST_F(ProgramDriverOnDeltasim, SingleStepRunsOneStatementPerStep) {

@@ -91,6 +91,8 @@ private:
     void reflowIfDefault();
     void saveLayout() const;
     void setupStatusBar();
+    /// The HOLD action: a toolbar button and Esc anywhere in the window (RobotSession::hold()).
+    void setupHold();
     // Help menu: the guide in a window of its own, the examples folder in the file manager,
     // About with the version. None of them blocks: messages are window-modal and open().
     void showUserGuide();
@@ -100,6 +102,7 @@ private:
 
     RobotSession& m_session;
     std::unique_ptr<::Ui::MainWindow> m_ui;
+    QAction* m_holdAction = nullptr;
     ControlWindow* m_control = nullptr;
     PositionWindow* m_position = nullptr;
     CommunicationWindow* m_communication = nullptr;

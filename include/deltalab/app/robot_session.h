@@ -98,6 +98,11 @@ public:
     /// starts where the robot is.
     const core::JointAngles& lastTarget() const { return m_lastTarget; }
 
+    /// HOLD (the main window's button and Esc): stops the replay or the program that moves the
+    /// robot and halts the robot where it is (link::MotionControl::hold()). The next jog
+    /// starts where it stopped. False (nothing sent) when not connected.
+    bool hold();
+
 signals:
     void geometryChanged(const deltalab::core::DeltaGeometry& geometry);
     /// A target passed validation and went to the link.
@@ -105,6 +110,8 @@ signals:
     /// lastTarget() became the pose the robot holds (nothing was sent): on connect, and when a
     /// replay or a program hands the robot back.
     void lastTargetAdopted(const deltalab::core::JointAngles& anglesDeg);
+    /// hold() went out (`how`: "HOLD" or the pose sent as the target), or could not.
+    void holdSent(bool ok, const QString& how);
     /// A target was refused before sending; `reason` is one sentence.
     void targetRejected(const QString& reason);
     void embeddedListening(quint16 port);
@@ -122,6 +129,7 @@ private:
     core::DeltaKinematics m_kinematics;
     PointTableModel* m_points = nullptr;
     core::JointAngles m_lastTarget = core::JointAngles::Zero();
+    bool m_adoptAfterHold = false; ///< a HOLD went out: adopt the pose it stops at
 
     QThread m_simThread;
     sim::VirtualRobotServer* m_embedded = nullptr; ///< lives in m_simThread

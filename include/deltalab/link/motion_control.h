@@ -64,14 +64,18 @@ public:
     quint16 sendJointTarget(MotionSource source, const core::JointAngles& targetDeg,
                             const Eigen::Vector3d& speedsDegPerS);
 
-    /// HOLD (RobotLink::hold()): allowed whoever owns the robot. A jog's ownership ends with
-    /// it; a replay or a program keeps the robot until it releases it (it stops itself).
+    /// HOLD (RobotLink::hold()): allowed whoever owns the robot. holdRequested() goes out
+    /// first, so that a replay stops and a program aborts (they release the robot), then the
+    /// robot is halted where it is; a jog's ownership ends with it. A hold() from a slot of
+    /// holdRequested() (a program's abort) adds nothing: the one HOLD follows.
     RobotLink::HoldMethod hold();
 
 signals:
     /// The owner changed; `reason` is what a window shows beside a disabled control
     /// ("the replay is moving the robot"), empty when the robot is free.
     void motionOwnerChanged(deltalab::link::MotionSource owner, const QString& reason);
+    /// hold() was called: whoever moves the robot stops (the robot is halted right after).
+    void holdRequested();
 
 private:
     void setOwner(MotionSource owner);
@@ -83,6 +87,7 @@ private:
     MotionSource m_owner = MotionSource::None;
     quint16 m_sequence = 0;    ///< last sequence number used
     quint16 m_jogSequence = 0; ///< the last jog target's, while a jog owns the robot
+    bool m_holding = false;    ///< inside hold(), while holdRequested() is delivered
 };
 
 } // namespace deltalab::link

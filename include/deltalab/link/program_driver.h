@@ -21,8 +21,9 @@
 /// to the runner's, so a reached flag from before this program, or of another source, is never
 /// mistaken for one of its moves.
 ///
-/// abort() (or a motion timeout) also stops the robot where it is: one target at its actual
-/// angles, so an aborted long move does not carry on to its end.
+/// abort() (or a motion timeout, or a run-time error) also stops the robot where it is, with
+/// HOLD (MotionControl::hold()), so an aborted long move does not carry on to its end; a HOLD
+/// from anywhere aborts the program.
 ///
 /// Threading: lives in the RobotLink's thread (the GUI thread or deltactl's main); everything
 /// is driven by the link's queued signals and the tick timer. Never blocks.

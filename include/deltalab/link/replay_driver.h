@@ -40,6 +40,7 @@ public:
                              core::ReplayOptions options = {});
     core::ReplayResult pause() { return m_engine.pause(); }
     core::ReplayResult resume() { return m_engine.resume(); }
+    /// Stops the list, and the robot where it is (HOLD) when a point was on its way.
     core::ReplayResult stop();
 
     /// A point not reached this long after it was sent stops the replay [ms]; 0 = no limit.
