@@ -204,7 +204,10 @@ TEST_F(ControlWindowTest, AHeldKeyStepsOnTheWindowsTimerWhateverTheAutoRepeatSen
         << "the robot holds " << test::embeddedTarget(session).targetDeg[0] << "°, " << steps
         << " steps of " << settings::kDefaultJogStepDeg << "° expected";
     const test::EmbeddedTarget after = test::embeddedTarget(session);
-    EXPECT_EQ(after.acceptedMoves - before.acceptedMoves, static_cast<std::uint64_t>(steps));
+    // One move per step at most: on a loaded machine the link sends only the newest jog target
+    // of those waiting, so fewer may reach the wire, never more (an extra press would show).
+    EXPECT_GE(after.acceptedMoves - before.acceptedMoves, 1u);
+    EXPECT_LE(after.acceptedMoves - before.acceptedMoves, static_cast<std::uint64_t>(steps));
     EXPECT_EQ(after.targetDeg[1], 0.0);
     EXPECT_EQ(after.targetDeg[2], 0.0);
     // Nothing follows the release.

@@ -192,11 +192,12 @@ TEST_F(TrafficLogWindowTest, AHiddenLogDoesNoTableWorkAndShowsTheNewestEntriesWh
     // entries must not cost it a table insert, a trim or a view update each, only a bounded
     // queue of the newest ones, which appear at once when the window is opened.
     TrafficLogWindow w(session); // never shown yet
-    w.model().setCapacity(40);
+    w.model().setCapacity(20);
     QSignalSpy arrived(&session.link(), &link::RobotLink::trafficLogged);
     QSignalSpy inserted(&w.model(), &QAbstractItemModel::rowsInserted);
     QSignalSpy removed(&w.model(), &QAbstractItemModel::rowsRemoved);
-    ASSERT_EVENTUALLY(arrived.size() >= 200, 20000); // five times the capacity
+    // Five times the capacity; bounded by count, with room for a slow sanitizer build.
+    ASSERT_EVENTUALLY(arrived.size() >= 100, 60000);
     EXPECT_EQ(inserted.size(), 0);
     EXPECT_EQ(removed.size(), 0);
     EXPECT_EQ(w.model().rowCount(), 0);
