@@ -12,8 +12,6 @@ using core::tp::RunState;
 namespace {
 
 constexpr int kDefaultTickMs = 10;
-/// Link → runner sequences remembered (stale events of older targets are ignored anyway).
-constexpr std::size_t kRememberedSequences = 64;
 
 QString withLine(const core::tp::RunError& e) {
     QString where = QStringLiteral("line %1").arg(e.pos.line);
@@ -204,18 +202,7 @@ void ProgramDriver::sendJointTarget(const core::JointAngles& targetDeg,
     if (linkSequence == 0) {
         return; // the program owns the robot while it runs: cannot happen
     }
-    m_sequences[linkSequence] = sequence;
-    while (m_sequences.size() > kRememberedSequences) {
-        // Evict the oldest: the one furthest behind the newest (numbers wrap).
-        auto oldest = m_sequences.begin();
-        for (auto it = m_sequences.begin(); it != m_sequences.end(); ++it) {
-            if (static_cast<quint16>(linkSequence - it->first) >
-                static_cast<quint16>(linkSequence - oldest->first)) {
-                oldest = it;
-            }
-        }
-        m_sequences.erase(oldest);
-    }
+    m_sequences.remember(linkSequence, sequence);
     m_lastLinkSequence = linkSequence;
     m_commanded = targetDeg;
     m_moving = true;
@@ -225,8 +212,7 @@ void ProgramDriver::sendJointTarget(const core::JointAngles& targetDeg,
 }
 
 std::uint16_t ProgramDriver::runnerSequence(quint16 linkSequence) const {
-    const auto it = m_sequences.find(linkSequence);
-    return it == m_sequences.end() ? 0 : it->second;
+    return m_sequences.own(linkSequence);
 }
 
 int ProgramDriver::coilAddress(core::IoSignal signal, int index) {

@@ -2,11 +2,6 @@
 
 namespace deltalab::link {
 
-namespace {
-/// Link → engine sequences remembered (stale events of older targets are ignored anyway).
-constexpr std::size_t kRememberedSequences = 64;
-} // namespace
-
 ReplayDriver::ReplayDriver(RobotLink& link, QObject* parent)
     : ReplayDriver(*new MotionControl(link), parent) {
     m_ownMotion.reset(&m_motion);
@@ -77,8 +72,7 @@ core::ReplayResult ReplayDriver::start(const core::PointList& points,
 }
 
 std::uint16_t ReplayDriver::engineSequence(quint16 linkSequence) const {
-    const auto it = m_sequences.find(linkSequence);
-    return it == m_sequences.end() ? 0 : it->second;
+    return m_sequences.own(linkSequence);
 }
 
 core::ReplayResult ReplayDriver::stop() {
@@ -99,18 +93,7 @@ void ReplayDriver::sendJointTarget(const core::JointAngles& targetDeg,
     if (linkSequence == 0) {
         return; // the replay owns the robot while it sends: cannot happen
     }
-    m_sequences[linkSequence] = sequence;
-    while (m_sequences.size() > kRememberedSequences) {
-        // Evict the oldest: the one furthest behind the newest (numbers wrap).
-        auto oldest = m_sequences.begin();
-        for (auto it = m_sequences.begin(); it != m_sequences.end(); ++it) {
-            if (static_cast<quint16>(linkSequence - it->first) >
-                static_cast<quint16>(linkSequence - oldest->first)) {
-                oldest = it;
-            }
-        }
-        m_sequences.erase(oldest);
-    }
+    m_sequences.remember(linkSequence, sequence);
 }
 
 void ReplayDriver::onLinkStateChanged(LinkState state) {

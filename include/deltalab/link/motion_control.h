@@ -19,6 +19,10 @@
 /// Threading: lives in the RobotLink's thread (the GUI thread or deltactl's main) and is driven
 /// by the link's queued signals. Never blocks.
 
+#include <cstddef>
+#include <cstdint>
+#include <map>
+
 #include <Eigen/Core>
 #include <QObject>
 #include <QString>
@@ -38,6 +42,36 @@ enum class MotionSource {
 
 /// "a jog", "the replay", "a program"; empty for None.
 QString describe(MotionSource source);
+
+/// A source's own move numbers (its engine's or runner's) by the link numbers MotionControl
+/// gave their targets: the most recent ones only; events of older targets are stale anyway.
+class SequenceTranslation {
+public:
+    void remember(quint16 linkSequence, std::uint16_t own) {
+        m_own[linkSequence] = own;
+        while (m_own.size() > kRemembered) {
+            // Evict the oldest: the one furthest behind the newest (numbers wrap).
+            auto oldest = m_own.begin();
+            for (auto it = m_own.begin(); it != m_own.end(); ++it) {
+                if (static_cast<quint16>(linkSequence - it->first) >
+                    static_cast<quint16>(linkSequence - oldest->first)) {
+                    oldest = it;
+                }
+            }
+            m_own.erase(oldest);
+        }
+    }
+    /// The source's number for `linkSequence`; 0 when it is not one of the remembered.
+    std::uint16_t own(quint16 linkSequence) const {
+        const auto it = m_own.find(linkSequence);
+        return it == m_own.end() ? 0 : it->second;
+    }
+    void clear() { m_own.clear(); }
+
+private:
+    static constexpr std::size_t kRemembered = 64;
+    std::map<quint16, std::uint16_t> m_own;
+};
 
 class MotionControl : public QObject {
     Q_OBJECT

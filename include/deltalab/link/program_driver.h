@@ -140,8 +140,8 @@ private:
     EndReason m_endReason = EndReason::None;
     EndReason m_pendingReason = EndReason::None; ///< why the driver itself stopped the runner
     QString m_pendingMessage;
-    quint16 m_lastLinkSequence = 0;               ///< of the target in flight
-    std::map<quint16, std::uint16_t> m_sequences; ///< link → runner, recent targets only
+    quint16 m_lastLinkSequence = 0;  ///< of the target in flight
+    SequenceTranslation m_sequences; ///< link → runner, recent targets only
     /// The last write of a coil, until the robot answered it.
     struct WrittenCoil {
         bool on = false;

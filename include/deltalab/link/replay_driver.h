@@ -69,7 +69,7 @@ private:
     std::unique_ptr<MotionControl> m_ownMotion; ///< when constructed on a bare RobotLink
     MotionControl& m_motion;
     RobotLink& m_link;
-    std::map<quint16, std::uint16_t> m_sequences; ///< link → engine, this replay's targets
+    SequenceTranslation m_sequences; ///< link → engine, this replay's targets
     core::ReplayEngine m_engine;
     QTimer m_pointTimer;
     int m_pointTimeoutMs = 0;
