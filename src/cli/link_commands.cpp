@@ -97,6 +97,25 @@ void endOnLinkError(link::RobotLink& robot, QEventLoop& loop, std::ostream& err)
                      });
 }
 
+/// The link of a command that takes no positional arguments, only link options (and its
+/// own, read by the caller from `args`); nullopt after saying what is wrong and the usage.
+std::optional<LinkOptions> linkOnlyOptions(const CliArgs& args, const char* command,
+                                           const char* usage, std::ostream& err) {
+    if (!args.error().empty() || !args.positionals().empty()) {
+        err << "error: "
+            << (args.error().empty() ? std::string(command) + " takes no positional arguments"
+                                     : args.error())
+            << "\nusage: " << usage << "\n";
+        return std::nullopt;
+    }
+    std::string error;
+    auto link = linkOptionsFromArgs(args, 10.0, &error);
+    if (!link) {
+        err << "error: " << error << "\n";
+    }
+    return link;
+}
+
 } // namespace
 
 int runMove(const Tokens& tokens, std::ostream& out, std::ostream& err) {
@@ -289,16 +308,8 @@ int runReplay(const Tokens& tokens, std::ostream& out, std::ostream& err) {
 
 int runMonitor(const Tokens& tokens, std::ostream& out, std::ostream& err) {
     const CliArgs args(tokens, robotCommandValueOptions({"count"}), {});
-    if (!args.error().empty() || !args.positionals().empty()) {
-        err << "error: "
-            << (args.error().empty() ? "monitor takes no positional arguments" : args.error())
-            << "\nusage: " << kMonitorUsage << "\n";
-        return kExitBadInput;
-    }
-    std::string error;
-    const auto link = linkOptionsFromArgs(args, 10.0, &error);
+    const auto link = linkOnlyOptions(args, "monitor", kMonitorUsage, err);
     if (!link) {
-        err << "error: " << error << "\n";
         return kExitBadInput;
     }
     long count = 0;
@@ -350,16 +361,8 @@ int runMonitor(const Tokens& tokens, std::ostream& out, std::ostream& err) {
 
 int runStop(const Tokens& tokens, std::ostream& out, std::ostream& err) {
     const CliArgs args(tokens, robotCommandValueOptions({}), {});
-    if (!args.error().empty() || !args.positionals().empty()) {
-        err << "error: "
-            << (args.error().empty() ? "stop takes no positional arguments" : args.error())
-            << "\nusage: " << kStopUsage << "\n";
-        return kExitBadInput;
-    }
-    std::string error;
-    const auto link = linkOptionsFromArgs(args, 10.0, &error);
+    const auto link = linkOnlyOptions(args, "stop", kStopUsage, err);
     if (!link) {
-        err << "error: " << error << "\n";
         return kExitBadInput;
     }
 
