@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <memory>
+#include <vector>
 
 #include <QDoubleSpinBox>
 #include <QPushButton>
@@ -18,6 +19,7 @@
 #include <deltalab/app/point_table_model.h>
 #include <deltalab/app/position_window.h>
 #include <deltalab/app/robot_session.h>
+#include <deltalab/link/robot_link.h>
 
 #include "app_test_support.h"
 #include "qt_gtest.h"
@@ -26,6 +28,45 @@ namespace deltalab::app {
 namespace {
 
 namespace regs = core::regs;
+
+/// The 40 °/s default speed braking at the default 400 °/s² covers 2°.
+constexpr double kSpeedDegPerS = 40.0;
+constexpr double kBrakingDeg = kSpeedDegPerS * kSpeedDegPerS / (2 * 400.0);
+
+/// Every feedback the link reports, with the time it reports it, to bound how far the robot
+/// may have gone on before a HOLD reached it however slow the machine is: the angles of a
+/// feedback were read after the feedback before it was reported (one request at a time, the
+/// inputs first in each poll), and the first feedback that shows the robot held was read
+/// after the HOLD arrived.
+class FeedbackLog {
+public:
+    explicit FeedbackLog(link::RobotLink& link) {
+        QObject::connect(&link, &link::RobotLink::feedbackReceived, &m_context,
+                         [this](const link::RobotFeedback& f) { m_log.push_back(f); });
+    }
+    /// Marks the newest feedback as the one a HOLD is measured from; returns its θ1 [deg].
+    double markBeforeHold() {
+        m_before = m_log.size() - 1;
+        return m_log[m_before].anglesDeg[0];
+    }
+    /// How far θ1 may have travelled since the marked feedback: at full speed from when that
+    /// feedback's poll began to when the first held feedback arrived, then braking.
+    double allowedTravelDeg() const {
+        const qint64 from = m_before > 0 ? m_log[m_before - 1].timestampMs : 0;
+        for (std::size_t i = m_before + 1; i < m_log.size(); ++i) {
+            if (m_log[i].held()) {
+                const double ms = static_cast<double>(m_log[i].timestampMs - from) + 1.0;
+                return kSpeedDegPerS * ms / 1000.0 + kBrakingDeg + 0.05;
+            }
+        }
+        return 0.0; // never seen held
+    }
+
+private:
+    QObject m_context;
+    std::vector<link::RobotFeedback> m_log;
+    std::size_t m_before = 0;
+};
 
 class HoldTest : public ::testing::Test {
 protected:
@@ -42,19 +83,14 @@ protected:
     }
 
     RobotSession session;
+    FeedbackLog log{session.link()};
     std::unique_ptr<MainWindow> window; // after the session: destroyed before it
 };
-
-/// The 40 °/s default speed braking at the default 400 °/s² covers 2°; the robot also moves on
-/// during the poll the last feedback is from and while the HOLD is on its way (20 ms polls:
-/// at most 2 × 20 ms at 40 °/s, 1.6°).
-constexpr double kBrakingDeg = 40.0 * 40.0 / (2 * 400.0);
-constexpr double kLatencyDeg = 40.0 * 0.040;
 
 TEST_F(HoldTest, EscInTheControlWindowHaltsAJogWithinTheBrakingDistance) {
     ASSERT_TRUE(session.sendJointTarget({80, 80, 80}, {0, 0, 0}).ok()); // 2 s at 40 °/s
     ASSERT_EVENTUALLY(feedback().anglesDeg[0] > 20.0, 10000);
-    const double before = feedback().anglesDeg[0];
+    const double before = log.markBeforeHold();
     ASSERT_LT(before, 60.0);
     QWidget* focus = window->controlWindow()->spinBox(ControlWindow::Mode::Joint, 0);
     focus->setFocus();
@@ -62,7 +98,8 @@ TEST_F(HoldTest, EscInTheControlWindowHaltsAJogWithinTheBrakingDistance) {
     ASSERT_EVENTUALLY(standingHeld(), 5000);
     const double travelled = feedback().anglesDeg[0] - before;
     EXPECT_GT(travelled, 0.0);
-    EXPECT_LT(travelled, kBrakingDeg + kLatencyDeg + 0.1);
+    EXPECT_LT(travelled, log.allowedTravelDeg());
+    EXPECT_LT(feedback().anglesDeg[0], 79.0) << "stopped short of the target";
     EXPECT_NEAR(feedback().anglesDeg[1], feedback().anglesDeg[0], 0.05) << "on its path";
     EXPECT_EQ(feedback().status & regs::kStatusReached, 0);
     EXPECT_EQ(session.motion().owner(), link::MotionSource::None);
@@ -85,7 +122,7 @@ TEST_F(HoldTest, TheHoldButtonStopsAReplayAndTheRobot) {
     QTest::mouseClick(send, Qt::LeftButton);
     ASSERT_EQ(session.motion().owner(), link::MotionSource::Replay);
     ASSERT_EVENTUALLY(feedback().anglesDeg[0] > 20.0, 10000);
-    const double before = feedback().anglesDeg[0];
+    const double before = log.markBeforeHold();
     auto* hold = window->findChild<QToolButton*>(QStringLiteral("holdButton"));
     ASSERT_NE(hold, nullptr);
     QTest::mouseClick(hold, Qt::LeftButton);
@@ -93,7 +130,8 @@ TEST_F(HoldTest, TheHoldButtonStopsAReplayAndTheRobot) {
     ASSERT_EQ(ended.count(), 1);
     EXPECT_FALSE(ended.first().first().toBool());
     ASSERT_EVENTUALLY(standingHeld(), 5000);
-    EXPECT_LT(feedback().anglesDeg[0] - before, kBrakingDeg + kLatencyDeg + 0.1);
+    EXPECT_LT(feedback().anglesDeg[0] - before, log.allowedTravelDeg());
+    EXPECT_LT(feedback().anglesDeg[0], 69.0) << "stopped short of P[1]";
     EXPECT_EQ(session.motion().owner(), link::MotionSource::None);
 }
 
@@ -107,11 +145,11 @@ TEST_F(HoldTest, ReplayStopHaltsTheRobotNotOnlyTheList) {
     ASSERT_TRUE(send && stop);
     QTest::mouseClick(send, Qt::LeftButton);
     ASSERT_EVENTUALLY(feedback().anglesDeg[0] > 20.0, 10000);
-    const double before = feedback().anglesDeg[0];
+    const double before = log.markBeforeHold();
     QTest::mouseClick(stop, Qt::LeftButton);
     ASSERT_EVENTUALLY(standingHeld(), 5000);
-    EXPECT_LT(feedback().anglesDeg[0] - before, kBrakingDeg + kLatencyDeg + 0.1)
-        << "it stopped, short of 70°";
+    EXPECT_LT(feedback().anglesDeg[0] - before, log.allowedTravelDeg());
+    EXPECT_LT(feedback().anglesDeg[0], 69.0) << "it stopped, short of 70°";
 }
 
 } // namespace
