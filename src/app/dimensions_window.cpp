@@ -28,13 +28,6 @@ namespace {
 
 namespace regs = core::regs;
 
-/// The robot's geometry block (f, e, rf, re, the joint limits): the register table's rows of
-/// its Geometry page, one span read and written whole (the robot validates it whole).
-regs::Span geometrySpan() {
-    const std::vector<regs::Span> spans = regs::spansOf(regs::rowsOf(regs::Page::Geometry), 0);
-    return spans.size() == 1 ? spans.front() : regs::Span{};
-}
-
 /// Cells across the robot's reach when sampling the workspace: ~1 % volume accuracy, a few
 /// tens of milliseconds for any size of robot (the cell grows with the robot).
 constexpr double kWorkspaceCellsAcrossReach = 60.0;
@@ -348,7 +341,7 @@ void DimensionsWindow::requestRobotGeometry() {
         robotLink.mapSupport() != link::MapSupport::Extended) {
         return;
     }
-    const regs::Span span = geometrySpan();
+    const regs::Span span = regs::geometrySpan();
     m_robotReadId = m_session.link().readHoldingRegisters(span.first, span.count);
 }
 
@@ -358,20 +351,16 @@ void DimensionsWindow::onHoldingRegistersRead(quint64 requestId, const QVector<q
         return; // someone else's read, or one this window no longer waits for
     }
     m_robotReadId = 0;
-    const regs::Span span = geometrySpan();
+    const regs::Span span = regs::geometrySpan();
     if (!ok || values.size() != span.count) {
         m_robotGeometry.reset();
         m_robotStatus = tr("Could not read the robot's dimensions: %1.").arg(error);
         showRobotReport();
         return;
     }
-    const regs::WordOrder order = m_session.link().settings().wordOrder;
-    core::RobotParameters robot;
-    for (const regs::RegisterInfo* row : regs::rowsOf(regs::Page::Geometry)) {
-        const auto i = static_cast<qsizetype>(row->address - span.first);
-        row->set(robot, static_cast<double>(regs::decodeFloat(values[i], values[i + 1], order)));
-    }
-    const core::DeltaGeometry& g = robot.geometry;
+    const core::DeltaGeometry g =
+        regs::decodeGeometry(values.constData(), static_cast<std::size_t>(values.size()),
+                             m_session.link().settings().wordOrder);
     if (g.f == 0.0 && g.e == 0.0 && g.rf == 0.0 && g.re == 0.0) {
         // A server with the extension map but no parameter block of ours (registers unused).
         m_robotGeometry.reset();
@@ -392,7 +381,7 @@ bool DimensionsWindow::sendToRobot() {
     }
     core::RobotParameters robot;
     robot.geometry = m_session.geometry();
-    const regs::Span span = geometrySpan();
+    const regs::Span span = regs::geometrySpan();
     QVector<quint16> values(span.count);
     for (const regs::RegisterInfo* row : regs::rowsOf(regs::Page::Geometry)) {
         const auto words =

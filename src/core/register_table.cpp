@@ -588,6 +588,25 @@ std::vector<Span> spansOf(const std::vector<const RegisterInfo*>& rows, int maxG
     return spans;
 }
 
+Span geometrySpan() {
+    const std::vector<Span> spans = spansOf(rowsOf(Page::Geometry), 0);
+    return spans.size() == 1 ? spans.front() : Span{};
+}
+
+DeltaGeometry decodeGeometry(const std::uint16_t* words, std::size_t count, WordOrder order) {
+    const Span span = geometrySpan();
+    RobotParameters robot;
+    robot.geometry = DeltaGeometry{0.0, 0.0, 0.0, 0.0, {}};
+    if (count < span.count) {
+        return robot.geometry;
+    }
+    for (const RegisterInfo* row : rowsOf(Page::Geometry)) {
+        const std::size_t i = row->address - span.first;
+        row->set(robot, static_cast<double>(decodeFloat(words[i], words[i + 1], order)));
+    }
+    return robot.geometry;
+}
+
 std::string markdownTable(Table table, std::uint32_t from, std::uint32_t to) {
     std::ostringstream out;
     out << "| address | type | name | unit | access | default | range | meaning |\n"

@@ -10,6 +10,9 @@
 #include <QTimer>
 #include <QVariant>
 
+#include <deltalab/core/delta_geometry.h>
+#include <deltalab/core/register_table.h>
+
 namespace deltalab::link {
 
 namespace regs = core::regs;
@@ -554,6 +557,12 @@ void RobotLinkWorker::issueRead(RequestKind kind) {
     case RequestKind::ReadBack:
         issue(kind, poseUnit(), false);
         break;
+    case RequestKind::ReadGeometry: {
+        const regs::Span span = regs::geometrySpan();
+        issue(kind, QModbusDataUnit(QModbusDataUnit::HoldingRegisters, span.first, span.count),
+              false);
+        break;
+    }
     default:
         break;
     }
@@ -780,6 +789,9 @@ QString RobotLinkWorker::describeFailure(const InFlight& f, QModbusReply* reply,
     case RequestKind::ReadHolding:
         what = QStringLiteral("the read of holding %1").arg(span);
         break;
+    case RequestKind::ReadGeometry:
+        what = QStringLiteral("the read of the robot's dimensions (holding %1)").arg(span);
+        break;
     case RequestKind::WriteHolding:
         what = QStringLiteral("the write of holding %1").arg(span);
         break;
@@ -886,6 +898,37 @@ void RobotLinkWorker::handleRequestFailure(const InFlight& f, QModbusReply* repl
         }
         m_pollStages.clear();
         break;
+    case RequestKind::ReadGeometry:
+        if (m_state == LinkState::Connected) {
+            break; // a re-read: the next poll's mismatch is then final (trustInputs)
+        }
+        if (exception) {
+            m_kinematics.reset();
+            if (trustInputs()) {
+                announceConnected(QStringLiteral("DeltaLab register map; its dimensions are not "
+                                                 "readable (%1): its x, y, z are not checked")
+                                      .arg(exceptionSentence(code)));
+            }
+            return;
+        }
+        if (timedOut) {
+            if (++m_consecutiveTimeouts >= m_settings.maxConsecutiveTimeouts) {
+                connectionLost(
+                    QStringLiteral("%1 requests in a row timed out").arg(m_consecutiveTimeouts));
+            } else {
+                issueRead(RequestKind::ReadGeometry);
+            }
+            return;
+        }
+        // A malformed reply: ask again a poll later.
+        QTimer::singleShot(m_settings.pollIntervalMs, this, [this] {
+            if (!m_inFlight && m_support == MapSupport::Extended &&
+                m_state != LinkState::Connected && m_client &&
+                m_client->state() == QModbusDevice::ConnectedState) {
+                issueRead(RequestKind::ReadGeometry);
+            }
+        });
+        return;
     case RequestKind::WriteTarget:
         if (exception && (code == kExceptionServerFailure || code == kExceptionServerBusy)) {
             // Not a verdict on the target: the server did not take it (docs/design.md §4 refuses a
@@ -1007,7 +1050,16 @@ bool RobotLinkWorker::trustInputs() {
     }
     const core::FkResult fk = m_kinematics->forward(m_feedback.anglesDeg);
     if (fk.ok() && (fk.position - m_feedback.positionMm).norm() <= kPoseCheckToleranceMm) {
+        m_geometryReread = false;
         return true;
+    }
+    if (!m_settings.geometry && !m_geometryReread) {
+        // Its dimensions may have changed since they were read (an instructor's edit, the
+        // Dimensions window's Send): read them again, before anything else, and check these
+        // inputs against them; until then they are not reported.
+        m_geometryReread = true;
+        m_urgentReads.push_front(RequestKind::ReadGeometry);
+        return false;
     }
     const core::DeltaGeometry& g = m_kinematics->geometry();
     giveUp(QStringLiteral("%1 Its x, y, z (%2 mm) are not the forward kinematics of its angles "
@@ -1020,6 +1072,32 @@ bool RobotLinkWorker::trustInputs() {
                .arg(g.rf)
                .arg(g.re));
     return false;
+}
+
+bool RobotLinkWorker::adoptRobotGeometry(const QModbusDataUnit& result) {
+    const QVector<quint16> words = valuesOf(result);
+    const core::DeltaGeometry g = regs::decodeGeometry(
+        words.constData(), static_cast<std::size_t>(words.size()), m_settings.wordOrder);
+    if (g.f == 0.0 && g.e == 0.0 && g.rf == 0.0 && g.re == 0.0) {
+        m_kinematics.reset(); // a server with the map but without its parameter block
+        return true;
+    }
+    if (const core::GeometryCheck check = core::validateGeometry(g); !check.ok()) {
+        const regs::Span span = regs::geometrySpan();
+        giveUp(QStringLiteral("%1 Its dimensions read as f, e, rf, re = %2, %3, %4, %5 mm "
+                              "(holding %6–%7): %8")
+                   .arg(kMismatch)
+                   .arg(g.f, 0, 'g', 6)
+                   .arg(g.e, 0, 'g', 6)
+                   .arg(g.rf, 0, 'g', 6)
+                   .arg(g.re, 0, 'g', 6)
+                   .arg(span.first)
+                   .arg(span.first + span.count - 1)
+                   .arg(QString::fromStdString(check.message)));
+        return false;
+    }
+    m_kinematics.emplace(g);
+    return true;
 }
 
 void RobotLinkWorker::detectedOriginal(const QString& why) {
@@ -1067,6 +1145,13 @@ void RobotLinkWorker::handleRead(const InFlight& f, const QModbusDataUnit& resul
         m_feedback.status = result.value(regs::kInputStatus);
         m_feedback.rejectReason = result.value(regs::kInputReason);
         m_feedback.completedSequence = result.value(regs::kInputCompletedSequence);
+        if (f.kind == RequestKind::Detect && !m_settings.geometry) {
+            // Its x, y, z are checked against its own dimensions: read them first, then these
+            // inputs are checked and Connected announced.
+            m_geometryReread = true;
+            issueRead(RequestKind::ReadGeometry);
+            return;
+        }
         if (!trustInputs()) {
             return;
         }
@@ -1102,6 +1187,14 @@ void RobotLinkWorker::handleRead(const InFlight& f, const QModbusDataUnit& resul
         m_feedback.hasHeldTarget = true;
         if (m_state != LinkState::Connected) {
             announceConnected(QStringLiteral("original register block (%1)").arg(m_originalWhy));
+        }
+        break;
+    case RequestKind::ReadGeometry:
+        if (!adoptRobotGeometry(result) || !trustInputs()) {
+            return;
+        }
+        if (m_state != LinkState::Connected) {
+            announceConnected(QStringLiteral("DeltaLab register map"));
         }
         break;
     case RequestKind::ReadBack: {

@@ -69,6 +69,7 @@ private:
         ReadDiscrete,
         ReadPose,     ///< holding 0–5: the target the robot holds (original block)
         ReadBack,     ///< holding 0–5 after the first acknowledged target (extended map)
+        ReadGeometry, ///< the robot's own dimensions (extended map), to check its x, y, z
         ReadHolding,  ///< a caller's readHoldingRegisters()
         WriteHolding, ///< a caller's writeHoldingRegisters()
     };
@@ -137,6 +138,9 @@ private:
     /// Checks a read of input 0–21 (finite values; x, y, z against FK of the angles when the
     /// geometry is known); gives up and returns false when it fails.
     bool trustInputs();
+    /// Takes the dimensions the robot reports (a ReadGeometry reply) for trustInputs(); gives
+    /// up and returns false when they make no sense (a wrong word order garbles them too).
+    bool adoptRobotGeometry(const QModbusDataUnit& result);
     /// The server does not have the DeltaLab map (`why`): drive it as the original lab robot,
     /// once the pose it holds has been read.
     void detectedOriginal(const QString& why);
@@ -165,7 +169,11 @@ private:
     qint64 nowMs() const { return m_clock.elapsed(); }
 
     LinkSettings m_settings;
-    std::optional<core::DeltaKinematics> m_kinematics; ///< of settings.geometry, when given
+    /// The geometry trustInputs() checks x, y, z with: settings.geometry when given, else
+    /// the robot's own dimensions as it reports them (none: not checked).
+    std::optional<core::DeltaKinematics> m_kinematics;
+    /// A mismatch against the robot's own dimensions has re-read them; a second one is final.
+    bool m_geometryReread = false;
     QModbusTcpClient* m_client = nullptr;
     QTimer* m_pollTimer = nullptr;
     QTimer* m_watchdog = nullptr;

@@ -47,6 +47,13 @@ std::string RobotModel::setParameters(const RobotParameters& parameters) {
     const bool seedChanged = parameters.faults.seed != m_p.faults.seed;
     m_p = parameters;
     m_kin = core::DeltaKinematics(m_p.geometry);
+    // New dimensions put the effector elsewhere at once, moving or not (an instant robot at
+    // rest takes no further step that would recompute it).
+    const core::FkResult fk = m_kin.forward(core::JointAngles(
+        jointAngleDeg(m_joints[0]), jointAngleDeg(m_joints[1]), jointAngleDeg(m_joints[2])));
+    if (fk.ok()) {
+        m_position = fk.position;
+    }
     if (seedChanged) {
         m_rng = m_p.faults.seed;
     }

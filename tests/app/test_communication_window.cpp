@@ -146,5 +146,27 @@ TEST_F(CommunicationWindowTest, AUnitTheRobotDoesNotServeIsTheLastError) {
     EXPECT_NE(session.link().state(), link::LinkState::Connected);
 }
 
+TEST_F(CommunicationWindowTest, AWrongWordOrderIsShownAsSuchAndNeverConnects) {
+    // deltasim serves ABCD; BADC garbles its dimensions as the pendant reads them.
+    test::PeerProcess deltasim;
+    ASSERT_TRUE(deltasim.start(
+        QStringLiteral(DELTASIM_BINARY),
+        {QStringLiteral("--port"), QStringLiteral("0"), QStringLiteral("--instant")}))
+        << deltasim.log().toStdString();
+    window.show();
+    child<QRadioButton>("externalRadio")->setChecked(true);
+    child<QLineEdit>("hostEdit")->setText(QStringLiteral("127.0.0.1"));
+    child<QSpinBox>("portSpin")->setValue(deltasim.port());
+    auto* order = child<QComboBox>("orderCombo");
+    order->setCurrentIndex(order->findText(QStringLiteral("BADC"), Qt::MatchStartsWith));
+    ASSERT_GE(order->currentIndex(), 0);
+    QTest::mouseClick(child<QPushButton>("connectButton"), Qt::LeftButton);
+    ASSERT_EVENTUALLY(session.link().state() == link::LinkState::Error, 10000);
+    ASSERT_EVENTUALLY(
+        child<QLabel>("stateLabel")->text().contains(QStringLiteral("wrong float word order?")) ||
+            child<QLabel>("errorLabel")->text().contains(QStringLiteral("wrong float word order?")),
+        5000);
+}
+
 } // namespace
 } // namespace deltalab::app

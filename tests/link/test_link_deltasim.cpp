@@ -14,6 +14,7 @@
 #include <QTest>
 #include <gtest/gtest.h>
 
+#include <deltalab/core/delta_kinematics.h>
 #include <deltalab/link/replay_driver.h>
 #include <deltalab/link/robot_link.h>
 #include <deltalab/sim/virtual_robot_server.h>
@@ -125,6 +126,74 @@ INSTANTIATE_TEST_SUITE_P(Orders, DeltasimWordOrder,
                                            OrderCase{"BADC", WordOrder::BADC, {47937, 58277}},
                                            OrderCase{"DCBA", WordOrder::DCBA, {58277, 47937}}),
                          [](const auto& p) { return std::string(p.param.name); });
+
+/// Without a geometry of its own (the pendant's case), the link reads the robot's dimensions
+/// on connect and checks its x, y, z against the FK of its angles with them. A wrong word order
+/// garbles the dimensions or the pose (BADC too): an error before Connected, never a move.
+struct MismatchCase {
+    const char* name;
+    WordOrder server;
+    WordOrder link;
+};
+
+void PrintTo(const MismatchCase& c, std::ostream* os) {
+    *os << c.name;
+}
+
+class DeltasimWrongWordOrder : public ::testing::TestWithParam<MismatchCase> {};
+
+TEST_P(DeltasimWrongWordOrder, IsALinkErrorBeforeConnected) {
+    const MismatchCase& c = GetParam();
+    sim::VirtualRobotServer server(simConfig(0, c.server));
+    ASSERT_TRUE(server.listen(QHostAddress::LocalHost, 0)) << server.errorString().toStdString();
+    RobotLink link;
+    QSignalSpy states(&link, &RobotLink::stateChanged);
+    LinkSettings settings = fastLoopbackSettings(server.serverPort(), c.link);
+    ASSERT_FALSE(settings.geometry);
+    link.connectTo(settings);
+    ASSERT_EVENTUALLY(link.state() == LinkState::Error, 10000);
+    EXPECT_TRUE(link.stateReason().startsWith(
+        QStringLiteral("the robot's values do not match: wrong float word order?")))
+        << link.stateReason().toStdString();
+    for (const auto& state : states) {
+        EXPECT_NE(state.first().value<LinkState>(), LinkState::Connected);
+    }
+    EXPECT_EQ(server.registers().acceptedMoves(), 0u);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Orders, DeltasimWrongWordOrder,
+    ::testing::Values(MismatchCase{"ABCD_as_CDAB", WordOrder::ABCD, WordOrder::CDAB},
+                      MismatchCase{"ABCD_as_BADC", WordOrder::ABCD, WordOrder::BADC},
+                      MismatchCase{"ABCD_as_DCBA", WordOrder::ABCD, WordOrder::DCBA},
+                      MismatchCase{"CDAB_as_ABCD", WordOrder::CDAB, WordOrder::ABCD}),
+    [](const auto& p) { return std::string(p.param.name); });
+
+TEST(DeltasimRobotDimensions, ChangedWhileConnectedAreReadAgainNotAnError) {
+    sim::VirtualRobotServer server(simConfig(0));
+    ASSERT_TRUE(server.listen(QHostAddress::LocalHost, 0)) << server.errorString().toStdString();
+    RobotLink link;
+    ASSERT_TRUE(connectLink(link, fastLoopbackSettings(server.serverPort())));
+    QSignalSpy reached(&link, &RobotLink::positionReached);
+    link.sendJointTarget({20.0, 30.0, 40.0}, {0, 0, 0}, 7);
+    ASSERT_TRUE(reached.wait(5000));
+    // The instructor lengthens the forearms by 40 mm: the robot's x, y, z move by far more
+    // than the check's tolerance.
+    core::DeltaGeometry longer = core::DeltaGeometry::labRobot();
+    longer.re += 40.0;
+    ASSERT_EQ(server.registers().setValues(
+                  regs::Writer::Instructor,
+                  {{static_cast<std::uint16_t>(regs::kParGeometry + 6), longer.re}}),
+              "");
+    const core::Position expected =
+        core::DeltaKinematics(longer).forward(core::JointAngles{20.0, 30.0, 40.0}).position;
+    ASSERT_EVENTUALLY((link.lastFeedback().positionMm - expected).norm() < 0.01, 5000)
+        << link.stateReason().toStdString() << " at " << link.lastFeedback().positionMm.transpose()
+        << " for " << expected.transpose();
+    QSignalSpy feedback(&link, &RobotLink::feedbackReceived);
+    ASSERT_EVENTUALLY(feedback.count() >= 10, 5000);
+    EXPECT_EQ(link.state(), LinkState::Connected) << link.stateReason().toStdString();
+}
 
 // ---- reached, per point --------------------------------------------------------------------
 

@@ -326,6 +326,19 @@ TEST(RobotModel, HoldAtRestStaysWhereItStandsAndIsNotReached) {
     EXPECT_EQ(model.completedSequence(), 3) << "the completed move stays completed";
 }
 
+TEST(RobotModel, NewDimensionsMoveTheReportedPositionAtOnce) {
+    // An instant robot at rest takes no step that would recompute its x, y, z.
+    RobotModel model;
+    model.resetAt({20, 30, 40});
+    RobotParameters longer = model.parameters();
+    longer.geometry.re += 40.0;
+    ASSERT_EQ(model.setParameters(longer), "");
+    const deltalab::core::FkResult fk =
+        deltalab::core::DeltaKinematics(longer.geometry).forward({20, 30, 40});
+    ASSERT_TRUE(fk.ok());
+    EXPECT_LT((model.position() - fk.position).norm(), 1e-9);
+}
+
 // ---- targets refused whole ----
 
 struct BadTarget {

@@ -117,6 +117,13 @@ struct Span {
 std::vector<Span> spansOf(const std::vector<const RegisterInfo*>& rows, int maxGap = 8,
                           int maxCount = 125);
 
+/// The robot's dimensions and joint limits (the Geometry page: f, e, rf, re, the limits) as
+/// one span of holding registers, to read or write in one request.
+Span geometrySpan();
+/// The geometry in `count` registers read from geometrySpan() in word order `order`; all
+/// lengths zero when `count` is short. validateGeometry() tells whether it makes sense.
+DeltaGeometry decodeGeometry(const std::uint16_t* words, std::size_t count, WordOrder order);
+
 /// The markdown table of the rows of `table` with from ≤ address < to, as docs/register-map.md
 /// shows it (a header line, a separator line, a line per row).
 std::string markdownTable(Table table, std::uint32_t from, std::uint32_t to);
