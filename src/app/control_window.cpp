@@ -3,9 +3,11 @@
 
 #include <QApplication>
 #include <QKeyEvent>
+#include <QLabel>
 #include <QSettings>
 #include <QSignalBlocker>
 #include <QTimer>
+#include <QToolButton>
 
 #include <deltalab/app/app_settings.h>
 #include <deltalab/app/control_window.h>
@@ -46,10 +48,12 @@ ControlWindow::ControlWindow(RobotSession& session, QWidget* parent)
     , m_session(session)
     , m_ui(std::make_unique<::Ui::ControlWindow>()) {
     m_ui->setupUi(this);
-    m_joint = {Axis{m_ui->sliderA1, m_ui->spinA1}, Axis{m_ui->sliderA2, m_ui->spinA2},
-               Axis{m_ui->sliderA3, m_ui->spinA3}};
-    m_world = {Axis{m_ui->sliderX, m_ui->spinX}, Axis{m_ui->sliderY, m_ui->spinY},
-               Axis{m_ui->sliderZ, m_ui->spinZ}};
+    m_joint = {Axis{m_ui->sliderA1, m_ui->spinA1, m_ui->jointMinus1, m_ui->jointPlus1},
+               Axis{m_ui->sliderA2, m_ui->spinA2, m_ui->jointMinus2, m_ui->jointPlus2},
+               Axis{m_ui->sliderA3, m_ui->spinA3, m_ui->jointMinus3, m_ui->jointPlus3}};
+    m_world = {Axis{m_ui->sliderX, m_ui->spinX, m_ui->worldMinusX, m_ui->worldPlusX},
+               Axis{m_ui->sliderY, m_ui->spinY, m_ui->worldMinusY, m_ui->worldPlusY},
+               Axis{m_ui->sliderZ, m_ui->spinZ, m_ui->worldMinusZ, m_ui->worldPlusZ}};
     for (int i = 0; i < 3; ++i) {
         bindAxis(Mode::Joint, i);
         bindAxis(Mode::World, i);
@@ -97,6 +101,39 @@ ControlWindow::ControlWindow(RobotSession& session, QWidget* parent)
                              v);
     });
     connect(m_ui->saveButton, &QPushButton::clicked, this, &ControlWindow::saveAsPoint);
+    connect(m_ui->moveButton, &QPushButton::clicked, this, &ControlWindow::sendFromWorld);
+    // "Target sent" waits for the robot's answer to this window's own target.
+    connect(&m_session, &RobotSession::targetSent, this,
+            [this](const core::JointAngles&, quint16 sequence) { onTargetSent(sequence); });
+    connect(&m_session.link(), &link::RobotLink::targetAccepted, this,
+            &ControlWindow::onTargetAccepted);
+    connect(&m_session.link(), &link::RobotLink::targetRefused, this,
+            [this](quint16 sequence, int, const QString& reason) {
+                onTargetRefused(sequence, reason);
+            });
+    connect(&m_session.link(), &link::RobotLink::mapDetected, this,
+            [this](link::MapSupport support) {
+                showSpeedSupport(support != link::MapSupport::Original);
+            });
+    connect(&m_session.link(), &link::RobotLink::holdingRegistersRead, this,
+            &ControlWindow::onHoldingRead);
+    connect(&m_session.link(), &link::RobotLink::stateChanged, this,
+            [this](link::LinkState state, const QString& reason) {
+                if (state == link::LinkState::Connected) {
+                    return;
+                }
+                m_readBackId = 0; // its answer, ok = false, says nothing about the target
+                m_ui->ackTarget->setText(QStringLiteral("—"));
+                if (m_pendingSequence != 0) {
+                    // The link drops a target it has not sent: it never reaches the robot.
+                    m_pendingSequence = 0;
+                    m_ui->statusLine->setStyleSheet(toneStyle(Tone::Error));
+                    m_ui->statusLine->setText(
+                        tr("Not sent: the link went down before the robot acknowledged the "
+                           "target (%1)")
+                            .arg(reason));
+                }
+            });
     connect(&m_session, &RobotSession::geometryChanged, this, &ControlWindow::applyGeometry);
     // Jogs start from the pose the robot holds, read on connect (not from 0°).
     connect(&m_session, &RobotSession::lastTargetAdopted, this, &ControlWindow::showLastTarget);
@@ -149,13 +186,26 @@ void ControlWindow::bindAxis(Mode mode, int axis) {
         a.slider->setValue(toSlider(v));
         onSpinChanged(mode, axis);
     });
+    // Dead-man buttons: a jog while held. A button also reports released when the pointer
+    // leaves it with the button down, so dragging off stops the jog too.
+    for (const auto& [button, direction] : {std::pair{a.minus, -1.0}, std::pair{a.plus, +1.0}}) {
+        QAbstractButton* b = button;
+        const double d = direction;
+        connect(b, &QAbstractButton::pressed, this,
+                [this, mode, axis, d, b] { onJogButtonPressed(mode, axis, d, b); });
+        connect(b, &QAbstractButton::released, this, [this, b] {
+            if (m_jogButton == b) {
+                stopJog();
+            }
+        });
+    }
 }
 
 void ControlWindow::onSpinChanged(Mode mode, int) {
     if (mode == Mode::Joint) {
         sendFromJoint();
     } else {
-        sendFromWorld();
+        stageWorld(); // Move (or Enter) sends it
     }
 }
 
@@ -169,38 +219,68 @@ Eigen::Vector3d ControlWindow::speeds(Mode mode) const {
 void ControlWindow::sendFromJoint() {
     const core::JointAngles angles(m_joint[0].spin->value(), m_joint[1].spin->value(),
                                    m_joint[2].spin->value());
-    if (const QString busy = m_session.jogRefusal(); !busy.isEmpty()) {
-        markInvalid(Mode::Joint, -1, busy); // a jog then stops at the last target
+    // The pose's own problem first (it names the joint), then why nothing may be sent now.
+    const core::FkResult fk = m_session.kinematics().forward(angles);
+    if (!fk.ok()) {
+        markInvalid(Mode::Joint, fk.joint - 1,
+                    QString::fromStdString(m_session.kinematics().describe(fk)));
+        return;
+    }
+    if (const QString why = m_session.targetRefusal(); !why.isEmpty()) {
+        markInvalid(Mode::Joint, -1, why); // a jog then stops at the last target
         return;
     }
     const core::FkResult r = m_session.sendJointTarget(angles, speeds(Mode::Joint));
-    if (!r.ok()) {
-        markInvalid(Mode::Joint, r.joint - 1,
-                    QString::fromStdString(m_session.kinematics().describe(r)));
-        return;
+    if (r.ok()) {
+        showTarget(angles, r.position);
     }
-    showTarget(angles, r.position);
 }
 
 void ControlWindow::sendFromWorld() {
     const core::Position p(m_world[0].spin->value(), m_world[1].spin->value(),
                            m_world[2].spin->value());
-    if (const QString busy = m_session.jogRefusal(); !busy.isEmpty()) {
-        markInvalid(Mode::World, -1, busy);
+    const core::IkResult ik = m_session.kinematics().inverse(p);
+    if (!ik.ok()) {
+        // A world pose fails as a whole: every coordinate field is marked.
+        markInvalid(Mode::World, -1, QString::fromStdString(m_session.kinematics().describe(ik)));
+        return;
+    }
+    if (const QString why = m_session.targetRefusal(); !why.isEmpty()) {
+        markInvalid(Mode::World, -1, why);
         return;
     }
     const core::IkResult r = m_session.sendWorldTarget(p, speeds(Mode::World));
+    if (r.ok()) {
+        showTarget(r.angles, p);
+    }
+}
+
+void ControlWindow::stageWorld() {
+    const core::Position p(m_world[0].spin->value(), m_world[1].spin->value(),
+                           m_world[2].spin->value());
+    m_staged = true;
+    const core::IkResult r = m_session.kinematics().inverse(p);
     if (!r.ok()) {
-        // A world pose fails as a whole: every coordinate field is marked.
         markInvalid(Mode::World, -1, QString::fromStdString(m_session.kinematics().describe(r)));
+        m_ui->worldResult->setText(tr("α1 — α2 — α3 — (no solution)"));
         return;
     }
-    showTarget(r.angles, p);
+    clearInvalid();
+    m_ui->worldResult->setText(triple("α1", "α2", "α3", r.angles, "°"));
+    m_ui->statusLine->setStyleSheet(toneStyle(Tone::Pending));
+    m_ui->statusLine->setText(tr("Staged, not sent: press Move (or Enter) to send it"));
 }
 
 void ControlWindow::showTarget(const Eigen::Vector3d& anglesDeg,
                                const Eigen::Vector3d& positionMm) {
     clearInvalid();
+    showPose(anglesDeg, positionMm);
+    m_ui->statusLine->setStyleSheet(toneStyle(Tone::Pending));
+    m_ui->statusLine->setText(tr("Sending the target: waiting for the robot to acknowledge it"));
+}
+
+void ControlWindow::showPose(const Eigen::Vector3d& anglesDeg, const Eigen::Vector3d& positionMm) {
+    m_staged = false;
     // Both modes show the same target: the other mode's fields follow without sending again.
     for (int i = 0; i < 3; ++i) {
         const auto k = static_cast<std::size_t>(i);
@@ -216,8 +296,64 @@ void ControlWindow::showTarget(const Eigen::Vector3d& anglesDeg,
     }
     m_ui->jointResult->setText(triple("x", "y", "z", positionMm, "mm"));
     m_ui->worldResult->setText(triple("α1", "α2", "α3", anglesDeg, "°"));
+}
+
+void ControlWindow::onTargetSent(quint16 sequence) {
+    m_pendingSequence = sequence; // a later target replaces it (the link coalesces jogs)
+}
+
+void ControlWindow::onTargetAccepted(quint16 sequence) {
+    if (sequence == 0 || sequence != m_pendingSequence) {
+        return; // not this window's newest target
+    }
+    m_pendingSequence = 0;
     m_ui->statusLine->setStyleSheet({});
-    m_ui->statusLine->setText(tr("Target sent"));
+    m_ui->statusLine->setText(tr("Target sent: the robot acknowledged it"));
+    readBackTarget();
+}
+
+void ControlWindow::onTargetRefused(quint16 sequence, const QString& reason) {
+    if (sequence == 0 || sequence != m_pendingSequence) {
+        return;
+    }
+    m_pendingSequence = 0;
+    m_ui->statusLine->setStyleSheet(toneStyle(Tone::Error));
+    m_ui->statusLine->setText(tr("The robot refused the target: %1").arg(reason));
+    readBackTarget(); // what it holds instead
+}
+
+void ControlWindow::readBackTarget() {
+    if (m_session.link().state() != link::LinkState::Connected) {
+        return;
+    }
+    if (m_readBackId != 0) {
+        m_readBackAgain = true; // one read at a time; the newest answer wins
+        return;
+    }
+    m_readBackAgain = false;
+    m_readBackId = m_session.link().readHoldingRegisters(core::regs::kHoldTarget,
+                                                         core::regs::kHoldTargetCount);
+}
+
+void ControlWindow::onHoldingRead(quint64 requestId, const QVector<quint16>& values, bool ok,
+                                  const QString& error) {
+    if (requestId == 0 || requestId != m_readBackId) {
+        return; // another window's read
+    }
+    m_readBackId = 0;
+    if (ok && values.size() >= core::regs::kHoldTargetCount) {
+        const core::regs::WordOrder order = m_session.link().settings().wordOrder;
+        Eigen::Vector3d held;
+        for (int i = 0; i < 3; ++i) {
+            held[i] = core::regs::decodeFloat(values[2 * i], values[2 * i + 1], order);
+        }
+        m_ui->ackTarget->setText(triple("α1", "α2", "α3", held, "°"));
+    } else {
+        m_ui->ackTarget->setText(tr("not read back: %1").arg(error));
+    }
+    if (m_readBackAgain) {
+        readBackTarget();
+    }
 }
 
 void ControlWindow::markInvalid(Mode mode, int axis, const QString& reason) {
@@ -228,11 +364,13 @@ void ControlWindow::markInvalid(Mode mode, int axis, const QString& reason) {
             list[static_cast<std::size_t>(i)].spin->setStyleSheet(kInvalidStyle);
         }
     }
+    m_invalidReason = reason;
     m_ui->statusLine->setStyleSheet(toneStyle(Tone::Error));
     m_ui->statusLine->setText(tr("Not sent: %1").arg(reason));
 }
 
 void ControlWindow::clearInvalid() {
+    m_invalidReason.clear();
     for (const auto* list : {&m_joint, &m_world}) {
         for (const Axis& a : *list) {
             a.spin->setStyleSheet({});
@@ -270,11 +408,30 @@ void ControlWindow::applyGeometry(const core::DeltaGeometry& geometry) {
 void ControlWindow::showLastTarget() {
     const core::FkResult fk = m_session.kinematics().forward(m_session.lastTarget());
     if (fk.ok()) {
-        showTarget(m_session.lastTarget(), fk.position);
+        clearInvalid();
+        showPose(m_session.lastTarget(), fk.position);
+        m_ui->statusLine->setStyleSheet({});
         m_ui->statusLine->clear();
+        readBackTarget();
     } else {
         markInvalid(Mode::Joint, fk.joint - 1,
                     QString::fromStdString(m_session.kinematics().describe(fk)));
+    }
+}
+
+void ControlWindow::showSpeedSupport(bool sent) {
+    const std::array<QLabel*, 6> labels = {m_ui->labelV1,   m_ui->labelV2,   m_ui->labelV3,
+                                           m_ui->labelVel1, m_ui->labelVel2, m_ui->labelVel3};
+    for (std::size_t i = 0; i < labels.size(); ++i) {
+        const int k = static_cast<int>(i % 3) + 1;
+        labels[i]->setText(sent ? tr("V%1 [°/s]").arg(k) : tr("V%1 [°/s], not sent").arg(k));
+        labels[i]->setToolTip(
+            sent ? tr("Speed limit of motor %1 for this move [°/s]; 0 = the robot's default. "
+                      "Sent with the target")
+                       .arg(k)
+                 : tr("This robot has only the original register block, which has no speed "
+                      "registers: it moves at its own speed and this value is not sent (Save "
+                      "as P[n] still stores it)"));
     }
 }
 
@@ -309,13 +466,27 @@ void ControlWindow::onMotionOwnerChanged() {
 }
 
 void ControlWindow::saveAsPoint() {
+    // The point is the last target that went to the robot, never a red or a staged field: the
+    // status line says so when the fields show something else.
+    const QString notSaved = !m_invalidReason.isEmpty()
+                                 ? tr("the red field was not sent (%1)").arg(m_invalidReason)
+                             : m_staged ? tr("the staged x, y, z were not sent (Move sends them)")
+                                        : QString();
     PointTableModel& points = m_session.points();
-    const int row = points.appendPose(m_session.lastTarget(), speeds(Mode::Joint));
+    const int row = points.appendPose(m_session.lastTarget(), speeds(mode()));
     const QString label =
         points.data(points.index(row, PointTableModel::Label), Qt::DisplayRole).toString();
-    m_ui->statusLine->setStyleSheet({});
-    m_ui->statusLine->setText(
-        tr("Saved the target as %1 (row %2 of Position)").arg(label).arg(row + 1));
+    if (notSaved.isEmpty()) {
+        m_ui->statusLine->setStyleSheet({});
+        m_ui->statusLine->setText(
+            tr("Saved the target as %1 (row %2 of Position)").arg(label).arg(row + 1));
+    } else {
+        m_ui->statusLine->setStyleSheet(toneStyle(Tone::Pending));
+        m_ui->statusLine->setText(tr("Saved the last target sent as %1 (row %2 of Position): %3")
+                                      .arg(label)
+                                      .arg(row + 1)
+                                      .arg(notSaved));
+    }
 }
 
 // ---- keyboard jogging ----
@@ -345,11 +516,11 @@ bool ControlWindow::handleJogKey(QKeyEvent* event, bool pressed) {
             }
             const bool repeat = m_releasedKey == k.key && event->timestamp() != 0 &&
                                 event->timestamp() == m_releaseTimestamp;
-            m_jogKey = k.key;
-            m_jogAxis = k.axis;
-            m_jogDirection = k.direction;
-            m_releasedKey = 0;
             if (repeat) {
+                m_jogKey = k.key;
+                m_jogAxis = k.axis;
+                m_jogDirection = k.direction;
+                m_releasedKey = 0;
                 // X sends its auto-repeat as a release and a press with the same timestamp;
                 // when the press reaches Qt after it has handled the release, neither is marked
                 // as a repeat. The hold goes on where its timer was, without an extra step.
@@ -357,9 +528,8 @@ bool ControlWindow::handleJogKey(QKeyEvent* event, bool pressed) {
                 m_jogTimer->start();
                 return true;
             }
-            m_jogTimer->setInterval(kJogPeriodMs);
-            m_jogTimer->start(); // before the first step, which may stop the jog at once
-            jogStep();
+            startJog(k.axis, k.direction);
+            m_jogKey = k.key; // after startJog(), which ends any other jog
         } else if (m_jogKey == k.key) {
             // Stops at once; a press with this release's timestamp resumes (above).
             const int remaining = m_jogTimer->remainingTime();
@@ -371,6 +541,34 @@ bool ControlWindow::handleJogKey(QKeyEvent* event, bool pressed) {
         return true;
     }
     return false;
+}
+
+void ControlWindow::startJog(int axis, double direction) {
+    stopJog();
+    if (mode() == Mode::World && m_staged) {
+        // A jog goes from the last target, not from a pose nobody sent.
+        const core::FkResult fk = m_session.kinematics().forward(m_session.lastTarget());
+        if (fk.ok()) {
+            clearInvalid();
+            showPose(m_session.lastTarget(), fk.position);
+        }
+    }
+    m_jogAxis = axis;
+    m_jogDirection = direction;
+    m_jogTimer->setInterval(kJogPeriodMs);
+    m_jogTimer->start(); // before the first step, which may stop the jog at once
+    jogStep();
+}
+
+void ControlWindow::onJogButtonPressed(Mode buttonMode, int axis, double direction,
+                                       QAbstractButton* button) {
+    if (buttonMode != mode()) {
+        return; // a button of the hidden tab
+    }
+    startJog(axis, direction);
+    if (jogging()) {
+        m_jogButton = button;
+    }
 }
 
 void ControlWindow::onJogTimer() {
@@ -387,7 +585,11 @@ void ControlWindow::jogStep() {
     m_jogAxisBefore = m_jogAxis;
     QDoubleSpinBox* spin = spinBox(mode(), m_jogAxis);
     const double before = spin->value();
-    spin->setValue(before + m_jogDirection * m_ui->jogStep->value());
+    const double step = m_ui->jogStep->value() * m_ui->jogOverride->value() / 100.0;
+    spin->setValue(before + m_jogDirection * step); // Joint: sends; World: stages
+    if (mode() == Mode::World && spin->styleSheet() != kInvalidStyle && spin->value() != before) {
+        sendFromWorld();
+    }
     if (spin->styleSheet() == kInvalidStyle) {
         // The step would leave the workspace: stop at the last good pose; the status says why.
         stopJog();
@@ -396,17 +598,31 @@ void ControlWindow::jogStep() {
         spin->setValue(before);
         slider(mode(), m_jogAxisBefore)->setValue(toSlider(before));
         clearInvalid();
+        m_staged = false; // the fields are back at the last target
     }
 }
 
 void ControlWindow::stopJog() {
     m_jogTimer->stop();
     m_jogKey = 0;
+    m_jogButton = nullptr;
     m_jogAxis = -1;
     m_releasedKey = 0; // a jog stopped for any reason but its key's release never resumes
 }
 
 bool ControlWindow::eventFilter(QObject* watched, QEvent* event) {
+    if (event->type() == QEvent::KeyPress) {
+        const int key = static_cast<QKeyEvent*>(event)->key();
+        if (key == Qt::Key_Return || key == Qt::Key_Enter) {
+            for (const Axis& a : m_world) {
+                if (watched == a.spin) {
+                    a.spin->interpretText(); // stages what was typed
+                    sendFromWorld();         // Enter in a World field is Move
+                    return true;
+                }
+            }
+        }
+    }
     if (event->type() == QEvent::KeyPress || event->type() == QEvent::KeyRelease) {
         if (handleJogKey(static_cast<QKeyEvent*>(event), event->type() == QEvent::KeyPress)) {
             return true;

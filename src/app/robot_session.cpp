@@ -179,6 +179,18 @@ bool RobotSession::hold() {
     return true;
 }
 
+QString RobotSession::targetRefusal() const {
+    if (const QString busy = jogRefusal(); !busy.isEmpty()) {
+        return busy;
+    }
+    if (m_link.state() != link::LinkState::Connected) {
+        const QString why = m_link.stateReason();
+        return why.isEmpty() ? tr("not connected to a robot")
+                             : tr("not connected to a robot (%1)").arg(why);
+    }
+    return {};
+}
+
 core::FkResult RobotSession::sendJointTarget(const core::JointAngles& anglesDeg,
                                              const Eigen::Vector3d& speedsDegPerS) {
     const core::FkResult fk = m_kinematics.forward(anglesDeg);

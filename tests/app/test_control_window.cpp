@@ -1,5 +1,6 @@
 /// ControlWindow driven through its real spin boxes, sliders, keys and buttons.
 
+#include <QAbstractButton>
 #include <QApplication>
 #include <QDoubleSpinBox>
 #include <QFile>
@@ -8,6 +9,8 @@
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QSlider>
+#include <QSpinBox>
+#include <QTabBar>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
@@ -41,11 +44,27 @@ void sendKey(QWidget* to, QEvent::Type type, int key, bool autoRepeat, quint64 t
     QApplication::sendEvent(to, &event);
 }
 
+/// A window on a connected fast embedded robot: targets are refused while the link is down.
 class ControlWindowTest : public ::testing::Test {
 protected:
+    void SetUp() override { ASSERT_TRUE(test::connectFastEmbedded(session)); }
+
+    QLabel* status() const { return window.findChild<QLabel*>(QStringLiteral("statusLine")); }
+    QLabel* label(const char* name) const {
+        return window.findChild<QLabel*>(QString::fromLatin1(name));
+    }
+    QAbstractButton* button(const char* name) const {
+        return window.findChild<QAbstractButton*>(QString::fromLatin1(name));
+    }
+    /// Waits until the link has reported `n` more feedbacks: whatever was issued before has
+    /// reached the robot by then (commands go before the next poll stage).
+    void waitForPolls(int n) {
+        QSignalSpy spy(&session.link(), &link::RobotLink::feedbackReceived);
+        ASSERT_TRUE(QTest::qWaitFor([&] { return spy.size() >= n; }, 10000));
+    }
+
     RobotSession session;
     ControlWindow window{session};
-    QLabel* status() const { return window.findChild<QLabel*>(QStringLiteral("statusLine")); }
 };
 
 TEST_F(ControlWindowTest, JointAnglesShowTheCorePositionInWorldFields) {
@@ -82,7 +101,6 @@ TEST_F(ControlWindowTest, WorldPositionSolvesTheAngles) {
 }
 
 TEST_F(ControlWindowTest, UnreachableWorldPoseIsNotSentAndTheFieldTurnsRed) {
-    ASSERT_TRUE(test::connectFastEmbedded(session));
     window.setMode(Mode::World);
     window.show();
     typeInto(window.spinBox(Mode::World, 2), -250); // (0, 0, −250): 52.502° on every joint
@@ -104,6 +122,7 @@ TEST_F(ControlWindowTest, UnreachableWorldPoseIsNotSentAndTheFieldTurnsRed) {
 
 TEST_F(ControlWindowTest, AngleOutsideTheLimitsIsNotSentAndNamesTheJoint) {
     window.show();
+    ASSERT_EVENTUALLY(test::embeddedTarget(session).targetDeg[0] == 0.0, 5000);
     typeInto(window.spinBox(Mode::Joint, 1), 95);
     EXPECT_TRUE(window.spinBox(Mode::Joint, 1)->styleSheet().contains(QStringLiteral("ffc8c8")));
     EXPECT_FALSE(window.spinBox(Mode::Joint, 0)->styleSheet().contains(QStringLiteral("ffc8c8")));
@@ -152,7 +171,6 @@ TEST_F(ControlWindowTest, AHeldKeyStepsOnTheWindowsTimerWhateverTheAutoRepeatSen
     // before the press had arrived), and plain presses (XKB's detectable auto-repeat). None of
     // them is a new press: the robot gets one step at the press and one per tick of the jog
     // timer, counted at the wire by the robot itself.
-    ASSERT_TRUE(test::connectFastEmbedded(session));
     window.show();
     ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
     window.setFocus();
@@ -233,6 +251,221 @@ TEST_F(ControlWindowTest, ATapAfterAReleaseIsANewPress) {
     EXPECT_DOUBLE_EQ(window.spinBox(Mode::Joint, 1)->value(), 4.0);
 }
 
+TEST_F(ControlWindowTest, TheStatusSaysTargetSentOnlyOnceTheRobotAcknowledgedIt) {
+    window.show();
+    typeInto(window.spinBox(Mode::Joint, 0), 20);
+    // The answer comes through the event loop: until then the target is on its way.
+    EXPECT_TRUE(status()->text().contains(QStringLiteral("waiting for the robot")))
+        << status()->text().toStdString();
+    ASSERT_EVENTUALLY(status()->text().contains(QStringLiteral("Target sent")), 10000)
+        << status()->text().toStdString();
+    EXPECT_EQ(test::embeddedTarget(session).targetDeg[0], 20.0);
+    // The Target line is what the robot holds, read back from holding 0–5.
+    ASSERT_EVENTUALLY(label("ackTarget")->text().contains(QStringLiteral("α1 20.000")), 10000)
+        << label("ackTarget")->text().toStdString();
+}
+
+TEST_F(ControlWindowTest, ATargetTheRobotRefusesIsNotShownAsSentOrAsItsTarget) {
+    // The robot's own limit for joint 1 narrowed to 30° (holding 152), ours stays 89°: the
+    // pendant sends 50°, the robot answers exception 03 and keeps what it held.
+    QSignalSpy done(&session, &RobotSession::embeddedRequestFinished);
+    ASSERT_NE(session.setEmbeddedValues({{core::regs::kParLimits + 2, 30.0}}), 0u);
+    ASSERT_EVENTUALLY(done.size() == 1, 5000);
+    ASSERT_EQ(done.first().at(1).toString(), QString());
+    window.show();
+    typeInto(window.spinBox(Mode::Joint, 0), 10);
+    ASSERT_EVENTUALLY(label("ackTarget")->text().contains(QStringLiteral("α1 10.000")), 10000);
+
+    typeInto(window.spinBox(Mode::Joint, 0), 50);
+    ASSERT_EVENTUALLY(status()->text().contains(QStringLiteral("refused")), 10000)
+        << status()->text().toStdString();
+    EXPECT_FALSE(status()->text().contains(QStringLiteral("Target sent")));
+    EXPECT_EQ(test::embeddedTarget(session).targetDeg[0], 10.0);
+    waitForPolls(2); // the read-back after the refusal has come in
+    EXPECT_TRUE(label("ackTarget")->text().contains(QStringLiteral("α1 10.000")))
+        << label("ackTarget")->text().toStdString();
+}
+
+TEST(ControlWindowOffline, ATargetTypedWhileTheLinkIsDownIsRefusedWithTheReason) {
+    RobotSession session; // never connected
+    ControlWindow window(session);
+    window.show();
+    typeInto(window.spinBox(Mode::Joint, 0), 10);
+    const auto* status = window.findChild<QLabel*>(QStringLiteral("statusLine"));
+    EXPECT_TRUE(status->text().contains(QStringLiteral("Not sent: not connected to a robot")))
+        << status->text().toStdString();
+    EXPECT_TRUE(window.spinBox(Mode::Joint, 0)->styleSheet().contains(QStringLiteral("ffc8c8")));
+    EXPECT_EQ(session.lastTarget(), core::JointAngles(0, 0, 0)); // not taken for the target
+    EXPECT_EQ(window.findChild<QLabel*>(QStringLiteral("ackTarget"))->text(), QStringLiteral("—"));
+    // A World pose too, on Move.
+    window.setMode(Mode::World);
+    typeInto(window.spinBox(Mode::World, 2), -250);
+    EXPECT_TRUE(status->text().contains(QStringLiteral("not connected")))
+        << status->text().toStdString();
+    EXPECT_EQ(session.lastTarget(), core::JointAngles(0, 0, 0));
+}
+
+TEST_F(ControlWindowTest, WorldFieldsStageThePoseAndMoveSendsItOnce) {
+    window.setMode(Mode::World);
+    window.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+    waitForPolls(1);
+    const test::EmbeddedTarget before = test::embeddedTarget(session);
+    // x, then y, then z, going from field to field with Tab: each only stages.
+    const double pose[] = {0, -50, -200};
+    for (int i = 0; i < 3; ++i) {
+        QDoubleSpinBox* spin = window.spinBox(Mode::World, i);
+        spin->setFocus();
+        spin->selectAll();
+        QTest::keyClicks(spin, QString::number(pose[i], 'f', 3));
+        QTest::keyClick(spin, Qt::Key_Tab);
+        ASSERT_EQ(spin->value(), pose[i]);
+        waitForPolls(2); // a target sent by the field would be at the robot now
+        EXPECT_EQ(test::embeddedTarget(session).acceptedMoves, before.acceptedMoves)
+            << "field " << i << " moved the robot";
+    }
+    // The IK is shown before anything goes (deltactl ik 0 -50 -200 → 15.052 49.313 49.313)…
+    EXPECT_TRUE(label("worldResult")->text().contains(QStringLiteral("15.052")))
+        << label("worldResult")->text().toStdString();
+    EXPECT_TRUE(status()->text().contains(QStringLiteral("Move")))
+        << status()->text().toStdString();
+    EXPECT_EQ(session.lastTarget(), core::JointAngles(0, 0, 0));
+    // …and Move sends it, once.
+    QTest::mouseClick(button("moveButton"), Qt::LeftButton);
+    ASSERT_EVENTUALLY(std::fabs(test::embeddedTarget(session).targetDeg[0] - 15.052) < 1e-3, 10000);
+    EXPECT_EQ(test::embeddedTarget(session).acceptedMoves, before.acceptedMoves + 1);
+    EXPECT_NEAR(window.spinBox(Mode::Joint, 1)->value(), 49.313, 1e-3);
+    ASSERT_EVENTUALLY(status()->text().contains(QStringLiteral("Target sent")), 10000);
+
+    // An unreachable staged pose: red at once, and Move refuses it with the reason.
+    QDoubleSpinBox* z = window.spinBox(Mode::World, 2);
+    z->setFocus();
+    z->selectAll();
+    QTest::keyClicks(z, QStringLiteral("-400"));
+    QTest::keyClick(z, Qt::Key_Tab);
+    EXPECT_TRUE(z->styleSheet().contains(QStringLiteral("ffc8c8")));
+    QTest::mouseClick(button("moveButton"), Qt::LeftButton);
+    EXPECT_TRUE(status()->text().contains(QStringLiteral("unreachable")))
+        << status()->text().toStdString();
+    waitForPolls(2);
+    EXPECT_EQ(test::embeddedTarget(session).acceptedMoves, before.acceptedMoves + 1);
+}
+
+/// One ± button per axis in each mode, held: a jog on the window's timer, steps of the jog
+/// step × the override.
+class ControlWindowJogButtonTest : public ControlWindowTest,
+                                   public ::testing::WithParamInterface<Mode> {};
+
+TEST_P(ControlWindowJogButtonTest, AHeldButtonJogsItsAxisAndTheReleaseStops) {
+    const Mode mode = GetParam();
+    window.setMode(mode);
+    window.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+    auto* override = window.findChild<QSpinBox*>(QStringLiteral("jogOverride"));
+    ASSERT_NE(override, nullptr);
+    override->setValue(50);
+    const double step = window.findChild<QDoubleSpinBox*>(QStringLiteral("jogStep"))->value() * 0.5;
+    QAbstractButton* plus = button(mode == Mode::Joint ? "jointPlus2" : "worldPlusY");
+    ASSERT_NE(plus, nullptr);
+    QDoubleSpinBox* spin = window.spinBox(mode, 1);
+    const double start = spin->value();
+    auto* timer = window.findChild<QTimer*>(QStringLiteral("jogTimer"));
+    QSignalSpy ticks(timer, &QTimer::timeout);
+
+    QTest::mousePress(plus, Qt::LeftButton);
+    EXPECT_TRUE(window.jogging());
+    EXPECT_NEAR(spin->value(), start + step, 1e-9); // one step at once
+    ASSERT_EVENTUALLY(ticks.size() >= 3, 10000);
+    QTest::mouseRelease(plus, Qt::LeftButton);
+    EXPECT_FALSE(window.jogging());
+    const int held = static_cast<int>(ticks.size());
+    EXPECT_NEAR(spin->value(), start + (1 + held) * step, 1e-6);
+
+    // The robot holds the last step's pose.
+    core::JointAngles expected(window.spinBox(Mode::Joint, 0)->value(),
+                               window.spinBox(Mode::Joint, 1)->value(),
+                               window.spinBox(Mode::Joint, 2)->value());
+    if (mode == Mode::World) {
+        const core::IkResult ik = session.kinematics().inverse(core::Position(
+            window.spinBox(Mode::World, 0)->value(), window.spinBox(Mode::World, 1)->value(),
+            window.spinBox(Mode::World, 2)->value()));
+        ASSERT_TRUE(ik.ok());
+        expected = ik.angles;
+    }
+    ASSERT_EVENTUALLY(std::fabs(test::embeddedTarget(session).targetDeg[1] - expected[1]) < 1e-3,
+                      10000)
+        << test::embeddedTarget(session).targetDeg[1] << " vs " << expected[1];
+    // Nothing after the release.
+    const std::uint64_t moves = test::embeddedTarget(session).acceptedMoves;
+    waitForPolls(3);
+    EXPECT_EQ(ticks.size(), held);
+    EXPECT_EQ(test::embeddedTarget(session).acceptedMoves, moves);
+
+    // The minus button jogs the other way: one tap, one step.
+    QAbstractButton* minus = button(mode == Mode::Joint ? "jointMinus2" : "worldMinusY");
+    const double beforeTap = spin->value();
+    QTest::mouseClick(minus, Qt::LeftButton);
+    EXPECT_FALSE(window.jogging());
+    EXPECT_NEAR(spin->value(), beforeTap - step, 1e-6);
+}
+
+std::string modeName(const ::testing::TestParamInfo<Mode>& param) {
+    return param.param == Mode::Joint ? "Joint" : "World";
+}
+
+INSTANTIATE_TEST_SUITE_P(BothModes, ControlWindowJogButtonTest,
+                         ::testing::Values(Mode::Joint, Mode::World), modeName);
+
+TEST_F(ControlWindowTest, SaveStoresTheLastTargetSentAndSaysSoWhenAFieldIsRed) {
+    window.show();
+    typeInto(window.spinBox(Mode::Joint, 0), 12.5);
+    typeInto(window.spinBox(Mode::Joint, 1), 95); // outside the limits: red, not sent
+    QTest::mouseClick(button("saveButton"), Qt::LeftButton);
+    ASSERT_EQ(session.points().points().size(), 1u);
+    EXPECT_EQ(session.points().points()[0].anglesDeg, core::JointAngles(12.5, 0, 0));
+    EXPECT_TRUE(status()->text().contains(QStringLiteral("last target sent")))
+        << status()->text().toStdString();
+    EXPECT_TRUE(status()->text().contains(QStringLiteral("joint 2")))
+        << status()->text().toStdString();
+}
+
+TEST_F(ControlWindowTest, WorldModeSaveStoresTheWorldTabsSpeeds) {
+    const char* joint[] = {"speedV1", "speedV2", "speedV3"};
+    const char* world[] = {"speedVel1", "speedVel2", "speedVel3"};
+    for (int i = 0; i < 3; ++i) {
+        window.findChild<QDoubleSpinBox*>(QString::fromLatin1(joint[i]))->setValue(1 + i);
+        window.findChild<QDoubleSpinBox*>(QString::fromLatin1(world[i]))->setValue(11 + i);
+    }
+    window.setMode(Mode::World);
+    window.show();
+    typeInto(window.spinBox(Mode::World, 2), -250);
+    QTest::mouseClick(button("saveButton"), Qt::LeftButton);
+    ASSERT_EQ(session.points().points().size(), 1u);
+    EXPECT_EQ(session.points().points()[0].speedsDegPerS, Eigen::Vector3d(11, 12, 13));
+    EXPECT_NEAR(session.points().points()[0].anglesDeg[0], 52.502, 1e-3);
+}
+
+TEST_F(ControlWindowTest, EveryControlSaysWhatItIsInItsTooltip) {
+    // Units and meanings a student cannot guess: angles, positions, speeds, the jog step and
+    // its override, the jog buttons, Move and Save.
+    for (QWidget* w : window.findChildren<QWidget*>()) {
+        if (qobject_cast<QAbstractSpinBox*>(w) || qobject_cast<QSlider*>(w) ||
+            qobject_cast<QAbstractButton*>(w)) {
+            if (w->parent() && qobject_cast<QAbstractSpinBox*>(w->parent())) {
+                continue; // a spin box's own parts
+            }
+            if (qobject_cast<QTabBar*>(w->parent())) {
+                continue; // the tab bar's scroll buttons
+            }
+            EXPECT_FALSE(w->toolTip().isEmpty()) << w->objectName().toStdString();
+        }
+    }
+    EXPECT_TRUE(window.findChild<QSpinBox*>(QStringLiteral("jogOverride"))
+                    ->toolTip()
+                    .contains(QStringLiteral("%")));
+    EXPECT_EQ(label("labelVel1")->text(), label("labelV1")->text()); // one name for a speed
+}
+
 TEST_F(ControlWindowTest, JogStopsWhenTheWindowLosesFocus) {
     QWidget other;
     window.show();
@@ -280,6 +513,11 @@ TEST(ControlWindowOriginalBlock, AJogStartsFromThePoseTheRobotHolds) {
     EXPECT_EQ(window.spinBox(Mode::Joint, 1)->value(), 40.0);
     EXPECT_EQ(window.spinBox(Mode::Joint, 2)->value(), 40.0);
     EXPECT_EQ(session.lastTarget(), core::JointAngles(40, 40, 40));
+    // No speed registers there: the speed fields say they are not sent.
+    for (const char* name : {"labelV1", "labelVel3"}) {
+        const auto* speed = window.findChild<QLabel*>(QString::fromLatin1(name));
+        EXPECT_TRUE(speed->text().contains(QStringLiteral("not sent"))) << name;
+    }
 
     window.activateWindow();
     window.setFocus();

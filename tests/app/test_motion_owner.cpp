@@ -129,7 +129,9 @@ TEST_F(MotionOwnerTest, AJogDuringAReplayIsRefusedWithTheReasonAndTheReplayReach
     EXPECT_TRUE(run->isEnabled());
     EXPECT_NEAR(session.lastTarget()[0], 5.0, 0.1) << "jogs start from the last point, not -15";
     control->spinBox(ControlWindow::Mode::Joint, 2)->setValue(12.0);
-    EXPECT_EQ(controlStatus(), QStringLiteral("Target sent"));
+    // "Target sent" once the robot acknowledged it.
+    ASSERT_EVENTUALLY(controlStatus().startsWith(QStringLiteral("Target sent")), 5000)
+        << controlStatus().toStdString();
     ASSERT_EVENTUALLY(test::embeddedTarget(session).targetDeg[2] == 12.0, 5000);
 }
 

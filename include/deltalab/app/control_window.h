@@ -1,16 +1,23 @@
 #pragma once
 
 /// ControlWindow: jog the robot in Joint mode (α1..α3 → x, y, z) or World mode (x, y, z →
-/// α1..α3) with spin boxes bound to sliders, speed settings, a jog step, keyboard jogging
-/// (Q/A, W/S, E/D while held) and "Save as P[n]".
+/// α1..α3) with spin boxes bound to sliders, speed settings, a jog step and a jog speed
+/// override, jogging dead-man style (Q/A, W/S, E/D or the − / + buttons, only while held) and
+/// "Save as P[n]".
 ///
-/// A held jog key moves one jog step at the press and one more every kJogPeriodMs on the
-/// window's own timer (object name "jogTimer") until its release: a hold of T ms is
-/// 1 + T / kJogPeriodMs steps, whatever the desktop's key auto-repeat sends meanwhile.
+/// A held jog key or button moves one step at the press and one more every kJogPeriodMs on
+/// the window's own timer (object name "jogTimer") until its release: a hold of T ms is
+/// 1 + T / kJogPeriodMs steps, whatever the desktop's key auto-repeat sends meanwhile. A step
+/// is the jog step × the override [%].
 ///
-/// Every change is checked by the session's kinematics before anything is sent: an
-/// unreachable pose or one outside the limits turns the field red, the status line says why,
-/// and the last good target stays. GUI thread only.
+/// Joint mode sends an angle when it is entered. World mode stages: the fields and sliders only
+/// show the angles the inverse kinematics finds, and Move (or Enter in a field) sends the pose,
+/// so typing x, then y, then z makes no intermediate moves; a jog sends each step.
+///
+/// Every target is checked by the session's kinematics, and refused while the link is down,
+/// before anything is sent: the field turns red, the status line says why, and the last good
+/// target stays. "Target sent" appears only once the robot acknowledged the target, and the
+/// Target line shows what the robot holds, read back from it. GUI thread only.
 
 #include <array>
 #include <memory>
@@ -18,6 +25,7 @@
 #include <Eigen/Core>
 #include <QWidget>
 
+class QAbstractButton;
 class QDoubleSpinBox;
 class QSlider;
 class QTimer;
@@ -53,7 +61,7 @@ public:
     /// The spin box of axis 0..2 in a mode (for tests and the key handler).
     QDoubleSpinBox* spinBox(Mode mode, int axis) const;
     QSlider* slider(Mode mode, int axis) const;
-    /// True while a jog key is held.
+    /// True while a jog key or button is held.
     bool jogging() const;
 
 protected:
@@ -67,24 +75,45 @@ private:
     struct Axis {
         QSlider* slider = nullptr;
         QDoubleSpinBox* spin = nullptr;
+        QAbstractButton* minus = nullptr; ///< held: jog down
+        QAbstractButton* plus = nullptr;  ///< held: jog up
     };
 
     void bindAxis(Mode mode, int axis);
     void onSpinChanged(Mode mode, int axis);
     void sendFromJoint();
+    /// Sends the World fields' pose (Move, Enter, a jog step).
     void sendFromWorld();
+    /// Shows the IK of the World fields without sending it.
+    void stageWorld();
+    /// Shows a pose in both modes' fields and result lines without sending it.
+    void showPose(const Eigen::Vector3d& anglesDeg, const Eigen::Vector3d& positionMm);
+    /// A target went to the link: the fields show it, the status waits for the robot.
     void showTarget(const Eigen::Vector3d& anglesDeg, const Eigen::Vector3d& positionMm);
+    void onTargetSent(quint16 sequence);
+    void onTargetAccepted(quint16 sequence);
+    void onTargetRefused(quint16 sequence, const QString& reason);
+    /// Reads holding 0–5 back, for the Target line.
+    void readBackTarget();
+    void onHoldingRead(quint64 requestId, const QVector<quint16>& values, bool ok,
+                       const QString& error);
     void markInvalid(Mode mode, int axis, const QString& reason);
     void clearInvalid();
     void applyGeometry(const core::DeltaGeometry& geometry);
     /// Shows the session's last target in both modes without sending it.
     void showLastTarget();
     void onFeedback(const link::RobotFeedback& feedback);
+    /// The speed labels say whether the robot takes the speeds (the original block has none).
+    void showSpeedSupport(bool sent);
     /// Jogging and the fields are off while a replay or a program moves the robot, with the
     /// reason in the status line; back on (showing the last target) when it is free.
     void onMotionOwnerChanged();
     void saveAsPoint();
     bool handleJogKey(QKeyEvent* event, bool pressed);
+    /// Starts a jog of `axis` in `direction` (+1 / −1) in the current mode: one step now, one
+    /// per tick of the jog timer until stopJog(). The keys and the buttons both use it.
+    void startJog(int axis, double direction);
+    void onJogButtonPressed(Mode mode, int axis, double direction, QAbstractButton* button);
     void onJogTimer();
     void jogStep();
     void stopJog();
@@ -97,7 +126,8 @@ private:
     std::array<Axis, 3> m_world;
     QTimer* m_jogTimer = nullptr;
     QMetaObject::Connection m_focusConnection; ///< qApp's focusChanged, cut in the destructor
-    int m_jogKey = 0;
+    int m_jogKey = 0;                          ///< the key that jogs, 0 for none
+    QAbstractButton* m_jogButton = nullptr;    ///< the button that jogs, null for none
     int m_jogAxis = -1;
     int m_jogAxisBefore = 0; ///< axis of the step in progress (jogStep may stop the jog)
     double m_jogDirection = 0;
@@ -107,7 +137,12 @@ private:
     int m_releasedKey = 0;
     quint64 m_releaseTimestamp = 0;
     int m_jogRemainingMs = 0;
-    bool m_motionLocked = false; ///< another source moves the robot (onMotionOwnerChanged)
+    bool m_motionLocked = false;   ///< another source moves the robot (onMotionOwnerChanged)
+    bool m_staged = false;         ///< the World fields hold a pose not sent (Move sends it)
+    QString m_invalidReason;       ///< why a field is red; empty when none is
+    quint16 m_pendingSequence = 0; ///< the target sent and not yet acknowledged, 0 for none
+    quint64 m_readBackId = 0;      ///< the read of holding 0–5 in flight, 0 for none
+    bool m_readBackAgain = false;  ///< another target was acknowledged during that read
 };
 
 } // namespace deltalab::app

@@ -85,6 +85,12 @@ public:
     /// Why a jog may not move the robot now ("The replay is moving the robot"); empty when it
     /// may.
     QString jogRefusal() const { return m_motion.refusal(link::MotionSource::Jog); }
+    /// Why a window should not send a target now: jogRefusal(), or the link is not connected
+    /// (the link would drop the target unsent); empty when it may. The send calls below check
+    /// only jogRefusal(): without a link they still make the target the last one (the
+    /// Position window's Add takes it as the pose), so a window that must not pretend checks
+    /// this first.
+    QString targetRefusal() const;
     /// Sends θ [deg] when FK succeeds and a jog may move the robot; returns the FK result
     /// either way (check jogRefusal() first to tell a refused jog from a sent one).
     core::FkResult sendJointTarget(const core::JointAngles& anglesDeg,
