@@ -12,6 +12,7 @@
 #include <QDir>
 #include <QDoubleSpinBox>
 #include <QMdiSubWindow>
+#include <QPushButton>
 #include <QRegularExpression>
 #include <QScreen>
 #include <QStandardPaths>
@@ -105,7 +106,8 @@ int main(int argc, char** argv) {
          }},
         {300,
          [&] {
-             control->spinBox(Mode::World, 2)->setValue(-260.0);
+             control->spinBox(Mode::World, 2)->setValue(-260.0);                      // staged…
+             control->findChild<QPushButton*>(QStringLiteral("moveButton"))->click(); // …sent
          }},
         {300,
          [&] {

@@ -138,10 +138,10 @@ PositionWindow::PositionWindow(RobotSession& session, QWidget* parent)
     // Send and Go to are off while another source moves the robot, saying which.
     connect(&m_session.motion(), &link::MotionControl::motionOwnerChanged, this,
             [this](link::MotionSource owner, const QString& reason) {
-                if (owner != link::MotionSource::None && owner != link::MotionSource::Replay &&
-                    !m_session.replay().engine().active()) {
-                    setStatus(reason);
-                }
+                const bool other = owner != link::MotionSource::None &&
+                                   owner != link::MotionSource::Replay &&
+                                   !m_session.replay().engine().active();
+                showMotionOwner(m_ui->statusLabel, other ? reason : QString());
                 updateControls();
             });
 

@@ -127,9 +127,9 @@ ProgrammingWindow::ProgrammingWindow(RobotSession& session, QWidget* parent)
     // Run and Step are off while another source moves the robot, saying which.
     connect(&m_session.motion(), &link::MotionControl::motionOwnerChanged, this,
             [this](link::MotionSource owner, const QString& reason) {
-                if (owner != link::MotionSource::None && owner != link::MotionSource::Program) {
-                    setStatus(reason);
-                }
+                const bool other =
+                    owner != link::MotionSource::None && owner != link::MotionSource::Program;
+                showMotionOwner(m_ui->statusLabel, other ? reason : QString());
                 updateButtons();
             });
 

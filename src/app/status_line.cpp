@@ -32,6 +32,28 @@ void showStatus(QLabel* label, const QString& text, Tone tone) {
     label->setStyleSheet(toneStyle(tone));
 }
 
+void showMotionOwner(QLabel* label, const QString& reason) {
+    static const char* const kOwnerText = "deltalabOwnerText";
+    static const char* const kTextBefore = "deltalabTextBefore";
+    static const char* const kStyleBefore = "deltalabStyleBefore";
+    const QString shown = label->property(kOwnerText).toString();
+    const bool showing = !shown.isEmpty() && label->text() == shown;
+    if (reason.isEmpty()) {
+        if (showing) {
+            label->setText(label->property(kTextBefore).toString());
+            label->setStyleSheet(label->property(kStyleBefore).toString());
+        }
+        label->setProperty(kOwnerText, QString());
+        return;
+    }
+    if (!showing) {
+        label->setProperty(kTextBefore, label->text());
+        label->setProperty(kStyleBefore, label->styleSheet());
+    }
+    label->setProperty(kOwnerText, reason);
+    showStatus(label, reason, Tone::Pending);
+}
+
 void showBusyReason(QWidget* control, const QString& reason) {
     static const char* const kOwnTip = "deltalabOwnToolTip";
     if (!control->property(kOwnTip).isValid()) {

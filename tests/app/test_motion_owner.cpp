@@ -56,6 +56,10 @@ protected:
         return c;
     }
     QString controlStatus() const { return child<QLabel>(control.get(), "statusLine")->text(); }
+    QString positionStatus() const { return child<QLabel>(position.get(), "statusLabel")->text(); }
+    QString programmingStatus() const {
+        return child<QLabel>(programming.get(), "statusLabel")->text();
+    }
 
     RobotSession session;
     std::unique_ptr<ControlWindow> control; // after the session: destroyed before it
@@ -154,6 +158,19 @@ TEST_F(MotionOwnerTest, AReplayCannotStartWhileAJogIsOnItsWayAndSaysWhy) {
     // Once the jog is reached, the robot is free and the replay may start.
     ASSERT_EVENTUALLY(session.motion().owner() == MotionSource::None, kReplayTimeoutMs);
     EXPECT_TRUE(send->isEnabled());
+}
+
+TEST_F(MotionOwnerTest, StatusLinesSayWhoMovesTheRobotOnlyWhileItDoes) {
+    const QString before = positionStatus();
+    const QString programBefore = programmingStatus();
+    ASSERT_TRUE(session.sendJointTarget({20, 20, 20}, {0, 0, 0}).ok());
+    ASSERT_EQ(session.motion().owner(), MotionSource::Jog);
+    EXPECT_EQ(positionStatus(), QStringLiteral("A jog is moving the robot"));
+    EXPECT_EQ(programmingStatus(), QStringLiteral("A jog is moving the robot"));
+    // Reached: the robot is free, and the lines say again what they said before.
+    ASSERT_EVENTUALLY(session.motion().owner() == MotionSource::None, kReplayTimeoutMs);
+    EXPECT_EQ(positionStatus(), before);
+    EXPECT_EQ(programmingStatus(), programBefore);
 }
 
 } // namespace

@@ -32,6 +32,11 @@ inline void showStatus(QLabel* label, const QString& text, bool error) {
     showStatus(label, text, error ? Tone::Error : Tone::Normal);
 }
 
+/// Shows on a window's status line that another source moves the robot (`reason`, "A jog is
+/// moving the robot"), in the pending tone; an empty `reason` (the robot is free again) puts
+/// back what the line said before, unless the window has shown something else meanwhile.
+void showMotionOwner(QLabel* label, const QString& reason);
+
 /// A control that is off because another source moves the robot: its own tooltip followed
 /// by `reason` ("The replay is moving the robot"); its own tooltip again when `reason` is
 /// empty.
