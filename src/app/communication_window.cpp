@@ -173,23 +173,48 @@ void CommunicationWindow::disconnectRobot() {
 void CommunicationWindow::onLinkState(link::LinkState state, const QString& reason) {
     QString text = QString::fromLatin1(link::toString(state));
     text[0] = text[0].toUpper();
+    if (state != link::LinkState::Disconnected) {
+        // The robot the link really talks to, whatever the form shows now.
+        text += (state == link::LinkState::Connected ? tr(" to %1") : tr(" (%1)")).arg(robotName());
+    }
     if (!reason.isEmpty()) {
         text += QStringLiteral(" — ") + reason;
     }
     m_ui->stateLabel->setText(text);
     m_ui->stateLabel->setStyleSheet(QStringLiteral("color: %1;").arg(stateColor(state)));
-    m_ui->connectButton->setEnabled(state == link::LinkState::Disconnected ||
-                                    state == link::LinkState::Error);
-    m_ui->disconnectButton->setEnabled(!m_ui->connectButton->isEnabled());
-    if (state == link::LinkState::Reconnecting || state == link::LinkState::Error) {
-        showError(reason);
+    // Connect again with other settings at any time (the link closes and reopens).
+    m_ui->connectButton->setEnabled(true);
+    m_ui->disconnectButton->setEnabled(state != link::LinkState::Disconnected &&
+                                       state != link::LinkState::Error);
+    // Connecting with a reason: an attempt failed (refused, timed out) and another follows.
+    if (state == link::LinkState::Reconnecting || state == link::LinkState::Error ||
+        (state == link::LinkState::Connecting && !reason.isEmpty())) {
+        showError(reason.isEmpty() ? QString() : tr("%1 — %2").arg(reason, robotName()));
     }
 }
 
+QString CommunicationWindow::robotName() const {
+    const link::LinkSettings& s = m_session.link().settings();
+    const QString address = s.host.contains(QLatin1Char(':'))
+                                ? QStringLiteral("[%1]:%2").arg(s.host).arg(s.port)
+                                : QStringLiteral("%1:%2").arg(s.host).arg(s.port);
+    return m_session.usingEmbedded() ? tr("the embedded virtual robot on %1").arg(address)
+                                     : tr("the robot at %1").arg(address);
+}
+
 void CommunicationWindow::showError(const QString& message) {
+    // One sentence with the time it happened: "Connection refused — the robot at
+    // 127.0.0.1:1502, at 14:33:29."
+    QString sentence = message.trimmed();
+    while (sentence.endsWith(QLatin1Char('.'))) {
+        sentence.chop(1);
+    }
+    if (!sentence.isEmpty()) {
+        sentence[0] = sentence[0].toUpper();
+        sentence += tr(", at %1.").arg(QTime::currentTime().toString(QStringLiteral("HH:mm:ss")));
+    }
     m_ui->errorLabel->setStyleSheet(toneStyle(Tone::Error));
-    m_ui->errorLabel->setText(QStringLiteral("%1  %2").arg(
-        QTime::currentTime().toString(QStringLiteral("HH:mm:ss")), message));
+    m_ui->errorLabel->setText(sentence);
 }
 
 } // namespace deltalab::app

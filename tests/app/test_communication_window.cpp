@@ -5,6 +5,8 @@
 #include <QLineEdit>
 #include <QPushButton>
 #include <QRadioButton>
+#include <QRegularExpression>
+#include <QSettings>
 #include <QSpinBox>
 #include <QTcpServer>
 #include <QTemporaryDir>
@@ -27,6 +29,10 @@ protected:
         return window.findChild<T*>(QString::fromLatin1(name));
     }
 
+    /// Each test starts from no saved settings (a test binary run whole shares them).
+    struct NoSavedSettings {
+        NoSavedSettings() { QSettings().clear(); }
+    } noSavedSettings;
     RobotSession session;
     CommunicationWindow window{session};
 };
@@ -138,11 +144,12 @@ TEST_F(CommunicationWindowTest, AUnitTheRobotDoesNotServeIsTheLastError) {
     child<QSpinBox>("portSpin")->setValue(deltasim.port());
     child<QSpinBox>("unitSpin")->setValue(7);
     QTest::mouseClick(child<QPushButton>("connectButton"), Qt::LeftButton);
-    ASSERT_EVENTUALLY(child<QLabel>("errorLabel")
-                          ->text()
-                          .contains(QStringLiteral(
-                              "unit 7 does not answer (exception 0B, gateway target failed")),
-                      10000);
+    ASSERT_EVENTUALLY(
+        child<QLabel>("errorLabel")
+            ->text()
+            .contains(QStringLiteral("unit 7 does not answer (exception 0B, gateway target failed"),
+                      Qt::CaseInsensitive),
+        10000);
     EXPECT_NE(session.link().state(), link::LinkState::Connected);
 }
 
@@ -166,6 +173,55 @@ TEST_F(CommunicationWindowTest, AWrongWordOrderIsShownAsSuchAndNeverConnects) {
         child<QLabel>("stateLabel")->text().contains(QStringLiteral("wrong float word order?")) ||
             child<QLabel>("errorLabel")->text().contains(QStringLiteral("wrong float word order?")),
         5000);
+}
+
+TEST_F(CommunicationWindowTest, NamesTheRobotItTalksToAndConnectsAgainWithoutDisconnecting) {
+    test::PeerProcess deltasim;
+    ASSERT_TRUE(deltasim.start(
+        QStringLiteral(DELTASIM_BINARY),
+        {QStringLiteral("--port"), QStringLiteral("0"), QStringLiteral("--instant")}))
+        << deltasim.log().toStdString();
+    window.show();
+    child<QRadioButton>("embeddedRadio")->setChecked(true);
+    QTest::mouseClick(child<QPushButton>("connectButton"), Qt::LeftButton);
+    ASSERT_EVENTUALLY(session.link().state() == link::LinkState::Connected, 10000);
+    const QString embedded =
+        QStringLiteral("Connected to the embedded virtual robot on 127.0.0.1:%1")
+            .arg(session.embeddedPort());
+    ASSERT_EVENTUALLY(child<QLabel>("stateLabel")->text().startsWith(embedded), 5000);
+    // Straight to the external robot: Connect stays usable while connected.
+    child<QRadioButton>("externalRadio")->setChecked(true);
+    child<QLineEdit>("hostEdit")->setText(QStringLiteral("127.0.0.1"));
+    child<QSpinBox>("portSpin")->setValue(deltasim.port());
+    ASSERT_TRUE(child<QPushButton>("connectButton")->isEnabled());
+    QTest::mouseClick(child<QPushButton>("connectButton"), Qt::LeftButton);
+    const QString external =
+        QStringLiteral("Connected to the robot at 127.0.0.1:%1").arg(deltasim.port());
+    ASSERT_EVENTUALLY(child<QLabel>("stateLabel")->text().startsWith(external), 10000);
+    EXPECT_EQ(session.link().settings().port, deltasim.port());
+}
+
+TEST_F(CommunicationWindowTest, TheLastErrorIsASentenceNamingTheRobotAndTheTime) {
+    // A port nobody listens on: take a free one and close it.
+    quint16 port = 0;
+    {
+        QTcpServer probe;
+        ASSERT_TRUE(probe.listen(QHostAddress::LocalHost, 0));
+        port = probe.serverPort();
+    }
+    window.show();
+    child<QRadioButton>("externalRadio")->setChecked(true);
+    child<QLineEdit>("hostEdit")->setText(QStringLiteral("127.0.0.1"));
+    child<QSpinBox>("portSpin")->setValue(port);
+    QTest::mouseClick(child<QPushButton>("connectButton"), Qt::LeftButton);
+    const QRegularExpression sentence(
+        QStringLiteral("^[A-Z].* — the robot at 127\\.0\\.0\\.1:%1, at \\d\\d:\\d\\d:\\d\\d\\.$")
+            .arg(port));
+    const bool shown = QTest::qWaitFor(
+        [&] { return sentence.match(child<QLabel>("errorLabel")->text()).hasMatch(); }, 10000);
+    EXPECT_TRUE(shown) << child<QLabel>("errorLabel")->text().toStdString() << " / "
+                       << child<QLabel>("stateLabel")->text().toStdString();
+    EXPECT_FALSE(child<QLabel>("errorLabel")->text().contains(QStringLiteral(".;")));
 }
 
 } // namespace

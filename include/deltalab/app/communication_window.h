@@ -36,7 +36,11 @@ private:
     void saveSettings() const;
     void updateEnabled();
     void onLinkState(link::LinkState state, const QString& reason);
+    /// Shows `message` on the last-error line as a sentence, with the time.
     void showError(const QString& message);
+    /// "the robot at 127.0.0.1:1502" or "the embedded virtual robot on 127.0.0.1:45407": the
+    /// robot the link talks to.
+    QString robotName() const;
 
     RobotSession& m_session;
     std::unique_ptr<::Ui::CommunicationWindow> m_ui;
