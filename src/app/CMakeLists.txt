@@ -20,6 +20,7 @@ set(DELTALAB_APP_SOURCES
     point_table_model.cpp
     position_window.cpp
     programming_window.cpp
+    robot_choice.cpp
     robot_session.cpp
     robot_view.cpp
     robot_view_window.cpp
@@ -46,6 +47,7 @@ set(DELTALAB_APP_SOURCES
     ${PROJECT_SOURCE_DIR}/include/deltalab/app/point_table_model.h
     ${PROJECT_SOURCE_DIR}/include/deltalab/app/position_window.h
     ${PROJECT_SOURCE_DIR}/include/deltalab/app/programming_window.h
+    ${PROJECT_SOURCE_DIR}/include/deltalab/app/robot_choice.h
     ${PROJECT_SOURCE_DIR}/include/deltalab/app/robot_session.h
     ${PROJECT_SOURCE_DIR}/include/deltalab/app/robot_view.h
     ${PROJECT_SOURCE_DIR}/include/deltalab/app/robot_view_window.h

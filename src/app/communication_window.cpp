@@ -1,9 +1,8 @@
 #include <QHostAddress>
-#include <QSettings>
 #include <QTime>
 
-#include <deltalab/app/app_settings.h>
 #include <deltalab/app/communication_window.h>
+#include <deltalab/app/robot_choice.h>
 #include <deltalab/app/robot_session.h>
 #include <deltalab/app/status_line.h>
 
@@ -50,6 +49,14 @@ CommunicationWindow::CommunicationWindow(RobotSession& session, QWidget* parent)
     for (const auto& o : kOrders) {
         m_ui->orderCombo->addItem(QString::fromLatin1(o.name), static_cast<int>(o.order));
     }
+    // Each label explains its field too: a student points at the words first.
+    for (int row = 0; row < m_ui->form->rowCount(); ++row) {
+        QLayoutItem* label = m_ui->form->itemAt(row, QFormLayout::LabelRole);
+        QLayoutItem* field = m_ui->form->itemAt(row, QFormLayout::FieldRole);
+        if (label && field && label->widget() && field->widget()) {
+            label->widget()->setToolTip(field->widget()->toolTip());
+        }
+    }
     loadSettings();
     // The program may have been started on a robot other than the saved choice (--host).
     if (m_session.link().state() != link::LinkState::Disconnected || m_session.usingEmbedded()) {
@@ -88,29 +95,24 @@ CommunicationWindow::CommunicationWindow(RobotSession& session, QWidget* parent)
 CommunicationWindow::~CommunicationWindow() = default;
 
 void CommunicationWindow::loadSettings() {
-    QSettings s;
-    const bool embedded = s.value(settings::kCommEmbedded, settings::kDefaultEmbedded).toBool();
-    m_ui->embeddedRadio->setChecked(embedded);
-    m_ui->externalRadio->setChecked(!embedded);
-    m_ui->hostEdit->setText(s.value(settings::kCommHost, settings::kDefaultHost).toString());
-    m_ui->portSpin->setValue(s.value(settings::kCommPort, settings::kDefaultPort).toInt());
-    m_ui->unitSpin->setValue(s.value(settings::kCommUnit, settings::kDefaultUnit).toInt());
-    m_ui->pollSpin->setValue(s.value(settings::kCommPollMs, settings::kDefaultPollMs).toInt());
-    m_ui->timeoutSpin->setValue(
-        s.value(settings::kCommTimeoutMs, settings::kDefaultTimeoutMs).toInt());
+    const RobotChoice c = RobotChoice::load();
+    m_ui->embeddedRadio->setChecked(c.embedded);
+    m_ui->externalRadio->setChecked(!c.embedded);
+    m_ui->hostEdit->setText(c.link.host);
+    m_ui->portSpin->setValue(c.link.port);
+    m_ui->unitSpin->setValue(c.link.unitId);
+    m_ui->pollSpin->setValue(c.link.pollIntervalMs);
+    m_ui->timeoutSpin->setValue(c.link.timeoutMs);
     m_ui->orderCombo->setCurrentIndex(
-        std::max(0, m_ui->orderCombo->findData(s.value(settings::kCommWordOrder, 0).toInt())));
+        std::max(0, m_ui->orderCombo->findData(static_cast<int>(c.link.wordOrder))));
 }
 
-void CommunicationWindow::saveSettings() const {
-    QSettings s;
-    s.setValue(settings::kCommEmbedded, m_ui->embeddedRadio->isChecked());
-    s.setValue(settings::kCommHost, m_ui->hostEdit->text().trimmed());
-    s.setValue(settings::kCommPort, m_ui->portSpin->value());
-    s.setValue(settings::kCommUnit, m_ui->unitSpin->value());
-    s.setValue(settings::kCommPollMs, m_ui->pollSpin->value());
-    s.setValue(settings::kCommTimeoutMs, m_ui->timeoutSpin->value());
-    s.setValue(settings::kCommWordOrder, m_ui->orderCombo->currentData().toInt());
+void CommunicationWindow::saveSettings(const link::LinkSettings& form) const {
+    RobotChoice c;
+    c.embedded = m_ui->embeddedRadio->isChecked();
+    c.link = form;
+    c.link.host = m_ui->hostEdit->text().trimmed(); // as typed, brackets and all
+    c.save();
 }
 
 void CommunicationWindow::updateEnabled() {
@@ -155,7 +157,7 @@ bool CommunicationWindow::connectRobot() {
         showError(tr("Not connected: %1").arg(error));
         return false;
     }
-    saveSettings();
+    saveSettings(*s);
     m_ui->errorLabel->clear();
     m_ui->mapLabel->clear();
     if (m_ui->embeddedRadio->isChecked()) {

@@ -20,6 +20,7 @@
 #include <deltalab/app/app_settings.h>
 #include <deltalab/app/data_locations.h>
 #include <deltalab/app/main_window.h>
+#include <deltalab/app/robot_choice.h>
 #include <deltalab/app/robot_session.h>
 #include <deltalab/app/translations.h>
 #include <deltalab/install_dirs.h>
@@ -41,7 +42,8 @@ struct PendantOptions {
     QCommandLineOption embedded{QStringLiteral("embedded"),
                                 QStringLiteral("Start the embedded virtual robot (in a thread "
                                                "of its own, on 127.0.0.1 and a free port) and "
-                                               "connect to it: the default.")};
+                                               "connect to it, whatever robot the last "
+                                               "session used.")};
     QCommandLineOption printReady{
         QStringLiteral("print-ready"),
         QStringLiteral("Print the data folders found (\"deltalab examples DIR\", \"deltalab "
@@ -58,7 +60,9 @@ struct PendantOptions {
         parser.setApplicationDescription(
             QStringLiteral("DeltaLab, a teaching pendant for a delta robot: jog it in Joint and\n"
                            "World mode, teach and replay points, write TP-style programs.\n"
-                           "Without options it starts its own virtual robot and connects to it."));
+                           "Without options it connects to the robot of the last session's\n"
+                           "Connect (Communication window), and on the first start to its own\n"
+                           "virtual robot; it reopens the last point file."));
         parser.addOptions({host, port, embedded, printReady, help, version});
     }
 };
@@ -162,6 +166,7 @@ int main(int argc, char** argv) {
     parser.process(app);
 
     deltalab::app::RobotSession session;
+    std::optional<deltalab::app::RobotChoice> startedOn;
     if (parser.isSet(options.host) && !parser.isSet(options.embedded)) {
         deltalab::link::LinkSettings s;
         s.host = parser.value(options.host);
@@ -173,10 +178,21 @@ int main(int argc, char** argv) {
         }
         s.port = static_cast<quint16>(p);
         session.connectExternal(s);
+    } else if (parser.isSet(options.embedded)) {
+        deltalab::app::RobotChoice choice = deltalab::app::RobotChoice::load();
+        choice.embedded = true; // the saved external robot stays in the form, for Connect
+        choice.connect(session);
     } else {
-        session.connectEmbedded();
+        startedOn = deltalab::app::RobotChoice::load(); // the robot of the last Connect
+        startedOn->connect(session);
     }
     deltalab::app::MainWindow window(session, nullptr, data);
+    if (startedOn && !startedOn->embedded) {
+        window.showNote(QApplication::translate("main", "Connecting to %1, the robot of the last "
+                                                        "session (Communication to change it)")
+                            .arg(startedOn->describe()));
+    }
+    window.reopenLastPointFile();
     if (parser.isSet(options.printReady)) {
         std::printf("deltalab examples %s\ndeltalab user guide %s\n",
                     QDir::toNativeSeparators(data.examplesDir()).toUtf8().constData(),

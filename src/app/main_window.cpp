@@ -328,6 +328,24 @@ void MainWindow::setupStatusBar() {
             });
 }
 
+void MainWindow::reopenLastPointFile() {
+    const QString before = m_position->statusText();
+    const bool loaded = m_position->reopenLastFile();
+    if (m_position->statusText() != before) {         // there was a last file
+        const QString earlier = m_errorLabel->text(); // the robot connected to, say
+        showNote(earlier.isEmpty() ? m_position->statusText()
+                                   : earlier + QStringLiteral("; ") + m_position->statusText());
+        if (!loaded) {
+            m_errorLabel->setStyleSheet(toneStyle(Tone::Error));
+        }
+    }
+}
+
+void MainWindow::showNote(const QString& text) {
+    m_errorLabel->setStyleSheet(toneStyle(Tone::Normal));
+    m_errorLabel->setText(text);
+}
+
 QString MainWindow::statusText() const {
     return QStringList{m_linkLabel->text(), m_reachedLamp->text(), m_effectorLabel->text(),
                        m_errorLabel->text()}

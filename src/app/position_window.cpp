@@ -236,6 +236,26 @@ bool PositionWindow::loadFile(const QString& path) {
     return true;
 }
 
+bool PositionWindow::reopenLastFile() {
+    const QString last = QSettings().value(settings::kLastPointFile).toString();
+    if (last.isEmpty()) {
+        return false;
+    }
+    const QString shown = QDir::toNativeSeparators(last);
+    if (!QFileInfo::exists(last)) {
+        setStatus(tr("The last session's point file %1 is no longer there: the table is empty.")
+                      .arg(shown),
+                  true);
+        return false;
+    }
+    if (!loadFile(last)) {
+        setStatus(tr("Could not reopen the last session's point file: %1").arg(statusText()), true);
+        return false;
+    }
+    setStatus(tr("Reopened the last session's point file: %1").arg(statusText()));
+    return true;
+}
+
 bool PositionWindow::save() {
     if (m_currentFile.isEmpty()) {
         return saveAs();

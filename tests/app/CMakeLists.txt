@@ -14,6 +14,7 @@ add_executable(deltalab_app_tests
     test_observer_pendant.cpp
     test_position_window.cpp
     test_programming_window.cpp
+    test_restart.cpp
     test_robot_view.cpp
     test_status_line.cpp
     test_traffic_log_window.cpp

@@ -2,7 +2,8 @@
 
 /// CommunicationWindow: choose the embedded virtual robot or an external one (IP, port, unit
 /// id, poll interval, timeout, float word order), connect / disconnect, and see the live link
-/// state and the last error. Settings persist in QSettings. GUI thread only.
+/// state and the last error. Connect saves the choice (RobotChoice), which the next start
+/// connects to. GUI thread only.
 
 #include <memory>
 #include <optional>
@@ -33,7 +34,8 @@ public:
 
 private:
     void loadSettings();
-    void saveSettings() const;
+    /// Saves the choice of robot and `form` (RobotChoice) for the next Connect and start.
+    void saveSettings(const link::LinkSettings& form) const;
     void updateEnabled();
     void onLinkState(link::LinkState state, const QString& reason);
     /// Shows `message` on the last-error line as a sentence, with the time.

@@ -70,6 +70,11 @@ public:
     VirtualRobotWindow* virtualRobotWindow() const { return m_virtualRobot; }
     /// The MDI subwindow holding `content`, or nullptr.
     QMdiSubWindow* subWindowOf(const QWidget* content) const;
+    /// At start: the Position window reopens the last session's point file; the status bar
+    /// says what happened (PositionWindow::reopenLastFile).
+    void reopenLastPointFile();
+    /// A message in the status bar's message field, not coloured as an error.
+    void showNote(const QString& text);
     /// The text of the status bar's link, reached, effector and error fields.
     QString statusText() const;
 

@@ -71,6 +71,10 @@ public:
     /// Loads `path` into the table (all or nothing). On failure the table is unchanged and the
     /// status line shows "file:line: reason". Does not ask about unsaved changes.
     bool loadFile(const QString& path);
+    /// At start: loads the point file of the last session (the last one opened or saved),
+    /// saying so in the status line; when it is gone or no longer loads, the table stays empty
+    /// and the status line says why. False when nothing was loaded.
+    bool reopenLastFile();
     /// Saves the table atomically to `path` in `format` and makes it the current file (Save
     /// then keeps that format). Loading a file also remembers its format.
     bool saveToFile(const QString& path,
