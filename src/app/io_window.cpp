@@ -49,8 +49,12 @@ IoWindow::IoWindow(RobotSession& session, QWidget* parent)
         {"reachedLamp", "Position reached", "Coil 1: every joint within tolerance and settled",
          QColor(0x2e, 0xcc, 0x40)},
         {"sensorLamp", "Sensor RI[1]", "Coil 2: an object under the effector", kInputColor},
-        {"movingLamp", "Moving", "Status bit: a joint is moving", QColor(0x2e, 0xcc, 0x40)},
-        {"faultLamp", "Fault", "Status bit: the robot reports a fault", kFaultColor},
+        {"movingLamp", "Moving", "Status bit 0 of input register 18: a joint is moving",
+         QColor(0x2e, 0xcc, 0x40)},
+        {"faultLamp", "Fault",
+         "Status bit 2 of input register 18: a joint lags its setpoint by more than the "
+         "following-error limit (a stalled motor, gains too low)",
+         kFaultColor},
     };
     for (const RobotLamp& r : robotLamps) {
         auto* lamp = new IoLamp(tr(r.caption), m_ui->robotGroup);

@@ -17,6 +17,7 @@ add_executable(deltalab_app_tests
     test_restart.cpp
     test_robot_view.cpp
     test_status_line.cpp
+    test_tooltips.cpp
     test_traffic_log_window.cpp
     test_virtual_robot_window.cpp
     ${PROJECT_SOURCE_DIR}/tests/support/qt_test_main.cpp)

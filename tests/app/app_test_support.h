@@ -5,6 +5,9 @@
 
 #include <array>
 
+#include <QAbstractButton>
+#include <QLabel>
+#include <QStringList>
 #include <QTest>
 
 #include <deltalab/app/robot_session.h>
@@ -44,6 +47,33 @@ inline EmbeddedTarget embeddedTarget(app::RobotSession& session) {
             Qt::BlockingQueuedConnection);
     }
     return t;
+}
+
+/// The visible buttons, check boxes and one-line labels under `root` that are narrower or
+/// lower than their text needs (a caption cut off: "Orthog"), as "objectName 'text'".
+inline QStringList cutOffCaptions(const QWidget* root) {
+    QStringList out;
+    const auto check = [&](const QWidget* w, const QString& text) {
+        if (w->isVisibleTo(root->window()) && !text.isEmpty() &&
+            (w->width() < w->minimumSizeHint().width() ||
+             w->height() < w->minimumSizeHint().height())) {
+            out << QStringLiteral("%1 '%2' %3x%4 < %5x%6")
+                       .arg(w->objectName(), text)
+                       .arg(w->width())
+                       .arg(w->height())
+                       .arg(w->minimumSizeHint().width())
+                       .arg(w->minimumSizeHint().height());
+        }
+    };
+    for (const QAbstractButton* b : root->findChildren<QAbstractButton*>()) {
+        check(b, b->text());
+    }
+    for (const QLabel* l : root->findChildren<QLabel*>()) {
+        if (!l->wordWrap() && l->pixmap().isNull()) {
+            check(l, l->text());
+        }
+    }
+    return out;
 }
 
 } // namespace deltalab::test

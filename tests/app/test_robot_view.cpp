@@ -272,5 +272,18 @@ TEST(RobotViewWindowTest, FollowsTheEmbeddedRobot) {
     }
 }
 
+/// The toolbar is two rows: in a window of 400 px, a third of a laptop screen, no caption is
+/// cut off ("Orthog", "Worksp" in one row).
+TEST(RobotViewWindowTest, ToolbarCaptionsAreWholeInANarrowWindow) {
+    RobotSession session;
+    RobotViewWindow window(session);
+    window.resize(400, 360);
+    window.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+    EXPECT_LE(window.minimumSizeHint().width(), 400);
+    EXPECT_EQ(test::cutOffCaptions(&window).join(QStringLiteral("; ")).toStdString(), "");
+    EXPECT_TRUE(window.findChild<QCheckBox*>(QStringLiteral("orthoCheck"))->isVisible());
+}
+
 } // namespace
 } // namespace deltalab::app
