@@ -50,11 +50,13 @@ CommunicationWindow::CommunicationWindow(RobotSession& session, QWidget* parent)
         m_ui->orderCombo->addItem(QString::fromLatin1(o.name), static_cast<int>(o.order));
     }
     // Each label explains its field too: a student points at the words first.
-    for (int row = 0; row < m_ui->form->rowCount(); ++row) {
-        QLayoutItem* label = m_ui->form->itemAt(row, QFormLayout::LabelRole);
-        QLayoutItem* field = m_ui->form->itemAt(row, QFormLayout::FieldRole);
-        if (label && field && label->widget() && field->widget()) {
-            label->widget()->setToolTip(field->widget()->toolTip());
+    for (QFormLayout* form : {m_ui->form, m_ui->timingForm}) {
+        for (int row = 0; row < form->rowCount(); ++row) {
+            QLayoutItem* label = form->itemAt(row, QFormLayout::LabelRole);
+            QLayoutItem* field = form->itemAt(row, QFormLayout::FieldRole);
+            if (label && field && label->widget() && field->widget()) {
+                label->widget()->setToolTip(field->widget()->toolTip());
+            }
         }
     }
     loadSettings();

@@ -1,14 +1,18 @@
 #include <algorithm>
+#include <cmath>
 
 #include <QCloseEvent>
 #include <QDesktopServices>
 #include <QDir>
+#include <QHeaderView>
 #include <QLabel>
 #include <QMdiArea>
 #include <QMdiSubWindow>
 #include <QMessageBox>
 #include <QScreen>
+#include <QScrollArea>
 #include <QSettings>
+#include <QTableView>
 #include <QTime>
 #include <QToolBar>
 #include <QUrl>
@@ -39,6 +43,8 @@ namespace {
 /// The main window's size on the first start [px].
 constexpr int kFirstStartWidth = 1280;
 constexpr int kFirstStartHeight = 800;
+/// Point-table rows the Position window shows in the default arrangement.
+constexpr int kPositionRows = 8;
 /// Room left for a window manager's title bar and borders before the window is shown [px].
 const QSize kFrameAllowance(16, 48);
 
@@ -77,7 +83,7 @@ MainWindow::MainWindow(RobotSession& session, QWidget* parent, const DataLocatio
     m_ui->menuWindow->insertSeparator(m_ui->actionTile);
 
     connect(m_ui->actionQuit, &QAction::triggered, this, &QWidget::close);
-    connect(m_ui->actionTile, &QAction::triggered, m_ui->mdiArea, &QMdiArea::tileSubWindows);
+    connect(m_ui->actionTile, &QAction::triggered, this, &MainWindow::tileWindows);
     connect(m_ui->actionCascade, &QAction::triggered, m_ui->mdiArea, &QMdiArea::cascadeSubWindows);
     connect(m_ui->actionResetLayout, &QAction::triggered, this, &MainWindow::resetLayout);
     connect(m_ui->actionUserGuide, &QAction::triggered, this, &MainWindow::showUserGuide);
@@ -127,6 +133,15 @@ QMdiSubWindow* MainWindow::addPane(QWidget* content, const QString& shortcut) {
     connect(toggle, &QAction::toggled, this, [window, this](bool on) {
         window->setVisible(on);
         if (on) {
+            // Whole, and on screen: a window the arrangement left out, or that was left
+            // outside the area or smaller than its controls, opens at its own size.
+            const QRect inside(QPoint(0, 0), m_ui->mdiArea->viewport()->size());
+            if (!inside.contains(window->geometry()) ||
+                window->width() < window->minimumSizeHint().width() ||
+                window->height() < window->minimumSizeHint().height()) {
+                window->setGeometry(ownPlace(window->widget()));
+            }
+            window->raise();
             m_ui->mdiArea->setActiveSubWindow(window);
         }
     });
@@ -156,48 +171,122 @@ QMdiSubWindow* MainWindow::subWindowOf(const QWidget* content) const {
     return nullptr;
 }
 
+QSize MainWindow::neededSize(const QWidget* content) const {
+    const QMdiSubWindow* window = subWindowOf(content);
+    // The frame: title bar and borders around the content.
+    const QSize frame = window && window->widget()
+                            ? window->minimumSizeHint() - window->widget()->minimumSizeHint()
+                            : QSize(0, 0);
+    QSize need = content->minimumSizeHint().expandedTo(content->sizeHint());
+    // A scroll area's contents count whole: a window that fits them shows no scroll bar.
+    for (const QScrollArea* area : content->findChildren<QScrollArea*>()) {
+        if (area->widget()) {
+            const QSize inner =
+                area->widget()->minimumSizeHint().expandedTo(area->widget()->sizeHint());
+            // What lies around the scroll area in the window (none in Communication).
+            const QSize around =
+                (content->minimumSizeHint() - area->minimumSizeHint()).expandedTo(QSize(0, 0));
+            need = need.expandedTo(inner + around + QSize(2, 2));
+        }
+    }
+    if (content == m_position) {
+        // Rows, not the table's own small hint: kPositionRows points in view.
+        if (const QTableView* table = m_position->findChild<QTableView*>()) {
+            const int rows = kPositionRows * table->verticalHeader()->defaultSectionSize() +
+                             table->horizontalHeader()->sizeHint().height() +
+                             2 * table->frameWidth();
+            need.setHeight(m_position->minimumSizeHint().height() -
+                           table->minimumSizeHint().height() + rows);
+        }
+    }
+    return need + frame.expandedTo(QSize(0, 0));
+}
+
 void MainWindow::resetLayout() {
     const QSize area = m_ui->mdiArea->viewport()->size();
-    const int w = std::max(area.width(), 800);
-    const int h = std::max(area.height(), 500);
-    const int left = w * 2 / 5;
+    const int w = std::max(area.width(), 640);
+    const int h = std::max(area.height(), 400);
+    // Left: Control above Communication; right: Position (at least kPositionRows rows) above
+    // the Robot view, and Dimensions beside the view when both fit whole. Each window gets the
+    // height its controls need where the screen allows it; Programming, and Dimensions on a
+    // small screen, start hidden and open at their own size (showPane).
+    const int left = std::max(w * 2 / 5, std::min(neededSize(m_control).width(), w / 2));
     const int right = w - left;
-    const int top = h * 3 / 5; // the original tool's windows; Programming and the view below
-    const int positionHeight = top / 2;
-    const int communicationWidth = right * 2 / 5; // Dimensions gets more: it has the diagram
-    const int programmingWidth = w * 3 / 5;
-    const struct {
+    const int controlHeight = std::min(neededSize(m_control).height(), h * 3 / 5);
+    const int positionHeight =
+        std::clamp(std::max(neededSize(m_position).height(), h * 2 / 5), 0, h * 3 / 5);
+    const int below = h - positionHeight;
+    const QSize dims = neededSize(m_dimensions);
+    const bool withDimensions =
+        below >= dims.height() && right - dims.width() >= neededSize(m_robotView).width() / 2 + 180;
+    const int viewWidth = withDimensions ? right - dims.width() : right;
+    struct Placed {
         QWidget* content;
         QRect rect;
-    } layout[] = {
-        {m_control, QRect(0, 0, left, top)},
-        {m_position, QRect(left, 0, right, positionHeight)},
-        {m_communication, QRect(left, positionHeight, communicationWidth, top - positionHeight)},
-        {m_dimensions, QRect(left + communicationWidth, positionHeight, right - communicationWidth,
-                             top - positionHeight)},
-        {m_programming, QRect(0, top, programmingWidth, h - top)},
-        {m_robotView, QRect(programmingWidth, top, w - programmingWidth, h - top)},
     };
-    // DeltaLab's extra windows start hidden, each at a size that fits its content.
-    const QWidget* extras[] = {m_monitor, m_io, m_trafficLog, m_virtualRobot};
-    int offset = 0;
-    for (const QWidget* extra : extras) {
-        if (QMdiSubWindow* window = subWindowOf(extra)) {
-            window->hide();
-            window->setGeometry(QRect(QPoint(left / 2 + offset, offset),
-                                      window->sizeHint().expandedTo(QSize(640, 420))));
-            offset += 30;
-        }
+    std::vector<Placed> layout = {
+        {m_control, QRect(0, 0, left, controlHeight)},
+        {m_communication, QRect(0, controlHeight, left, h - controlHeight)},
+        {m_position, QRect(left, 0, right, positionHeight)},
+        {m_robotView, QRect(left, positionHeight, viewWidth, below)},
+    };
+    if (withDimensions) {
+        layout.push_back(
+            {m_dimensions, QRect(left + viewWidth, positionHeight, dims.width(), below)});
     }
     m_defaultRects.clear();
-    for (const auto& item : layout) {
-        if (QMdiSubWindow* window = subWindowOf(item.content)) {
-            window->showNormal();
-            window->setGeometry(item.rect);
-            window->show();
-            m_defaultRects.emplace_back(window, window->geometry());
+    for (const Pane& p : m_panes) {
+        const auto placed = std::find_if(layout.begin(), layout.end(), [&](const Placed& item) {
+            return item.content == p.content;
+        });
+        if (placed == layout.end()) {
+            p.window->hide();
+            p.window->setGeometry(ownPlace(p.content));
+            continue;
+        }
+        p.window->showNormal();
+        p.window->setGeometry(placed->rect);
+        p.window->show();
+        m_defaultRects.emplace_back(p.window, p.window->geometry());
+    }
+}
+
+void MainWindow::tileWindows() {
+    // Not QMdiArea::tileSubWindows: that one resizes the main window until every tile holds
+    // its subwindow's minimum size, past the screen's edge with ten windows.
+    std::vector<QMdiSubWindow*> shown;
+    for (const Pane& p : m_panes) {
+        if (p.window->isVisible()) {
+            shown.push_back(p.window);
         }
     }
+    if (shown.empty()) {
+        return;
+    }
+    const QSize area = m_ui->mdiArea->viewport()->size();
+    const int n = static_cast<int>(shown.size());
+    const int columns = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n))));
+    const int rows = (n + columns - 1) / columns;
+    for (int i = 0; i < n; ++i) {
+        const int row = i / columns;
+        // The last row's windows share its whole width.
+        const int inRow = row == rows - 1 ? n - row * columns : columns;
+        const int col = i % columns;
+        const int x0 = area.width() * col / inRow;
+        const int x1 = area.width() * (col + 1) / inRow;
+        const int y0 = area.height() * row / rows;
+        const int y1 = area.height() * (row + 1) / rows;
+        shown[static_cast<std::size_t>(i)]->showNormal();
+        shown[static_cast<std::size_t>(i)]->setGeometry(QRect(x0, y0, x1 - x0, y1 - y0));
+    }
+    m_defaultRects.clear(); // an arrangement of the student's
+}
+
+QRect MainWindow::ownPlace(const QWidget* content) const {
+    const QSize area = m_ui->mdiArea->viewport()->size();
+    const QSize size = neededSize(content).boundedTo(area);
+    // Over the right-hand side, where the view and Position are: Control stays usable.
+    return QRect(QPoint(std::max(0, area.width() - size.width()), 0), size);
 }
 
 void MainWindow::resizeEvent(QResizeEvent* event) {

@@ -1,6 +1,9 @@
+#include <algorithm>
+
 #include <QDir>
 #include <QFileDialog>
 #include <QHeaderView>
+#include <QLayout>
 #include <QSaveFile>
 #include <QScrollBar>
 #include <QStandardPaths>
@@ -96,6 +99,19 @@ TrafficLogWindow::TrafficLogWindow(RobotSession& session, QWidget* parent)
 }
 
 TrafficLogWindow::~TrafficLogWindow() = default;
+
+QSize TrafficLogWindow::sizeHint() const {
+    int columns = kValuesWidthPx;
+    for (int c = 0; c < TrafficLogModel::ColumnCount; ++c) {
+        columns += c == TrafficLogModel::Values ? 0 : kColumnWidths[c];
+    }
+    const QTableView* table = m_ui->table;
+    const QMargins margins = layout() ? layout()->contentsMargins() : QMargins();
+    const int width = columns + 2 * table->frameWidth() +
+                      table->verticalScrollBar()->sizeHint().width() + margins.left() +
+                      margins.right();
+    return {std::max(width, QWidget::sizeHint().width()), QWidget::sizeHint().height()};
+}
 
 void TrafficLogWindow::setSaveFileChooser(FileChooser chooser) {
     m_saveChooser = std::move(chooser);

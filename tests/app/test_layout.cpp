@@ -1,26 +1,34 @@
-/// The main window's layout on the screens students use: no layout loop (scroll bars shown and
-/// hidden for ever) at any point count and screen size.
+/// The main window's layout on the screens students use: every window readable without
+/// scrolling, eight points in view, nothing past the screen, and no layout loop (scroll bars
+/// shown and hidden for ever) at any point count and screen size.
 
 #include <algorithm>
 #include <cstdlib>
 
 #include <QAbstractScrollArea>
 #include <QApplication>
+#include <QHeaderView>
 #include <QMdiArea>
 #include <QMdiSubWindow>
+#include <QMenu>
 #include <QScreen>
+#include <QScrollArea>
 #include <QScrollBar>
 #include <QSettings>
+#include <QStatusBar>
 #include <QTableView>
 #include <gtest/gtest.h>
 
 #include <deltalab/app/app_settings.h>
+#include <deltalab/app/communication_window.h>
 #include <deltalab/app/control_window.h>
 #include <deltalab/app/main_window.h>
 #include <deltalab/app/point_table_model.h>
 #include <deltalab/app/position_window.h>
 #include <deltalab/app/robot_session.h>
+#include <deltalab/app/robot_view_window.h>
 
+#include "app_test_support.h"
 #include "qt_gtest.h"
 
 namespace deltalab::app {
@@ -173,6 +181,109 @@ TEST(Layout, PointTableSettlesAtEveryHeight) {
         }
     }
 }
+
+/// What a window shows that it should not: a scroll bar of a form, a caption cut off, a place
+/// outside the MDI area.
+QStringList unreadable(const QMdiSubWindow* window, const QMdiArea* area) {
+    QStringList out;
+    const QString name = window->widget()->objectName();
+    if (!QRect(QPoint(0, 0), area->viewport()->size()).contains(window->geometry())) {
+        out << name + QStringLiteral(" outside the area");
+    }
+    for (const QScrollArea* form : window->widget()->findChildren<QScrollArea*>()) {
+        if (form->verticalScrollBar()->isVisible() || form->horizontalScrollBar()->isVisible()) {
+            out << name + QStringLiteral(" scrolls its controls");
+        }
+    }
+    for (const QString& cut : test::cutOffCaptions(window->widget())) {
+        out << name + QStringLiteral(": ") + cut;
+    }
+    return out;
+}
+
+/// A laptop's or a lab PC's screen, less a window manager's title bar.
+class DefaultLayout : public ::testing::TestWithParam<QSize> {
+protected:
+    void SetUp() override {
+        window.resize(GetParam() - QSize(0, 48));
+        window.show();
+        runEventRounds(kSettleRounds);
+        window.resetLayout();
+        runEventRounds(kSettleRounds);
+    }
+    QMdiArea* area() { return window.findChild<QMdiArea*>(); }
+
+    RobotSession session;
+    MainWindow window{session};
+};
+
+TEST_P(DefaultLayout, EveryWindowIsReadableAndEightPointsAreInView) {
+    QStringList problems;
+    int visible = 0;
+    for (QMdiSubWindow* w : area()->subWindowList()) {
+        if (w->isVisible()) {
+            ++visible;
+            problems << unreadable(w, area());
+        }
+    }
+    EXPECT_GE(visible, 4);
+    EXPECT_EQ(problems.join(QStringLiteral("\n")).toStdString(), "");
+    for (const QWidget* original : {static_cast<QWidget*>(window.controlWindow()),
+                                    static_cast<QWidget*>(window.positionWindow()),
+                                    static_cast<QWidget*>(window.communicationWindow()),
+                                    static_cast<QWidget*>(window.robotViewWindow())}) {
+        EXPECT_TRUE(window.subWindowOf(original)->isVisible())
+            << original->objectName().toStdString();
+    }
+    const auto* table = window.positionWindow()->findChild<QTableView*>();
+    ASSERT_NE(table, nullptr);
+    EXPECT_GE(table->viewport()->height() / table->verticalHeader()->defaultSectionSize(), 8);
+    // The status bar is inside the window, below the MDI area.
+    EXPECT_TRUE(window.statusBar()->isVisible());
+    EXPECT_LE(window.statusBar()->geometry().bottom(), window.height());
+}
+
+TEST_P(DefaultLayout, EveryWindowOfTheWindowMenuOpensWholeAndOnScreen) {
+    for (QMdiSubWindow* w : area()->subWindowList()) {
+        if (w->isVisible()) {
+            continue;
+        }
+        QAction* toggle = nullptr;
+        for (QAction* a : window.findChild<QMenu*>(QStringLiteral("menuWindow"))->actions()) {
+            toggle = a->text() == w->windowTitle() ? a : toggle;
+        }
+        ASSERT_NE(toggle, nullptr) << w->windowTitle().toStdString();
+        toggle->trigger();
+        runEventRounds(kSettleRounds);
+        ASSERT_TRUE(w->isVisible());
+        if (w->widget()->minimumSizeHint().width() <= area()->viewport()->width()) {
+            EXPECT_EQ(unreadable(w, area()).join(QStringLiteral("\n")).toStdString(), "");
+        }
+        toggle->trigger();
+    }
+}
+
+TEST_P(DefaultLayout, TileKeepsTheMainWindowItsSize) {
+    const QSize before = window.size();
+    for (QMdiSubWindow* w : area()->subWindowList()) {
+        w->show();
+    }
+    window.findChild<QAction*>(QStringLiteral("actionTile"))->trigger();
+    runEventRounds(kSettleRounds);
+    EXPECT_EQ(window.size(), before);
+    for (QMdiSubWindow* w : area()->subWindowList()) {
+        EXPECT_TRUE(QRect(QPoint(0, 0), area()->viewport()->size()).contains(w->geometry()))
+            << w->windowTitle().toStdString();
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Screens, DefaultLayout,
+                         ::testing::Values(QSize(1280, 800), QSize(1366, 768), QSize(1600, 1000),
+                                           QSize(1920, 1080)),
+                         [](const ::testing::TestParamInfo<QSize>& screen) {
+                             return std::to_string(screen.param.width()) + "x" +
+                                    std::to_string(screen.param.height());
+                         });
 
 } // namespace
 } // namespace deltalab::app

@@ -50,13 +50,18 @@ TEST_F(MainWindowTest, HostsTheOriginalToolsSubwindowsAndDeltaLabsOwn) {
                            QStringLiteral("Programming"), QStringLiteral("Robot view"),
                            QStringLiteral("Monitor"), QStringLiteral("I/O"),
                            QStringLiteral("Traffic log"), QStringLiteral("Virtual robot")}));
-    // The original arrangement: the first six visible, DeltaLab's extra panels on demand.
+    // The default arrangement on this small screen: Control, Communication, Position and the
+    // Robot view; the others wait in the Window menu, too big to show whole beside them.
     QTest::qWait(50); // the first layout is applied once the MDI area has its size
-    int visible = 0;
+    QStringList visible;
     for (QMdiSubWindow* w : area->subWindowList()) {
-        visible += w->isVisible() ? 1 : 0;
+        if (w->isVisible()) {
+            visible << w->windowTitle();
+        }
     }
-    EXPECT_EQ(visible, 6);
+    EXPECT_EQ(visible,
+              (QStringList{QStringLiteral("Control"), QStringLiteral("Position"),
+                           QStringLiteral("Communication"), QStringLiteral("Robot view")}));
 }
 
 TEST_F(MainWindowTest, ClosingASubwindowHidesItAndTheWindowMenuBringsItBack) {

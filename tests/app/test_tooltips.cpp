@@ -67,15 +67,18 @@ INSTANTIATE_TEST_SUITE_P(
 TEST(TooltipsOfLabels, CommunicationLabelsExplainTheirFields) {
     RobotSession session;
     CommunicationWindow window(session);
-    auto* form = window.findChild<QFormLayout*>(QStringLiteral("form"));
-    ASSERT_NE(form, nullptr);
-    ASSERT_EQ(form->rowCount(), 6);
-    for (int row = 0; row < form->rowCount(); ++row) {
-        const QWidget* label = form->itemAt(row, QFormLayout::LabelRole)->widget();
-        const QWidget* field = form->itemAt(row, QFormLayout::FieldRole)->widget();
-        EXPECT_FALSE(field->toolTip().isEmpty()) << field->objectName().toStdString();
-        EXPECT_EQ(label->toolTip(), field->toolTip()) << label->objectName().toStdString();
+    int rows = 0;
+    for (const char* name : {"form", "timingForm"}) {
+        auto* form = window.findChild<QFormLayout*>(QString::fromLatin1(name));
+        ASSERT_NE(form, nullptr) << name;
+        for (int row = 0; row < form->rowCount(); ++row, ++rows) {
+            const QWidget* label = form->itemAt(row, QFormLayout::LabelRole)->widget();
+            const QWidget* field = form->itemAt(row, QFormLayout::FieldRole)->widget();
+            EXPECT_FALSE(field->toolTip().isEmpty()) << field->objectName().toStdString();
+            EXPECT_EQ(label->toolTip(), field->toolTip()) << label->objectName().toStdString();
+        }
     }
+    EXPECT_EQ(rows, 6);
 }
 
 } // namespace

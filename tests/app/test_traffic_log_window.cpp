@@ -7,6 +7,7 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QFile>
+#include <QHeaderView>
 #include <QLineEdit>
 #include <QPushButton>
 #include <QSignalSpy>
@@ -223,6 +224,27 @@ TEST_F(TrafficLogWindowTest, AHiddenLogDoesNoTableWorkAndShowsTheNewestEntriesWh
 }
 
 // ---- the model on its own ----
+
+/// Where the main window opens it (its size hint): every header whole, and room in Values for
+/// five decoded floats rather than "53.1…".
+TEST(TrafficLogWindowSize, AtItsOwnSizeNoColumnIsCutOff) {
+    RobotSession session;
+    TrafficLogWindow window(session);
+    window.resize(window.sizeHint());
+    window.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+    const auto* table = window.findChild<QTableView*>(QStringLiteral("table"));
+    ASSERT_NE(table, nullptr);
+    const QHeaderView* header = table->horizontalHeader();
+    for (int c = 0; c < TrafficLogModel::ColumnCount; ++c) {
+        const QString title = table->model()->headerData(c, Qt::Horizontal).toString();
+        // The title's text and the sort indicator's room.
+        EXPECT_GE(header->sectionSize(c), header->fontMetrics().horizontalAdvance(title) + 8)
+            << title.toStdString();
+    }
+    EXPECT_GE(header->sectionSize(TrafficLogModel::Values), TrafficLogWindow::kValuesWidthPx - 4);
+    EXPECT_LE(window.sizeHint().width(), 1280 - 16); // and it fits a laptop's screen
+}
 
 TEST(TrafficLogModel, DecodesFloatsInTheWordOrderWhereTheMapHasFloats) {
     const auto order = regs::WordOrder::CDAB;

@@ -51,12 +51,18 @@ public:
                         const DataLocations& locations = DataLocations::forApplication());
     ~MainWindow() override;
 
-    /// Restores the original arrangement: Control on the left (~40 % of the width), Position,
-    /// Communication and Dimensions beside it, Programming below with the Robot view next to it;
-    /// the other subwindows are hidden (the Window menu shows them). Until a subwindow is moved
-    /// or resized by hand, the arrangement follows the main window's size (maximise, a window
-    /// manager's resize).
+    /// Restores the default arrangement, scaled to the MDI area: Control on the left (~40 % of
+    /// the width) above Communication, Position on the right (at least 8 rows of points)
+    /// above the Robot view, with Dimensions beside the view when the area holds it whole.
+    /// Each gets the size its controls need where the area allows it; the other subwindows
+    /// are hidden and the Window menu opens each at its own size, over the right-hand side.
+    /// Until a subwindow is moved or resized by hand, the arrangement follows the main
+    /// window's size (maximise, a window manager's resize).
     void resetLayout();
+
+    /// Window → Tile: the visible subwindows in a grid that fills the MDI area, never larger
+    /// than it (the main window keeps its size).
+    void tileWindows();
 
     ControlWindow* controlWindow() const { return m_control; }
     PositionWindow* positionWindow() const { return m_position; }
@@ -91,6 +97,10 @@ private:
     };
 
     QMdiSubWindow* addPane(QWidget* content, const QString& shortcut);
+    /// The size of `content`'s subwindow at which its controls need no scrolling [px].
+    QSize neededSize(const QWidget* content) const;
+    /// Where a subwindow outside the arrangement opens: its needed size, bounded by the area.
+    QRect ownPlace(const QWidget* content) const;
     void restoreLayout();
     /// Applies resetLayout() again if the six original subwindows are still where it put them.
     void reflowIfDefault();

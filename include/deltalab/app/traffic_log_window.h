@@ -55,6 +55,12 @@ public:
 
     void setSaveFileChooser(FileChooser chooser);
 
+    /// Wide enough for every column at its width and kValuesWidthPx of values, so that the
+    /// window opens with no column cut off.
+    QSize sizeHint() const override;
+    /// Width of the values column in a window at its size hint [px]: five decoded floats.
+    static constexpr int kValuesWidthPx = 280;
+
     TrafficLogModel& model() { return *m_model; }
     /// The rows shown (filtered).
     TrafficLogFilter& filter() { return *m_filter; }
