@@ -208,28 +208,42 @@ void MainWindow::resetLayout() {
     const int h = std::max(area.height(), 400);
     // Left: Control above Communication; right: Position (at least kPositionRows rows) above
     // the Robot view, and Dimensions beside the view when both fit whole. Each window gets the
-    // height its controls need where the screen allows it; Programming, and Dimensions on a
-    // small screen, start hidden and open at their own size (showPane).
+    // height its controls need where the screen allows it (a short screen puts Communication
+    // beside the view); Programming, and Dimensions on a small screen, start hidden and open
+    // at their own size (ownPlace).
     const int left = std::max(w * 2 / 5, std::min(neededSize(m_control).width(), w / 2));
     const int right = w - left;
-    const int controlHeight = std::min(neededSize(m_control).height(), h * 3 / 5);
+    const QSize control = neededSize(m_control);
+    const QSize communication = neededSize(m_communication);
     const int positionHeight =
         std::clamp(std::max(neededSize(m_position).height(), h * 2 / 5), 0, h * 3 / 5);
     const int below = h - positionHeight;
+    // Communication below Control when the column holds both whole, else beside the view.
+    const bool communicationLeft = control.height() + communication.height() <= h;
+    const int controlHeight = communicationLeft ? control.height() : h;
+    const int communicationWidth =
+        communicationLeft ? 0 : std::min(communication.width(), right / 2);
     const QSize dims = neededSize(m_dimensions);
+    const int besideView = right - communicationWidth;
     const bool withDimensions =
-        below >= dims.height() && right - dims.width() >= neededSize(m_robotView).width() / 2 + 180;
-    const int viewWidth = withDimensions ? right - dims.width() : right;
+        below >= dims.height() &&
+        besideView - dims.width() >= neededSize(m_robotView).width() / 2 + 180;
+    const int viewWidth = besideView - (withDimensions ? dims.width() : 0);
     struct Placed {
         QWidget* content;
         QRect rect;
     };
     std::vector<Placed> layout = {
         {m_control, QRect(0, 0, left, controlHeight)},
-        {m_communication, QRect(0, controlHeight, left, h - controlHeight)},
         {m_position, QRect(left, 0, right, positionHeight)},
         {m_robotView, QRect(left, positionHeight, viewWidth, below)},
     };
+    if (communicationLeft) {
+        layout.push_back({m_communication, QRect(0, controlHeight, left, h - controlHeight)});
+    } else {
+        layout.push_back(
+            {m_communication, QRect(left + besideView, positionHeight, communicationWidth, below)});
+    }
     if (withDimensions) {
         layout.push_back(
             {m_dimensions, QRect(left + viewWidth, positionHeight, dims.width(), below)});
