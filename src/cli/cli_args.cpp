@@ -1,32 +1,28 @@
 #include "cli_args.h"
 
-#include <cerrno>
-#include <cmath>
-#include <cstdlib>
 #include <sstream>
 
 namespace deltalab::cli {
 
-bool parseNumber(const std::string& text, double* out) {
-    if (text.empty()) {
-        return false;
+namespace {
+
+std::string describe(const core::CommandLine& line) {
+    const std::string& what = line.offender();
+    switch (line.problem()) {
+    case core::CommandLineProblem::None:
+        return {};
+    case core::CommandLineProblem::UnknownOption:
+    case core::CommandLineProblem::UnexpectedArgument:
+        return "unknown option '" + what + "'";
+    case core::CommandLineProblem::FlagWithValue:
+        return "option '" + what + "' takes no value";
+    case core::CommandLineProblem::MissingValue:
+        return "option '" + what + "' needs a value";
     }
-    errno = 0;
-    char* end = nullptr;
-    const double v = std::strtod(text.c_str(), &end);
-    if (end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(v)) {
-        return false;
-    }
-    // strtod accepts "inf", "nan" and hex floats; a robot's numbers are plain decimals.
-    for (char c : text) {
-        if (!(std::isdigit(static_cast<unsigned char>(c)) || c == '-' || c == '+' || c == '.' ||
-              c == 'e' || c == 'E')) {
-            return false;
-        }
-    }
-    *out = v;
-    return true;
+    return {};
 }
+
+} // namespace
 
 bool parseNumberList(const std::string& text, std::size_t expected, std::vector<double>* out,
                      std::string* error) {
@@ -49,52 +45,8 @@ bool parseNumberList(const std::string& text, std::size_t expected, std::vector<
 }
 
 CliArgs::CliArgs(const std::vector<std::string>& tokens, const std::set<std::string>& valueOptions,
-                 const std::set<std::string>& flags) {
-    for (std::size_t i = 0; i < tokens.size(); ++i) {
-        const std::string& t = tokens[i];
-        double ignored = 0;
-        if (t.rfind("--", 0) != 0 || parseNumber(t, &ignored)) {
-            if (t.size() > 1 && t[0] == '-' && !parseNumber(t, &ignored)) {
-                m_error = "unknown option '" + t + "'";
-                return;
-            }
-            m_positionals.push_back(t);
-            continue;
-        }
-        std::string name = t.substr(2);
-        std::optional<std::string> inlineValue;
-        if (const auto eq = name.find('='); eq != std::string::npos) {
-            inlineValue = name.substr(eq + 1);
-            name = name.substr(0, eq);
-        }
-        if (flags.count(name) != 0) {
-            if (inlineValue) {
-                m_error = "option '--" + name + "' takes no value";
-                return;
-            }
-            m_flags.insert(name);
-        } else if (valueOptions.count(name) != 0) {
-            if (inlineValue) {
-                m_values[name] = *inlineValue;
-            } else if (i + 1 < tokens.size()) {
-                m_values[name] = tokens[++i];
-            } else {
-                m_error = "option '--" + name + "' needs a value";
-                return;
-            }
-        } else {
-            m_error = "unknown option '--" + name + "'";
-            return;
-        }
-    }
-}
-
-std::optional<std::string> CliArgs::value(const std::string& name) const {
-    const auto it = m_values.find(name);
-    if (it == m_values.end()) {
-        return std::nullopt;
-    }
-    return it->second;
-}
+                 const std::set<std::string>& flags)
+    : core::CommandLine(tokens, core::CommandLineSpec{valueOptions, flags, {}, true})
+    , m_error(describe(*this)) {}
 
 } // namespace deltalab::cli

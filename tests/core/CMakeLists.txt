@@ -1,6 +1,7 @@
 # deltalab_core_tests, linked against deltalab::core only.
 add_executable(deltalab_core_tests
     test_cartesian_path.cpp
+    test_command_line.cpp
     test_geometry.cpp
     test_joint_move.cpp
     test_kinematics.cpp

@@ -4,6 +4,8 @@
 #include <functional>
 #include <map>
 
+#include <deltalab/core/command_line.h>
+
 namespace deltalab::sim {
 
 namespace {
@@ -79,65 +81,73 @@ QString simUsage() {
         "  --seed N               seed of the fault randomness (deterministic per seed)\n");
 }
 
+namespace {
+
+/// "--name", or the token as typed, in deltasim's wording of a command-line problem.
+QString describe(const core::CommandLine& line) {
+    const QString what = QString::fromStdString(line.offender());
+    switch (line.problem()) {
+    case core::CommandLineProblem::None:
+        return {};
+    case core::CommandLineProblem::UnknownOption:
+    case core::CommandLineProblem::UnexpectedArgument:
+        return "unknown argument '" + what + "' (see --help)";
+    case core::CommandLineProblem::FlagWithValue:
+        return what + " takes no value";
+    case core::CommandLineProblem::MissingValue:
+        return what + " needs a value";
+    }
+    return {};
+}
+
+} // namespace
+
 SimOptions parseSimOptions(const QStringList& arguments) {
     SimOptions o;
-    // First pass: split into (name, value) pairs, find --config.
-    const QStringList flags = {"--instant", "--verbose", "--help", "-h", "--version"};
-    const QStringList valued = {"--bind",
-                                "--port",
-                                "--observer-port",
-                                "--unit",
-                                "--speed",
-                                "--config",
-                                "--robots",
-                                "--threads",
-                                "--max-connections",
-                                "--frame-timeout-ms",
-                                "--idle-timeout-ms",
-                                "--first-request-timeout-ms",
-                                "--unread-timeout-ms",
-                                "--word-order",
-                                "--drop-after",
-                                "--delay-ms",
-                                "--exception-rate",
-                                "--exception-code",
-                                "--stall-motor",
-                                "--encoder-noise",
-                                "--stuck-sensor",
-                                "--seed"};
+    core::CommandLineSpec spec;
+    spec.flags = {"instant", "verbose", "help", "version"};
+    spec.aliases = {{'h', "help"}};
+    spec.valueOptions = {"bind",
+                         "port",
+                         "observer-port",
+                         "unit",
+                         "speed",
+                         "config",
+                         "robots",
+                         "threads",
+                         "max-connections",
+                         "frame-timeout-ms",
+                         "idle-timeout-ms",
+                         "first-request-timeout-ms",
+                         "unread-timeout-ms",
+                         "word-order",
+                         "drop-after",
+                         "delay-ms",
+                         "exception-rate",
+                         "exception-code",
+                         "stall-motor",
+                         "encoder-noise",
+                         "stuck-sensor",
+                         "seed"};
+    spec.positionals = false;
+    std::vector<std::string> tokens;
+    tokens.reserve(static_cast<std::size_t>(arguments.size()));
+    for (const QString& a : arguments) {
+        tokens.push_back(a.toStdString());
+    }
+    const core::CommandLine line(tokens, spec);
+    if (line.problem() != core::CommandLineProblem::None) {
+        o.error = describe(line);
+        return o;
+    }
+    // --help and --version win wherever they stand; --config is read before the other flags.
     std::vector<std::pair<QString, QString>> given;
-    for (qsizetype i = 0; i < arguments.size(); ++i) {
-        QString name = arguments.at(i);
-        QString value;
-        bool hasValue = false;
-        const qsizetype eq = name.indexOf(QLatin1Char('='));
-        if (name.startsWith("--") && eq > 2) {
-            value = name.mid(eq + 1);
-            name = name.left(eq);
-            hasValue = true;
-        }
-        if (flags.contains(name)) {
-            if (hasValue) {
-                o.error = name + " takes no value";
-                return o;
-            }
-            given.emplace_back(name, QString());
-        } else if (valued.contains(name)) {
-            if (!hasValue) {
-                if (i + 1 >= arguments.size()) {
-                    o.error = name + " needs a value";
-                    return o;
-                }
-                value = arguments.at(++i);
-            }
-            given.emplace_back(name, value);
-        } else {
-            o.error = "unknown argument '" + name + "' (see --help)";
-            return o;
-        }
+    for (const core::CommandLine::Option& option : line.options()) {
+        given.emplace_back("--" + QString::fromStdString(option.name),
+                           QString::fromStdString(option.value));
     }
     for (const auto& [name, value] : given) {
-        if (name == "--help" || name == "-h") {
+        if (name == "--help") {
             o.help = true;
             return o;
         }
