@@ -1,6 +1,6 @@
 /PROG  PICK_AND_PLACE
 /ATTR
-COMMENT = "Pick parts with the effector RO[1] while the sensor RI[1] sees them";
+COMMENT = "Pick up to three parts with the effector RO[1] while the sensor RI[1] sees them";
 /MN
    1:  !Effector RO[1]: ON = grip. Sensor RI[1]: ON = part present ;
    2:  R[1:parts]=0 ;

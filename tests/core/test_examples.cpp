@@ -226,8 +226,8 @@ TEST(CounterLoopExample, MakesFiveStrokesCountsThemAndSumsOneToFive) {
     EXPECT_LE((run.path.back() - Position(-60, 0, -230)).norm(), 1e-3);
 }
 
-// ---- pick_and_place.ls: "Pick parts with the effector RO[1] while the sensor RI[1] sees them"
-// ----
+// ---- pick_and_place.ls: "Pick up to three parts with the effector RO[1] while the sensor
+// RI[1] sees them" ----
 
 // Where its /POS joint angles put the effector on the lab robot (`deltactl fk`) [mm].
 const Position kHome(0, 0, -180);
