@@ -190,9 +190,13 @@ void CommunicationWindow::onLinkState(link::LinkState state, const QString& reas
     m_ui->connectButton->setEnabled(true);
     m_ui->disconnectButton->setEnabled(state != link::LinkState::Disconnected &&
                                        state != link::LinkState::Error);
-    // Connecting with a reason: an attempt failed (refused, timed out) and another follows.
-    if (state == link::LinkState::Reconnecting || state == link::LinkState::Error ||
-        (state == link::LinkState::Connecting && !reason.isEmpty())) {
+    // Connecting or reconnecting says why when an attempt failed (refused, timed out) and
+    // another follows; at the start of an attempt it only names the address tried.
+    const bool failure =
+        state == link::LinkState::Error ||
+        ((state == link::LinkState::Connecting || state == link::LinkState::Reconnecting) &&
+         !reason.isEmpty() && reason != link::attemptReason(m_session.link().settings()));
+    if (failure) {
         showError(reason.isEmpty() ? QString() : tr("%1 — %2").arg(reason, robotName()));
     }
 }

@@ -1,3 +1,5 @@
+#include <memory>
+
 #include <QCoreApplication>
 #include <QMetaObject>
 #include <QPointer>
@@ -116,7 +118,18 @@ void RobotSession::connectEmbedded(const link::LinkSettings& base) {
 
 void RobotSession::connectExternal(const link::LinkSettings& settings) {
     m_usingEmbedded = false;
-    stopEmbeddedServer();
+    if (m_embedded) {
+        // The embedded robot stops once the link has left it (its first state change on the
+        // way to the new robot): stopped first, it would close the link's connection, which
+        // would show as a dropped link being retried.
+        auto once = std::make_shared<QMetaObject::Connection>();
+        *once = connect(&m_link, &link::RobotLink::stateChanged, this, [this, once] {
+            disconnect(*once);
+            if (!m_usingEmbedded) {
+                stopEmbeddedServer();
+            }
+        });
+    }
     m_link.connectTo(settings);
 }
 

@@ -98,6 +98,10 @@ QString modbusExceptionName(int code) {
     }
 }
 
+QString attemptReason(const LinkSettings& settings) {
+    return QStringLiteral("%1:%2").arg(settings.host).arg(settings.port);
+}
+
 const char* toString(LinkState state) {
     switch (state) {
     case LinkState::Disconnected:
@@ -172,7 +176,9 @@ void RobotLinkWorker::start(const LinkSettings& settings) {
     m_backoffMs = m_settings.reconnectMinMs;
     m_reconnectTimer->stop();
     if (m_client->state() != QModbusDevice::UnconnectedState) {
-        // Re-connecting with new settings: close first; onDeviceStateChanged reconnects.
+        // Re-connecting with new settings: close first; onDeviceStateChanged opens the new
+        // connection at once (a close asked for is no lost connection to retry).
+        m_reopening = true;
         m_client->disconnectDevice();
         return;
     }
@@ -181,6 +187,7 @@ void RobotLinkWorker::start(const LinkSettings& settings) {
 
 void RobotLinkWorker::stop() {
     m_userStopped = true;
+    m_reopening = false;
     failQueuedCommands(QStringLiteral("disconnected"));
     m_await.reset();
     if (m_reconnectTimer) {
@@ -212,7 +219,7 @@ void RobotLinkWorker::openConnection() {
     m_client->setTimeout(m_settings.timeoutMs);
     m_client->setNumberOfRetries(m_settings.retries);
     setState(m_everConnected ? LinkState::Reconnecting : LinkState::Connecting,
-             QStringLiteral("%1:%2").arg(m_settings.host).arg(m_settings.port));
+             attemptReason(m_settings));
     m_connectTimer->start(std::max(1000, kConnectTimeoutFactor * m_settings.timeoutMs));
     if (!m_client->connectDevice()) {
         connectionLost(m_client->errorString());
@@ -270,6 +277,10 @@ void RobotLinkWorker::onDeviceStateChanged(QModbusDevice::State state) {
         m_await.reset();
         if (m_userStopped) {
             setState(LinkState::Disconnected, {});
+        } else if (m_reopening) {
+            m_reopening = false;
+            m_stateReasonPending.clear();
+            openConnection();
         } else {
             scheduleReconnect();
         }

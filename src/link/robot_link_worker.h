@@ -184,6 +184,7 @@ private:
     LinkState m_state = LinkState::Disconnected;
     QString m_stateReasonPending; ///< why the connection went down, for the next state change
     bool m_userStopped = true;
+    bool m_reopening = false; ///< start() closed the connection to open one with new settings
     bool m_everConnected = false;
     int m_backoffMs = 0;
     int m_consecutiveTimeouts = 0;

@@ -199,6 +199,8 @@ TEST_F(CommunicationWindowTest, NamesTheRobotItTalksToAndConnectsAgainWithoutDis
         QStringLiteral("Connected to the robot at 127.0.0.1:%1").arg(deltasim.port());
     ASSERT_EVENTUALLY(child<QLabel>("stateLabel")->text().startsWith(external), 10000);
     EXPECT_EQ(session.link().settings().port, deltasim.port());
+    // Nothing failed: the attempts' addresses are no error.
+    EXPECT_EQ(child<QLabel>("errorLabel")->text(), QString());
 }
 
 TEST_F(CommunicationWindowTest, TheLastErrorIsASentenceNamingTheRobotAndTheTime) {

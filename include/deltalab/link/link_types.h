@@ -58,6 +58,10 @@ enum class LinkState {
 
 const char* toString(LinkState state);
 
+/// The reason of the Connecting or Reconnecting state at the start of each attempt: the
+/// address tried ("127.0.0.1:1502"), no failure. A failed attempt's reason says what failed.
+QString attemptReason(const LinkSettings& settings);
+
 /// The Modbus name of an exception code ("illegal data value" for 3); empty for an unknown code.
 QString modbusExceptionName(int code);
 
