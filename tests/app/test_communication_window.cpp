@@ -33,6 +33,19 @@ protected:
     struct NoSavedSettings {
         NoSavedSettings() { QSettings().clear(); }
     } noSavedSettings;
+    /// A deltasim on a free loopback port, every target reached at once.
+    static bool startDeltasim(test::PeerProcess& deltasim) {
+        return deltasim.start(
+            QStringLiteral(DELTASIM_BINARY),
+            {QStringLiteral("--port"), QStringLiteral("0"), QStringLiteral("--instant")});
+    }
+    /// The form set for an external robot on 127.0.0.1:`port`.
+    void fillInExternal(int port) {
+        child<QRadioButton>("externalRadio")->setChecked(true);
+        child<QLineEdit>("hostEdit")->setText(QStringLiteral("127.0.0.1"));
+        child<QSpinBox>("portSpin")->setValue(port);
+    }
+
     RobotSession session;
     CommunicationWindow window{session};
 };
@@ -58,14 +71,9 @@ TEST_F(CommunicationWindowTest, HostAndPortFieldsOnlyForAnExternalRobot) {
 
 TEST_F(CommunicationWindowTest, ConnectsToADeltasimStartedByTheTest) {
     test::PeerProcess deltasim;
-    ASSERT_TRUE(deltasim.start(
-        QStringLiteral(DELTASIM_BINARY),
-        {QStringLiteral("--port"), QStringLiteral("0"), QStringLiteral("--instant")}))
-        << deltasim.log().toStdString();
+    ASSERT_TRUE(startDeltasim(deltasim)) << deltasim.log().toStdString();
     window.show();
-    child<QRadioButton>("externalRadio")->setChecked(true);
-    child<QLineEdit>("hostEdit")->setText(QStringLiteral("127.0.0.1"));
-    child<QSpinBox>("portSpin")->setValue(deltasim.port());
+    fillInExternal(deltasim.port());
     QTest::mouseClick(child<QPushButton>("connectButton"), Qt::LeftButton);
     ASSERT_EVENTUALLY((session.link().state()) == (link::LinkState::Connected), 10000);
     EXPECT_EQ(session.link().mapSupport(), link::MapSupport::Extended);
@@ -118,9 +126,7 @@ TEST_F(CommunicationWindowTest, AServerWithoutTheMapVersionIsShownAsTheOriginalB
                             QStringLiteral("--lifetime"), QStringLiteral("60")}))
         << peer.log().toStdString();
     window.show();
-    child<QRadioButton>("externalRadio")->setChecked(true);
-    child<QLineEdit>("hostEdit")->setText(QStringLiteral("127.0.0.1"));
-    child<QSpinBox>("portSpin")->setValue(peer.port());
+    fillInExternal(peer.port());
     QTest::mouseClick(child<QPushButton>("connectButton"), Qt::LeftButton);
     ASSERT_EVENTUALLY((session.link().state()) == (link::LinkState::Connected), 10000);
     EXPECT_EQ(session.link().mapSupport(), link::MapSupport::Original);
@@ -134,14 +140,9 @@ TEST_F(CommunicationWindowTest, AServerWithoutTheMapVersionIsShownAsTheOriginalB
 
 TEST_F(CommunicationWindowTest, AUnitTheRobotDoesNotServeIsTheLastError) {
     test::PeerProcess deltasim;
-    ASSERT_TRUE(deltasim.start(
-        QStringLiteral(DELTASIM_BINARY),
-        {QStringLiteral("--port"), QStringLiteral("0"), QStringLiteral("--instant")}))
-        << deltasim.log().toStdString();
+    ASSERT_TRUE(startDeltasim(deltasim)) << deltasim.log().toStdString();
     window.show();
-    child<QRadioButton>("externalRadio")->setChecked(true);
-    child<QLineEdit>("hostEdit")->setText(QStringLiteral("127.0.0.1"));
-    child<QSpinBox>("portSpin")->setValue(deltasim.port());
+    fillInExternal(deltasim.port());
     child<QSpinBox>("unitSpin")->setValue(7);
     QTest::mouseClick(child<QPushButton>("connectButton"), Qt::LeftButton);
     ASSERT_EVENTUALLY(
@@ -156,14 +157,9 @@ TEST_F(CommunicationWindowTest, AUnitTheRobotDoesNotServeIsTheLastError) {
 TEST_F(CommunicationWindowTest, AWrongWordOrderIsShownAsSuchAndNeverConnects) {
     // deltasim serves ABCD; BADC garbles its dimensions as the pendant reads them.
     test::PeerProcess deltasim;
-    ASSERT_TRUE(deltasim.start(
-        QStringLiteral(DELTASIM_BINARY),
-        {QStringLiteral("--port"), QStringLiteral("0"), QStringLiteral("--instant")}))
-        << deltasim.log().toStdString();
+    ASSERT_TRUE(startDeltasim(deltasim)) << deltasim.log().toStdString();
     window.show();
-    child<QRadioButton>("externalRadio")->setChecked(true);
-    child<QLineEdit>("hostEdit")->setText(QStringLiteral("127.0.0.1"));
-    child<QSpinBox>("portSpin")->setValue(deltasim.port());
+    fillInExternal(deltasim.port());
     auto* order = child<QComboBox>("orderCombo");
     order->setCurrentIndex(order->findText(QStringLiteral("BADC"), Qt::MatchStartsWith));
     ASSERT_GE(order->currentIndex(), 0);
@@ -177,10 +173,7 @@ TEST_F(CommunicationWindowTest, AWrongWordOrderIsShownAsSuchAndNeverConnects) {
 
 TEST_F(CommunicationWindowTest, NamesTheRobotItTalksToAndConnectsAgainWithoutDisconnecting) {
     test::PeerProcess deltasim;
-    ASSERT_TRUE(deltasim.start(
-        QStringLiteral(DELTASIM_BINARY),
-        {QStringLiteral("--port"), QStringLiteral("0"), QStringLiteral("--instant")}))
-        << deltasim.log().toStdString();
+    ASSERT_TRUE(startDeltasim(deltasim)) << deltasim.log().toStdString();
     window.show();
     child<QRadioButton>("embeddedRadio")->setChecked(true);
     QTest::mouseClick(child<QPushButton>("connectButton"), Qt::LeftButton);
@@ -190,9 +183,7 @@ TEST_F(CommunicationWindowTest, NamesTheRobotItTalksToAndConnectsAgainWithoutDis
             .arg(session.embeddedPort());
     ASSERT_EVENTUALLY(child<QLabel>("stateLabel")->text().startsWith(embedded), 5000);
     // Straight to the external robot: Connect stays usable while connected.
-    child<QRadioButton>("externalRadio")->setChecked(true);
-    child<QLineEdit>("hostEdit")->setText(QStringLiteral("127.0.0.1"));
-    child<QSpinBox>("portSpin")->setValue(deltasim.port());
+    fillInExternal(deltasim.port());
     ASSERT_TRUE(child<QPushButton>("connectButton")->isEnabled());
     QTest::mouseClick(child<QPushButton>("connectButton"), Qt::LeftButton);
     const QString external =
@@ -212,9 +203,7 @@ TEST_F(CommunicationWindowTest, TheLastErrorIsASentenceNamingTheRobotAndTheTime)
         port = probe.serverPort();
     }
     window.show();
-    child<QRadioButton>("externalRadio")->setChecked(true);
-    child<QLineEdit>("hostEdit")->setText(QStringLiteral("127.0.0.1"));
-    child<QSpinBox>("portSpin")->setValue(port);
+    fillInExternal(port);
     QTest::mouseClick(child<QPushButton>("connectButton"), Qt::LeftButton);
     const QRegularExpression sentence(
         QStringLiteral("^[A-Z].* — the robot at 127\\.0\\.0\\.1:%1, at \\d\\d:\\d\\d:\\d\\d\\.$")
