@@ -18,6 +18,7 @@ RobotSession::RobotSession(QObject* parent)
     connect(&m_link, &link::RobotLink::mapDetected, this, [this] {
         if (const auto pose = m_link.lastFeedback().poseDeg()) {
             m_lastTarget = *pose;
+            m_acceptedTarget = *pose;
             emit lastTargetAdopted(m_lastTarget);
         }
     });
@@ -36,6 +37,19 @@ RobotSession::RobotSession(QObject* parent)
             });
     connect(&m_motion, &link::MotionControl::holdRequested, this,
             [this] { m_adoptAfterHold = true; });
+    // A jog target the robot refused was never its target: the last one it took is again
+    // (Save as P[n] and the next jog step start from there, not from the refused pose).
+    connect(&m_link, &link::RobotLink::targetAccepted, this, [this](quint16 sequence) {
+        if (sequence == m_lastTargetSequence) {
+            m_acceptedTarget = m_lastTarget;
+        }
+    });
+    connect(&m_link, &link::RobotLink::targetRefused, this, [this](quint16 sequence) {
+        if (sequence == m_lastTargetSequence && m_acceptedTarget) {
+            m_lastTarget = *m_acceptedTarget;
+            emit lastTargetAdopted(m_lastTarget);
+        }
+    });
     // A replay or a program leaves the robot elsewhere than the last jog: the next jog starts
     // where the robot is, not from a stale target.
     connect(&m_motion, &link::MotionControl::motionOwnerChanged, this,
@@ -218,6 +232,7 @@ core::FkResult RobotSession::sendJointTarget(const core::JointAngles& anglesDeg,
         return fk;
     }
     m_lastTarget = anglesDeg;
+    m_lastTargetSequence = sequence;
     emit targetSent(anglesDeg, sequence);
     return fk;
 }
@@ -236,6 +251,7 @@ core::IkResult RobotSession::sendWorldTarget(const core::Position& positionMm,
         return ik;
     }
     m_lastTarget = ik.angles;
+    m_lastTargetSequence = sequence;
     emit targetSent(ik.angles, sequence);
     return ik;
 }

@@ -284,6 +284,8 @@ TEST_F(ControlWindowTest, ATargetTheRobotRefusesIsNotShownAsSentOrAsItsTarget) {
     waitForPolls(2); // the read-back after the refusal has come in
     EXPECT_TRUE(label("ackTarget")->text().contains(QStringLiteral("α1 10.000")))
         << label("ackTarget")->text().toStdString();
+    // The refused pose is not the session's target either: Save as P[n] stores 10°.
+    EXPECT_DOUBLE_EQ(session.lastTarget()[0], 10.0);
 }
 
 TEST(ControlWindowOffline, ATargetTypedWhileTheLinkIsDownIsRefusedWithTheReason) {

@@ -9,6 +9,7 @@
 /// queued calls. Nothing here blocks.
 
 #include <cstdint>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -135,6 +136,9 @@ private:
     core::DeltaKinematics m_kinematics;
     PointTableModel* m_points = nullptr;
     core::JointAngles m_lastTarget = core::JointAngles::Zero();
+    quint16 m_lastTargetSequence = 0; ///< the move m_lastTarget went out as
+    /// The last jog target the robot acknowledged (or the pose adopted on connect).
+    std::optional<core::JointAngles> m_acceptedTarget;
     bool m_adoptAfterHold = false; ///< a HOLD went out: adopt the pose it stops at
 
     QThread m_simThread;
