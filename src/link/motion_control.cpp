@@ -109,7 +109,7 @@ quint16 MotionControl::sendJointTarget(MotionSource source, const core::JointAng
     } else if (source != MotionSource::Jog) {
         setOwner(source);
     }
-    m_link.sendJointTarget(targetDeg, speedsDegPerS, sequence);
+    m_link.sendJointTarget(targetDeg, speedsDegPerS, sequence, source == MotionSource::Jog);
     return sequence;
 }
 

@@ -101,11 +101,12 @@ void RobotLink::disconnectFrom() {
 }
 
 void RobotLink::sendJointTarget(const core::JointAngles& targetDeg,
-                                const Eigen::Vector3d& speedsDegPerS, quint16 sequence) {
+                                const Eigen::Vector3d& speedsDegPerS, quint16 sequence,
+                                bool replaceable) {
     QMetaObject::invokeMethod(
         m_worker,
-        [w = m_worker, targetDeg, speedsDegPerS, sequence] {
-            w->sendTarget(targetDeg, speedsDegPerS, sequence);
+        [w = m_worker, targetDeg, speedsDegPerS, sequence, replaceable] {
+            w->sendTarget(targetDeg, speedsDegPerS, sequence, replaceable);
         },
         Qt::QueuedConnection);
 }

@@ -347,16 +347,19 @@ void RobotLinkWorker::setState(LinkState state, const QString& reason) {
 }
 
 void RobotLinkWorker::sendTarget(const core::JointAngles& targetDeg,
-                                 const Eigen::Vector3d& speedsDegPerS, quint16 sequence) {
+                                 const Eigen::Vector3d& speedsDegPerS, quint16 sequence,
+                                 bool replaceable) {
     if (m_state != LinkState::Connected) {
         // Sent before the sender heard that the link dropped (the signals cross): its fate is
         // the same as a target pending at the drop. Kept, it would go out after the reconnect,
         // before the sender even knows the link is back — while a replay is paused, say.
         return;
     }
-    const Target target{targetDeg, speedsDegPerS, sequence};
-    if (!m_commands.empty() && m_commands.back().kind == Command::Kind::Target) {
-        // Directly after another target not yet sent: it replaces it (jogging, latest wins).
+    const Target target{targetDeg, speedsDegPerS, sequence, replaceable};
+    if (replaceable && !m_commands.empty() && m_commands.back().kind == Command::Kind::Target &&
+        m_commands.back().target.replaceable) {
+        // A jog step directly after another not yet sent: it replaces it (latest wins). A
+        // replay's or a program's target is never dropped.
         m_commands.back().target = target;
         m_commands.back().heldUntilMs = 0;
     } else {

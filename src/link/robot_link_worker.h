@@ -34,7 +34,7 @@ public:
     void start(const deltalab::link::LinkSettings& settings);
     void stop();
     void sendTarget(const core::JointAngles& targetDeg, const Eigen::Vector3d& speedsDegPerS,
-                    quint16 sequence);
+                    quint16 sequence, bool replaceable);
     void setOverride(int percent);
     void writeCoil(int address, bool on, quint64 requestId);
     void setPollInterval(int milliseconds);
@@ -78,6 +78,7 @@ private:
         core::JointAngles angles = core::JointAngles::Zero();
         Eigen::Vector3d speeds = Eigen::Vector3d::Zero();
         quint16 sequence = 0;
+        bool replaceable = false; ///< a jog step: a newer one issued right after replaces it
     };
 
     /// One caller's command not yet on the wire (or sent again after a failure). Commands go

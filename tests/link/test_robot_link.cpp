@@ -165,7 +165,8 @@ TEST_F(LinkAgainstPeer, JogTargetsCoalesceAndTheLatestWins) {
     ASSERT_TRUE(connectLink(settingsFor(peer.port())));
     QSignalSpy reached(&link, &RobotLink::positionReached);
     for (int i = 1; i <= 50; ++i) {
-        link.sendJointTarget({static_cast<double>(i), 0, 0}, {0, 0, 0}, static_cast<quint16>(i));
+        link.sendJointTarget({static_cast<double>(i), 0, 0}, {0, 0, 0}, static_cast<quint16>(i),
+                             true);
     }
     ASSERT_EVENTUALLY(!reached.isEmpty() && reached.last().first().value<quint16>() == 50, 5000);
     const QStringList writes = logLines();
@@ -173,6 +174,24 @@ TEST_F(LinkAgainstPeer, JogTargetsCoalesceAndTheLatestWins) {
     ASSERT_FALSE(writes.isEmpty());
     const QStringList last = writes.last().split(' ').mid(2);
     EXPECT_EQ(core::regs::decodeFloat(last[0].toUShort(), last[1].toUShort()), 50.0f);
+}
+
+TEST_F(LinkAgainstPeer, TargetsThatAreNoJogStepsAreNeverDropped) {
+    // A program's CNT moves issued faster than the wire carries them: every one goes out, in
+    // order (dropping one would skip a point of the path).
+    ASSERT_TRUE(startPeer()) << peer.log().toStdString();
+    ASSERT_TRUE(connectLink(settingsFor(peer.port())));
+    QSignalSpy reached(&link, &RobotLink::positionReached);
+    for (int i = 1; i <= 50; ++i) {
+        link.sendJointTarget({static_cast<double>(i), 0, 0}, {0, 0, 0}, static_cast<quint16>(i));
+    }
+    ASSERT_EVENTUALLY(!reached.isEmpty() && reached.last().first().value<quint16>() == 50, 5000);
+    const QStringList writes = logLines();
+    ASSERT_EQ(writes.size(), 50);
+    for (int i = 1; i <= 50; ++i) {
+        const QStringList w = writes[i - 1].split(' ').mid(2);
+        EXPECT_EQ(core::regs::decodeFloat(w[0].toUShort(), w[1].toUShort()), static_cast<float>(i));
+    }
 }
 
 TEST_F(LinkAgainstPeer, CoilWritesAndTargetsReachTheWireInTheOrderIssued) {

@@ -49,12 +49,14 @@ public:
     void disconnectFrom();
 
     /// Commands a joint move: target θ [deg], joint speed limits [deg/s] (0 = robot default),
-    /// sequence number. Replaces the target issued just before it if that one is not yet sent
-    /// and nothing was issued in between (jogging: latest wins). A pendant's windows do not
-    /// call this: their targets go through the session's MotionControl, which numbers them and
-    /// lends the robot to one source at a time.
+    /// sequence number. A `replaceable` target (a jog step) replaces the replaceable target
+    /// issued just before it if that one is not yet sent and nothing was issued in between
+    /// (jogging: latest wins); any other target (a replay's point, a program's move) always
+    /// reaches the robot, in its place. A pendant's windows do not call this: their targets go
+    /// through the session's MotionControl, which numbers them and lends the robot to one
+    /// source at a time.
     void sendJointTarget(const core::JointAngles& targetDeg, const Eigen::Vector3d& speedsDegPerS,
-                         quint16 sequence);
+                         quint16 sequence, bool replaceable = false);
     /// Speed override [%] (1–100) written with every following move.
     void setOverride(int percent);
     /// Writes one coil (effector, RO, DO): address from core::regs. Goes to the robot in its
