@@ -221,7 +221,7 @@ TEST_F(RobotViewTest, FeedbackRepaintsAreCoalesced) {
 
 TEST(RobotViewWindowTest, FollowsTheEmbeddedRobot) {
     RobotSession session;
-    ASSERT_TRUE(test::connectFastEmbedded(session));
+    ASSERT_TRUE(test::connectFastEmbedded(session, 2.0));
     RobotViewWindow window(session);
     window.resize(720, 600);
     window.show();
@@ -231,7 +231,8 @@ TEST(RobotViewWindowTest, FollowsTheEmbeddedRobot) {
     const QImage atRest = shot(view);
 
     const core::JointAngles target(30, 45, 15);
-    // 10°/s: a move of 45° takes 4.5 s of robot time, many feedback polls at 20× real time.
+    // 10°/s: a move of 45° takes 4.5 s of robot time, 2.25 s here: some hundred feedback polls,
+    // dozens even on a slow sanitizer build (at 20× real time a loaded one saw only two).
     ASSERT_TRUE(session.sendJointTarget(target, {10, 10, 10}).ok());
     // The ghost shows the target at once; the robot has not moved yet.
     ASSERT_TRUE(view.scene().ghost);
