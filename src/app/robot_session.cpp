@@ -17,9 +17,7 @@ RobotSession::RobotSession(QObject* parent)
     // mapDetected comes once per connection, after the feedback that carries the robot's pose.
     connect(&m_link, &link::RobotLink::mapDetected, this, [this] {
         if (const auto pose = m_link.lastFeedback().poseDeg()) {
-            m_lastTarget = *pose;
-            m_acceptedTarget = *pose;
-            emit lastTargetAdopted(m_lastTarget);
+            adoptPose(*pose);
         }
     });
     // After a HOLD the robot stands short of the last target: the next jog starts where it
@@ -31,8 +29,7 @@ RobotSession::RobotSession(QObject* parent)
                 }
                 m_adoptAfterHold = false;
                 if (const auto pose = f.poseDeg()) {
-                    m_lastTarget = *pose;
-                    emit lastTargetAdopted(m_lastTarget);
+                    adoptPose(*pose);
                 }
             });
     connect(&m_motion, &link::MotionControl::holdRequested, this,
@@ -46,8 +43,7 @@ RobotSession::RobotSession(QObject* parent)
     });
     connect(&m_link, &link::RobotLink::targetRefused, this, [this](quint16 sequence) {
         if (sequence == m_lastTargetSequence && m_acceptedTarget) {
-            m_lastTarget = *m_acceptedTarget;
-            emit lastTargetAdopted(m_lastTarget);
+            adoptPose(*m_acceptedTarget);
         }
     });
     // A replay or a program leaves the robot elsewhere than the last jog: the next jog starts
@@ -60,8 +56,7 @@ RobotSession::RobotSession(QObject* parent)
                 previous = owner;
                 if (handedBack) {
                     if (const auto pose = m_link.lastFeedback().poseDeg()) {
-                        m_lastTarget = *pose;
-                        emit lastTargetAdopted(m_lastTarget);
+                        adoptPose(*pose);
                     }
                 }
             });
@@ -204,6 +199,12 @@ bool RobotSession::hold() {
         break;
     }
     return true;
+}
+
+void RobotSession::adoptPose(const core::JointAngles& anglesDeg) {
+    m_lastTarget = anglesDeg;
+    m_acceptedTarget = anglesDeg; // what the robot holds: a later refusal goes back to it
+    emit lastTargetAdopted(m_lastTarget);
 }
 
 QString RobotSession::targetRefusal() const {

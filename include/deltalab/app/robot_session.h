@@ -135,6 +135,10 @@ private:
     link::ReplayDriver m_replay{m_motion};
     core::DeltaKinematics m_kinematics;
     PointTableModel* m_points = nullptr;
+    /// The robot's own pose becomes the last target (and the last one it took): on connect,
+    /// after a HOLD, when a replay or program hands the robot back, after a refusal.
+    void adoptPose(const core::JointAngles& anglesDeg);
+
     core::JointAngles m_lastTarget = core::JointAngles::Zero();
     quint16 m_lastTargetSequence = 0; ///< the move m_lastTarget went out as
     /// The last jog target the robot acknowledged (or the pose adopted on connect).
