@@ -26,6 +26,7 @@ set(DELTALAB_APP_SOURCES
     robot_view_window.cpp
     status_line.cpp
     tp_highlighter.cpp
+    traffic_entry_ring.cpp
     traffic_log_filter.cpp
     traffic_log_model.cpp
     traffic_log_window.cpp
@@ -53,6 +54,7 @@ set(DELTALAB_APP_SOURCES
     ${PROJECT_SOURCE_DIR}/include/deltalab/app/robot_view_window.h
     ${PROJECT_SOURCE_DIR}/include/deltalab/app/status_line.h
     ${PROJECT_SOURCE_DIR}/include/deltalab/app/tp_highlighter.h
+    ${PROJECT_SOURCE_DIR}/include/deltalab/app/traffic_entry_ring.h
     ${PROJECT_SOURCE_DIR}/include/deltalab/app/traffic_log_filter.h
     ${PROJECT_SOURCE_DIR}/include/deltalab/app/traffic_log_model.h
     ${PROJECT_SOURCE_DIR}/include/deltalab/app/traffic_log_window.h

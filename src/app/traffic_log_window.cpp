@@ -46,7 +46,8 @@ TrafficLogWindow::TrafficLogWindow(RobotSession& session, QWidget* parent)
     , m_session(session)
     , m_ui(std::make_unique<::Ui::TrafficLogWindow>())
     , m_model(new TrafficLogModel(this))
-    , m_filter(new TrafficLogFilter(this)) {
+    , m_filter(new TrafficLogFilter(this))
+    , m_pending(m_model->capacity()) {
     m_ui->setupUi(this);
     m_filter->setSourceModel(m_model);
     m_ui->table->setModel(m_filter);
@@ -118,7 +119,7 @@ void TrafficLogWindow::setSaveFileChooser(FileChooser chooser) {
 }
 
 int TrafficLogWindow::pendingLimit() const {
-    return m_model->capacity() + m_model->capacity() / 8 + 1;
+    return m_model->capacity();
 }
 
 void TrafficLogWindow::showEvent(QShowEvent* event) {
@@ -133,12 +134,12 @@ void TrafficLogWindow::hideEvent(QHideEvent* event) {
 }
 
 void TrafficLogWindow::onTrafficLogged(const link::TrafficEntry& entry) {
-    m_pending.push_back(entry);
-    // Hidden or paused for long: keep the newest entries only (the buffer would drop the rest
-    // anyway). Trimmed in bulk, so each entry costs O(1) on average.
-    if (m_pending.size() > pendingLimit()) {
-        m_pending.remove(0, m_pending.size() - m_model->capacity());
+    // Hidden or paused for long: the ring keeps the newest entries only (the table would drop
+    // the rest anyway), in memory it took at construction.
+    if (m_pending.capacity() != pendingLimit()) {
+        m_pending.setCapacity(pendingLimit()); // the model's capacity changed
     }
+    m_pending.push(entry);
 }
 
 void TrafficLogWindow::flush() {
@@ -153,8 +154,8 @@ void TrafficLogWindow::flush() {
     // Follow the newest row unless the user scrolled up to read something.
     const bool atBottom = bar->value() >= bar->maximum() - 2;
     // The entries were sent with the link's current word order: the link decodes with it too.
-    m_model->append(m_pending, m_session.link().settings().wordOrder);
-    m_pending.clear();
+    m_model->countDropped(m_pending.droppedCount());
+    m_model->append(m_pending.takeAll(), m_session.link().settings().wordOrder);
     if (atBottom) {
         m_ui->table->scrollToBottom();
     }

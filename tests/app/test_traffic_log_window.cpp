@@ -2,7 +2,10 @@
 /// by the session shows up as an FC16 at address 0 with the floats it carried, a write the
 /// robot refuses shows up with its exception and the filters find it, Pause holds the table,
 /// the CSV has the rows shown; and the model on its own: floats decoded in the word order
-/// where the map has floats, raw words and bits elsewhere, a bounded buffer.
+/// where the map has floats, raw words and bits elsewhere, a bounded buffer; the hidden log's
+/// queue (TrafficEntryRing), whose memory is taken once, at construction.
+
+#include <malloc.h>
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -17,6 +20,7 @@
 #include <gtest/gtest.h>
 
 #include <deltalab/app/robot_session.h>
+#include <deltalab/app/traffic_entry_ring.h>
 #include <deltalab/app/traffic_log_filter.h>
 #include <deltalab/app/traffic_log_model.h>
 #include <deltalab/app/traffic_log_window.h>
@@ -175,8 +179,18 @@ TEST_F(TrafficLogWindowTest, PauseHoldsTheTableAndResumeCatchesUp) {
     ASSERT_TRUE(w.isPaused());
     const int frozen = w.model().rowCount();
     ASSERT_TRUE(session.sendJointTarget({5.0, 5.0, 5.0}, {0.0, 0.0, 0.0}).ok());
-    // The polls go on (every 20 ms) and wait; the table does not move.
-    ASSERT_EVENTUALLY(w.pendingCount() >= 10, 5000);
+    // The polls and the target's write go on and wait; the table does not move. (The write
+    // may follow a few polls later: wait for it, not for a number of entries.)
+    const auto writeWaiting = [&w] {
+        for (int i = 0; i < w.pending().size(); ++i) {
+            const TrafficEntry e = w.pending().at(i);
+            if (e.functionCode == 16 && e.address == 0) {
+                return true;
+            }
+        }
+        return false;
+    };
+    ASSERT_EVENTUALLY(w.pendingCount() >= 10 && writeWaiting(), 5000);
     EXPECT_EQ(w.model().rowCount(), frozen);
     EXPECT_TRUE(w.statusText().contains(QStringLiteral("paused"))) << w.statusText().toStdString();
     QTest::mouseClick(child<QPushButton>(w, "pauseButton"), Qt::LeftButton);
@@ -221,6 +235,116 @@ TEST_F(TrafficLogWindowTest, AHiddenLogDoesNoTableWorkAndShowsTheNewestEntriesWh
     const qsizetype arrivedAtHide = arrived.size();
     ASSERT_EVENTUALLY(arrived.size() >= arrivedAtHide + 30, 10000);
     EXPECT_EQ(inserted.size(), atHide);
+}
+
+/// A poll's coil read as the link reports it: 32 values, its own heap block.
+TrafficEntry coilPoll(qint64 timestampMs) {
+    TrafficEntry e;
+    e.timestampMs = timestampMs;
+    e.functionCode = 1;
+    e.count = 32;
+    e.values = QVector<quint16>(32, 1);
+    e.ok = true;
+    e.roundTripMs = 0.25;
+    return e;
+}
+
+/// Heap in use, every malloc arena and the mmapped blocks [bytes] (glibc; 0 under a sanitizer
+/// that replaces malloc).
+std::size_t heapInUse() {
+    const struct mallinfo2 m = mallinfo2();
+    return m.uordblks + m.hblkhd;
+}
+
+TEST(TrafficLogWindowMemory, AHiddenLogTakesNoMoreHeapAsRequestsArrive) {
+    // A hidden Traffic log sits through a whole lab session (≈ 56 requests/s): its queue must
+    // take its memory when the window is built, not grow with every request until it is full —
+    // which at the 20 Hz poll took minutes and was most of the pendant's creep after the first
+    // one. Heap in use, compared within this run; counted in requests, not time.
+    RobotSession session; // not connected: only the entries this test reports
+    TrafficLogWindow w(session);
+    const int capacity = w.model().capacity();
+    qint64 t = 0;
+    for (int i = 0; i < 100; ++i) { // first-use allocations of the signal path
+        emit session.link().trafficLogged(coilPoll(t++));
+    }
+    const std::size_t before = heapInUse();
+    for (int i = 0; i < 3 * capacity; ++i) {
+        emit session.link().trafficLogged(coilPoll(t++));
+    }
+    const std::size_t after = heapInUse();
+    // Before the fix: ≈ 3 MiB (a QVector of up to 11 251 entries, each with its values' block).
+    EXPECT_LT(after, before + 256 * 1024) << "grew " << (after - before) / 1024 << " KiB";
+    EXPECT_EQ(w.pendingCount(), capacity);
+    EXPECT_EQ(w.model().rowCount(), 0);
+
+    // Opened, it shows the newest `capacity` requests, whole, and counts the rest as dropped.
+    w.show();
+    ASSERT_EQ(w.model().rowCount(), capacity);
+    EXPECT_EQ(w.model().entry(0).timestampMs, t - capacity);
+    EXPECT_EQ(w.model().entry(capacity - 1).timestampMs, t - 1);
+    EXPECT_EQ(w.model().entry(capacity - 1).values, QVector<quint16>(32, 1));
+    EXPECT_EQ(w.model().droppedCount(), static_cast<quint64>(100 + 3 * capacity - capacity));
+}
+
+TEST(TrafficEntryRing, KeepsTheNewestEntriesWholeInTheMemoryItTookAtConstruction) {
+    TrafficEntryRing ring(4);
+    EXPECT_EQ(ring.capacity(), 4);
+    EXPECT_TRUE(ring.isEmpty());
+    // Short (inline) and long (a parameter block: on the heap) values, an error text.
+    QVector<TrafficEntry> sent;
+    for (int i = 0; i < 7; ++i) {
+        TrafficEntry e = coilPoll(100 + i);
+        e.address = i;
+        if (i % 3 == 0) {
+            e.functionCode = 3;
+            e.address = 100;
+            e.count = 102;
+            e.values = QVector<quint16>(102);
+            for (int k = 0; k < 102; ++k) {
+                e.values[k] = static_cast<quint16>(k * 7 + i);
+            }
+        }
+        if (i == 5) {
+            e.ok = false;
+            e.exceptionCode = 3;
+            e.error = QStringLiteral("Modbus exception 03");
+            e.values = {};
+        }
+        ring.push(e);
+        sent.push_back(e);
+    }
+    EXPECT_EQ(ring.size(), 4);
+    EXPECT_EQ(ring.droppedCount(), 3u);
+    for (int i = 0; i < 4; ++i) {
+        const TrafficEntry got = ring.at(i);
+        const TrafficEntry& want = sent[3 + i];
+        EXPECT_EQ(got.timestampMs, want.timestampMs) << i;
+        EXPECT_EQ(got.functionCode, want.functionCode) << i;
+        EXPECT_EQ(got.address, want.address) << i;
+        EXPECT_EQ(got.count, want.count) << i;
+        EXPECT_EQ(got.values, want.values) << i;
+        EXPECT_EQ(got.ok, want.ok) << i;
+        EXPECT_EQ(got.exceptionCode, want.exceptionCode) << i;
+        EXPECT_EQ(got.error, want.error) << i;
+        EXPECT_EQ(got.roundTripMs, want.roundTripMs) << i;
+    }
+    const QVector<TrafficEntry> all = ring.takeAll();
+    ASSERT_EQ(all.size(), 4);
+    EXPECT_EQ(all.front().timestampMs, 103);
+    EXPECT_EQ(all.back().timestampMs, 106);
+    EXPECT_TRUE(ring.isEmpty());
+    EXPECT_EQ(ring.capacity(), 4); // the memory stays
+
+    // A smaller capacity keeps the newest entries.
+    for (int i = 0; i < 3; ++i) {
+        ring.push(sent[static_cast<qsizetype>(i)]);
+    }
+    ring.setCapacity(2);
+    ASSERT_EQ(ring.size(), 2);
+    EXPECT_EQ(ring.at(0).timestampMs, 101);
+    EXPECT_EQ(ring.at(1).values, sent[2].values);
+    EXPECT_EQ(ring.droppedCount(), 1u);
 }
 
 // ---- the model on its own ----

@@ -60,6 +60,8 @@ public:
     const link::TrafficEntry& entry(int row) const;
     /// Entries dropped because the buffer was full, since the last clear().
     quint64 droppedCount() const { return m_dropped; }
+    /// Counts `entries` dropped before they reached the model (a full queue of the window's).
+    void countDropped(quint64 entries) { m_dropped += entries; }
 
     int rowCount(const QModelIndex& parent = {}) const override;
     int columnCount(const QModelIndex& parent = {}) const override;

@@ -12,8 +12,9 @@
 /// scrolled up; column widths are fixed (no per-row size measuring); a full buffer drops its
 /// oldest rows in batches (TrafficLogModel::trimBatch()). While the window is hidden (the
 /// default layout) it does no table work at all: the flush timer stops, the entries wait as
-/// they came (at most pendingLimit(), the newest kept, trimmed in bulk) and go into the table
-/// when it is shown.
+/// they came in a TrafficEntryRing of the model's capacity (the newest kept; its memory taken
+/// at construction, so that a whole session's queue costs nothing more after the start) and go
+/// into the table when it is shown.
 ///
 /// Threading: GUI thread only; the entries come from RobotLink::trafficLogged (queued from the
 /// link thread). The file chooser is injectable (docs/design.md §9: a modal dialog blocks a test);
@@ -28,6 +29,7 @@
 #include <QWidget>
 
 #include <deltalab/app/file_dialogs.h>
+#include <deltalab/app/traffic_entry_ring.h>
 #include <deltalab/link/link_types.h>
 
 namespace Ui {
@@ -66,10 +68,11 @@ public:
     TrafficLogFilter& filter() { return *m_filter; }
     bool isPaused() const { return m_paused; }
     /// Entries received and not yet in the table (between flushes, or while paused or hidden).
-    int pendingCount() const { return static_cast<int>(m_pending.size()); }
-    /// Most entries kept waiting: the model's capacity and an eighth more (so that trimming
-    /// the oldest happens in bulk).
+    int pendingCount() const { return m_pending.size(); }
+    /// Most entries kept waiting: the model's capacity (more would be dropped by the table).
     int pendingLimit() const;
+    /// The queue of entries waiting (its capacity is allocated up front).
+    const TrafficEntryRing& pending() const { return m_pending; }
     /// The status line's text (also what tests check).
     QString statusText() const;
 
@@ -100,7 +103,7 @@ private:
     TrafficLogModel* m_model = nullptr;
     TrafficLogFilter* m_filter = nullptr;
     FileChooser m_saveChooser;
-    QVector<link::TrafficEntry> m_pending;
+    TrafficEntryRing m_pending;
     QTimer m_flushTimer;
     bool m_paused = false;
     QString m_message; ///< the last save's outcome, shown after the counts

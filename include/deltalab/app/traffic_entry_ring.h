@@ -1,0 +1,77 @@
+#pragma once
+
+/// TrafficEntryRing: a first-in first-out store of link::TrafficEntry with a fixed capacity
+/// whose memory is allocated — and written, so that it is resident — when the capacity is set,
+/// not as entries arrive. The hidden Traffic log queues the link's requests here for a whole
+/// lab session: the pendant's memory reaches its size at start instead of growing for the
+/// minutes the queue takes to fill (≈ 3 at the 20 Hz poll), and a full ring costs no
+/// allocation per request.
+///
+/// Each slot holds the entry's plain fields and up to kInlineValues values in place (every
+/// request of the poll cycle and every target write fits); a longer request (a parameter
+/// block) or an error text is kept as the entry's own implicitly shared QVector / QString, so
+/// only those rare entries own heap memory. Pushing into a full ring overwrites the oldest
+/// entry.
+///
+/// Threading: a plain value; used from one thread (the GUI thread's Traffic log).
+
+#include <array>
+#include <cstddef>
+#include <vector>
+
+#include <QString>
+#include <QVector>
+
+#include <deltalab/link/link_types.h>
+
+namespace deltalab::app {
+
+class TrafficEntryRing {
+public:
+    /// Values a slot holds without a heap allocation: a coil poll (32), the input registers
+    /// (22), a target write (14).
+    static constexpr int kInlineValues = 32;
+
+    /// Room for `capacity` entries (≥ 1), allocated and touched now.
+    explicit TrafficEntryRing(int capacity);
+
+    int capacity() const { return static_cast<int>(m_slots.size()); }
+    int size() const { return m_size; }
+    bool isEmpty() const { return m_size == 0; }
+    /// Entries overwritten because the ring was full, since the last takeAll() or clear().
+    quint64 droppedCount() const { return m_dropped; }
+
+    /// Re-allocates for `capacity` entries (≥ 1), keeping the newest ones that fit.
+    void setCapacity(int capacity);
+    /// Appends `entry`; when full, the oldest entry goes.
+    void push(const link::TrafficEntry& entry);
+    /// The entry `index` places after the oldest (0 = the oldest).
+    link::TrafficEntry at(int index) const;
+    /// Every entry, oldest first; the ring is then empty (its memory stays).
+    QVector<link::TrafficEntry> takeAll();
+    void clear();
+
+private:
+    struct Slot {
+        qint64 timestampMs = 0;
+        double roundTripMs = 0;
+        int functionCode = 0;
+        int address = 0;
+        int count = 0;
+        int exceptionCode = 0;
+        int valueCount = 0; ///< values in `inlineValues`; −1: they are in `heapValues`
+        bool ok = false;
+        std::array<quint16, kInlineValues> inlineValues{};
+        QVector<quint16> heapValues; ///< only for more than kInlineValues values
+        QString error;
+    };
+
+    std::size_t slotIndex(int index) const;
+
+    std::vector<Slot> m_slots;
+    int m_first = 0; ///< slot of the oldest entry
+    int m_size = 0;
+    quint64 m_dropped = 0;
+};
+
+} // namespace deltalab::app
