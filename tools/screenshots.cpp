@@ -60,21 +60,22 @@ int main(int argc, char** argv) {
     deltalab::app::MainWindow window(session);
     window.resize(1400, 900);
     window.show();
-    auto& trafficLog = *window.trafficLogWindow();
-    auto& virtualRobot = *window.virtualRobotWindow();
-    window.programmingWindow()->loadFile(QStringLiteral("resources/programs/pick_and_place.ls"));
+    auto& trafficLog = *window.window<deltalab::app::TrafficLogWindow>();
+    auto& virtualRobot = *window.window<deltalab::app::VirtualRobotWindow>();
+    window.window<deltalab::app::ProgrammingWindow>()->loadFile(
+        QStringLiteral("resources/programs/pick_and_place.ls"));
 
     // A short script of what a student does, one step per timer tick, then the pictures.
     using Step = std::function<void()>;
-    auto* control = window.controlWindow();
+    auto* control = window.window<deltalab::app::ControlWindow>();
     using Mode = deltalab::app::ControlWindow::Mode;
     const std::vector<std::pair<int, Step>> steps = {
         {1500,
          [&] {
              window.resetLayout();
              // Recording from the start, so their pictures show the jog below.
-             window.subWindowOf(window.monitorWindow())->show();
-             window.subWindowOf(window.ioWindow())->show();
+             window.subWindowOf(window.window<deltalab::app::MonitorWindow>())->show();
+             window.subWindowOf(window.window<deltalab::app::IoWindow>())->show();
          }},
         {300,
          [&] {
@@ -145,8 +146,8 @@ int main(int argc, char** argv) {
          [&] {
              // The main window in the original arrangement, then each subwindow on its own at
              // a size where nothing is cut off, named after it: "RobotViewWindow" → robot-view.
-             window.subWindowOf(window.monitorWindow())->hide();
-             window.subWindowOf(window.ioWindow())->hide();
+             window.subWindowOf(window.window<deltalab::app::MonitorWindow>())->hide();
+             window.subWindowOf(window.window<deltalab::app::IoWindow>())->hide();
              window.subWindowOf(&trafficLog)->hide();
              bool ok = save(&window, dir + QStringLiteral("/main-window.png"));
              for (QMdiSubWindow* w : window.findChildren<QMdiSubWindow*>()) {

@@ -33,6 +33,7 @@ set(DELTALAB_APP_SOURCES
     translations.cpp
     user_guide_window.cpp
     virtual_robot_window.cpp
+    window_registry.cpp
     background_task.h
     ${PROJECT_SOURCE_DIR}/include/deltalab/app/app_settings.h
     ${PROJECT_SOURCE_DIR}/include/deltalab/app/code_editor.h
@@ -60,7 +61,8 @@ set(DELTALAB_APP_SOURCES
     ${PROJECT_SOURCE_DIR}/include/deltalab/app/traffic_log_window.h
     ${PROJECT_SOURCE_DIR}/include/deltalab/app/translations.h
     ${PROJECT_SOURCE_DIR}/include/deltalab/app/user_guide_window.h
-    ${PROJECT_SOURCE_DIR}/include/deltalab/app/virtual_robot_window.h)
+    ${PROJECT_SOURCE_DIR}/include/deltalab/app/virtual_robot_window.h
+    ${PROJECT_SOURCE_DIR}/include/deltalab/app/window_registry.h)
 # Forms are found through AUTOUIC_SEARCH_PATHS from each `#include "ui_<form>.h"`; listing them
 # as sources as well would make two rules for the same header.
 add_library(deltalab_app ${DELTALAB_APP_SOURCES} ${PROJECT_SOURCE_DIR}/resources/deltalab.qrc)

@@ -4,7 +4,6 @@
 #include <QCloseEvent>
 #include <QDesktopServices>
 #include <QDir>
-#include <QHeaderView>
 #include <QLabel>
 #include <QMdiArea>
 #include <QMdiSubWindow>
@@ -12,26 +11,17 @@
 #include <QScreen>
 #include <QScrollArea>
 #include <QSettings>
-#include <QTableView>
 #include <QTime>
 #include <QToolBar>
 #include <QUrl>
 
 #include <deltalab/app/app_settings.h>
-#include <deltalab/app/communication_window.h>
-#include <deltalab/app/control_window.h>
-#include <deltalab/app/dimensions_window.h>
-#include <deltalab/app/io_window.h>
 #include <deltalab/app/main_window.h>
-#include <deltalab/app/monitor_window.h>
 #include <deltalab/app/position_window.h>
-#include <deltalab/app/programming_window.h>
 #include <deltalab/app/robot_session.h>
-#include <deltalab/app/robot_view_window.h>
 #include <deltalab/app/status_line.h>
-#include <deltalab/app/traffic_log_window.h>
 #include <deltalab/app/user_guide_window.h>
-#include <deltalab/app/virtual_robot_window.h>
+#include <deltalab/app/window_registry.h>
 #include <deltalab/version.h>
 
 #include "ui_main_window.h"
@@ -43,8 +33,6 @@ namespace {
 /// The main window's size on the first start [px].
 constexpr int kFirstStartWidth = 1280;
 constexpr int kFirstStartHeight = 800;
-/// Point-table rows the Position window shows in the default arrangement.
-constexpr int kPositionRows = 8;
 /// Room left for a window manager's title bar and borders before the window is shown [px].
 const QSize kFrameAllowance(16, 48);
 
@@ -58,29 +46,14 @@ MainWindow::MainWindow(RobotSession& session, QWidget* parent, const DataLocatio
     m_ui->setupUi(this);
     setCentralWidget(m_ui->mdiArea);
 
-    // The original tool's windows first, then DeltaLab's own; the Window menu follows this order.
-    m_control = new ControlWindow(session);
-    m_position = new PositionWindow(session);
-    m_communication = new CommunicationWindow(session);
-    m_dimensions = new DimensionsWindow(session);
-    addPane(m_control, QStringLiteral("Ctrl+1"));
-    addPane(m_position, QStringLiteral("Ctrl+2"));
-    addPane(m_communication, QStringLiteral("Ctrl+3"));
-    addPane(m_dimensions, QStringLiteral("Ctrl+4"));
-    m_programming = new ProgrammingWindow(session);
-    m_robotView = new RobotViewWindow(session);
-    addPane(m_programming, QStringLiteral("Ctrl+5"));
-    addPane(m_robotView, QStringLiteral("Ctrl+6"));
-    m_ui->menuWindow->insertSeparator(m_ui->actionTile);
-    m_monitor = new MonitorWindow(session);
-    m_io = new IoWindow(session);
-    m_trafficLog = new TrafficLogWindow(session);
-    m_virtualRobot = new VirtualRobotWindow(session);
-    addPane(m_monitor, QStringLiteral("Ctrl+7"));
-    addPane(m_io, QStringLiteral("Ctrl+8"));
-    addPane(m_trafficLog, QStringLiteral("Ctrl+9"));
-    addPane(m_virtualRobot, QStringLiteral("Ctrl+0"));
-    m_ui->menuWindow->insertSeparator(m_ui->actionTile);
+    // The Window menu follows the registry's order, a separator after each of its groups.
+    const std::vector<WindowKind>& kinds = windowRegistry();
+    for (std::size_t i = 0; i < kinds.size(); ++i) {
+        addPane(kinds[i], QString::fromLatin1(windowShortcut(i)));
+        if (i + 1 == kinds.size() || kinds[i + 1].group != kinds[i].group) {
+            m_ui->menuWindow->insertSeparator(m_ui->actionTile);
+        }
+    }
 
     connect(m_ui->actionQuit, &QAction::triggered, this, &QWidget::close);
     connect(m_ui->actionTile, &QAction::triggered, this, &MainWindow::tileWindows);
@@ -118,9 +91,10 @@ void MainWindow::setupHold() {
 
 MainWindow::~MainWindow() = default;
 
-QMdiSubWindow* MainWindow::addPane(QWidget* content, const QString& shortcut) {
+void MainWindow::addPane(const WindowKind& kind, const QString& shortcut) {
+    QWidget* content = kind.create(m_session);
     QMdiSubWindow* window = m_ui->mdiArea->addSubWindow(content);
-    window->setObjectName(content->objectName() + QStringLiteral("Frame"));
+    window->setObjectName(QLatin1String(kind.key) + QStringLiteral("Frame"));
     window->setWindowTitle(content->windowTitle());
     // Closing hides (the original's behaviour); the Window menu brings it back.
     window->setAttribute(Qt::WA_DeleteOnClose, false);
@@ -146,8 +120,7 @@ QMdiSubWindow* MainWindow::addPane(QWidget* content, const QString& shortcut) {
         }
     });
     m_ui->menuWindow->insertAction(m_ui->actionTile, toggle);
-    m_panes.push_back({content, window, toggle});
-    return window;
+    m_panes.push_back({&kind, content, window, toggle});
 }
 
 bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
@@ -189,64 +162,79 @@ QSize MainWindow::neededSize(const QWidget* content) const {
             need = need.expandedTo(inner + around + QSize(2, 2));
         }
     }
-    if (content == m_position) {
-        // Rows, not the table's own small hint: kPositionRows points in view.
-        if (const QTableView* table = m_position->findChild<QTableView*>()) {
-            const int rows = kPositionRows * table->verticalHeader()->defaultSectionSize() +
-                             table->horizontalHeader()->sizeHint().height() +
-                             2 * table->frameWidth();
-            need.setHeight(m_position->minimumSizeHint().height() -
-                           table->minimumSizeHint().height() + rows);
+    for (const Pane& p : m_panes) {
+        if (p.content == content && p.kind->neededHeight) {
+            need.setHeight(p.kind->neededHeight(*content, need.height()));
         }
     }
     return need + frame.expandedTo(QSize(0, 0));
+}
+
+void MainWindow::noWindowOf(const char* type) {
+    qFatal("MainWindow::window: no subwindow of type %s in the window registry", type);
+}
+
+QWidget* MainWindow::placed(DefaultPlace place) const {
+    for (const Pane& p : m_panes) {
+        if (p.kind->place == place) {
+            return p.content;
+        }
+    }
+    Q_ASSERT_X(false, "MainWindow::placed", "no window of the registry holds this place");
+    return nullptr;
 }
 
 void MainWindow::resetLayout() {
     const QSize area = m_ui->mdiArea->viewport()->size();
     const int w = std::max(area.width(), 640);
     const int h = std::max(area.height(), 400);
-    // Left: Control above Communication; right: Position (at least kPositionRows rows) above
-    // the Robot view, and Dimensions beside the view when both fit whole. Each window gets the
-    // height its controls need where the screen allows it (a short screen puts Communication
-    // beside the view); Programming, and Dimensions on a small screen, start hidden and open
-    // at their own size (ownPlace).
-    const int left = std::max(w * 2 / 5, std::min(neededSize(m_control).width(), w / 2));
+    // The places of the registry (DefaultPlace), here with the windows that hold them.
+    QWidget* const control = placed(DefaultPlace::LeftTop);
+    QWidget* const communication = placed(DefaultPlace::LeftBelow);
+    QWidget* const position = placed(DefaultPlace::RightTop);
+    QWidget* const robotView = placed(DefaultPlace::RightBelow);
+    QWidget* const dimensions = placed(DefaultPlace::BesideView);
+    // Left: Control above Communication; right: Position (at least the rows of points its
+    // entry asks for) above the Robot view, and Dimensions beside the view when both fit
+    // whole. Each window gets the height its controls need where the screen allows it (a short
+    // screen puts Communication beside the view); the Hidden ones, and Dimensions on a small
+    // screen, start hidden and open at their own size (ownPlace).
+    const QSize controlNeed = neededSize(control);
+    const int left = std::max(w * 2 / 5, std::min(controlNeed.width(), w / 2));
     const int right = w - left;
-    const QSize control = neededSize(m_control);
-    const QSize communication = neededSize(m_communication);
+    const QSize communicationNeed = neededSize(communication);
     const int positionHeight =
-        std::clamp(std::max(neededSize(m_position).height(), h * 2 / 5), 0, h * 3 / 5);
+        std::clamp(std::max(neededSize(position).height(), h * 2 / 5), 0, h * 3 / 5);
     const int below = h - positionHeight;
     // Communication below Control when the column holds both whole, else beside the view.
-    const bool communicationLeft = control.height() + communication.height() <= h;
-    const int controlHeight = communicationLeft ? control.height() : h;
+    const bool communicationLeft = controlNeed.height() + communicationNeed.height() <= h;
+    const int controlHeight = communicationLeft ? controlNeed.height() : h;
     const int communicationWidth =
-        communicationLeft ? 0 : std::min(communication.width(), right / 2);
-    const QSize dims = neededSize(m_dimensions);
+        communicationLeft ? 0 : std::min(communicationNeed.width(), right / 2);
+    const QSize dims = neededSize(dimensions);
     const int besideView = right - communicationWidth;
     const bool withDimensions =
         below >= dims.height() &&
-        besideView - dims.width() >= neededSize(m_robotView).width() / 2 + 180;
+        besideView - dims.width() >= neededSize(robotView).width() / 2 + 180;
     const int viewWidth = besideView - (withDimensions ? dims.width() : 0);
     struct Placed {
         QWidget* content;
         QRect rect;
     };
     std::vector<Placed> layout = {
-        {m_control, QRect(0, 0, left, controlHeight)},
-        {m_position, QRect(left, 0, right, positionHeight)},
-        {m_robotView, QRect(left, positionHeight, viewWidth, below)},
+        {control, QRect(0, 0, left, controlHeight)},
+        {position, QRect(left, 0, right, positionHeight)},
+        {robotView, QRect(left, positionHeight, viewWidth, below)},
     };
     if (communicationLeft) {
-        layout.push_back({m_communication, QRect(0, controlHeight, left, h - controlHeight)});
+        layout.push_back({communication, QRect(0, controlHeight, left, h - controlHeight)});
     } else {
         layout.push_back(
-            {m_communication, QRect(left + besideView, positionHeight, communicationWidth, below)});
+            {communication, QRect(left + besideView, positionHeight, communicationWidth, below)});
     }
     if (withDimensions) {
         layout.push_back(
-            {m_dimensions, QRect(left + viewWidth, positionHeight, dims.width(), below)});
+            {dimensions, QRect(left + viewWidth, positionHeight, dims.width(), below)});
     }
     m_defaultRects.clear();
     for (const Pane& p : m_panes) {
@@ -341,7 +329,7 @@ void MainWindow::restoreLayout() {
     restoreState(s.value(settings::kMainState).toByteArray());
     bool any = false;
     for (const Pane& p : m_panes) {
-        const QString key = settings::kWindowsGroup + '/' + p.content->objectName();
+        const QString key = settings::kWindowsGroup + '/' + QLatin1String(p.kind->key);
         const QRect rect = s.value(key + QStringLiteral("/rect")).toRect();
         if (rect.isValid()) {
             any = true;
@@ -360,7 +348,7 @@ void MainWindow::saveLayout() const {
     s.setValue(settings::kMainGeometry, saveGeometry());
     s.setValue(settings::kMainState, saveState());
     for (const Pane& p : m_panes) {
-        const QString key = settings::kWindowsGroup + '/' + p.content->objectName();
+        const QString key = settings::kWindowsGroup + '/' + QLatin1String(p.kind->key);
         s.setValue(key + QStringLiteral("/rect"), p.window->geometry());
         s.setValue(key + QStringLiteral("/visible"), p.window->isVisible());
     }
@@ -432,12 +420,13 @@ void MainWindow::setupStatusBar() {
 }
 
 void MainWindow::reopenLastPointFile() {
-    const QString before = m_position->statusText();
-    const bool loaded = m_position->reopenLastFile();
-    if (m_position->statusText() != before) {         // there was a last file
+    PositionWindow* position = window<PositionWindow>();
+    const QString before = position->statusText();
+    const bool loaded = position->reopenLastFile();
+    if (position->statusText() != before) {           // there was a last file
         const QString earlier = m_errorLabel->text(); // the robot connected to, say
-        showNote(earlier.isEmpty() ? m_position->statusText()
-                                   : earlier + QStringLiteral("; ") + m_position->statusText());
+        showNote(earlier.isEmpty() ? position->statusText()
+                                   : earlier + QStringLiteral("; ") + position->statusText());
         if (!loaded) {
             m_errorLabel->setStyleSheet(toneStyle(Tone::Error));
         }
@@ -456,9 +445,11 @@ QString MainWindow::statusText() const {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
-    if (!m_position->maybeSave() || !m_programming->maybeSave()) {
-        event->ignore();
-        return;
+    for (const Pane& p : m_panes) {
+        if (p.kind->maybeSave && !p.kind->maybeSave(*p.content)) {
+            event->ignore();
+            return;
+        }
     }
     saveLayout();
     event->accept();

@@ -92,7 +92,7 @@ TEST_F(HoldTest, EscInTheControlWindowHaltsAJogWithinTheBrakingDistance) {
     ASSERT_EVENTUALLY(feedback().anglesDeg[0] > 20.0, 10000);
     const double before = log.markBeforeHold();
     ASSERT_LT(before, 60.0);
-    QWidget* focus = window->controlWindow()->spinBox(ControlWindow::Mode::Joint, 0);
+    QWidget* focus = window->window<ControlWindow>()->spinBox(ControlWindow::Mode::Joint, 0);
     focus->setFocus();
     QTest::keyClick(focus, Qt::Key_Escape);
     ASSERT_EVENTUALLY(standingHeld(), 5000);
@@ -107,7 +107,7 @@ TEST_F(HoldTest, EscInTheControlWindowHaltsAJogWithinTheBrakingDistance) {
         << window->statusText().toStdString();
     // The next jog starts where the robot stopped, not from 80°.
     ASSERT_EVENTUALLY(std::abs(session.lastTarget()[0] - feedback().anglesDeg[0]) < 0.1, 5000);
-    EXPECT_NEAR(window->controlWindow()->spinBox(ControlWindow::Mode::Joint, 0)->value(),
+    EXPECT_NEAR(window->window<ControlWindow>()->spinBox(ControlWindow::Mode::Joint, 0)->value(),
                 feedback().anglesDeg[0], 0.1);
 }
 
@@ -117,7 +117,8 @@ TEST_F(HoldTest, TheHoldButtonStopsAReplayAndTheRobot) {
     points.add({"P[2]", {0, 0, 0}, {0, 0, 0}});
     session.points().setPoints(points);
     QSignalSpy ended(&session.replay(), &link::ReplayDriver::replayEnded);
-    auto* send = window->positionWindow()->findChild<QPushButton*>(QStringLiteral("sendButton"));
+    auto* send =
+        window->window<PositionWindow>()->findChild<QPushButton*>(QStringLiteral("sendButton"));
     ASSERT_NE(send, nullptr);
     QTest::mouseClick(send, Qt::LeftButton);
     ASSERT_EQ(session.motion().owner(), link::MotionSource::Replay);
@@ -139,7 +140,7 @@ TEST_F(HoldTest, ReplayStopHaltsTheRobotNotOnlyTheList) {
     core::PointList points;
     points.add({"P[1]", {70, 70, 70}, {0, 0, 0}});
     session.points().setPoints(points);
-    PositionWindow* position = window->positionWindow();
+    PositionWindow* position = window->window<PositionWindow>();
     auto* send = position->findChild<QPushButton*>(QStringLiteral("sendButton"));
     auto* stop = position->findChild<QPushButton*>(QStringLiteral("stopButton"));
     ASSERT_TRUE(send && stop);

@@ -121,8 +121,8 @@ TEST(Layout, TheDefaultArrangementFollowsTheMainWindowUntilArrangedByHand) {
     window.show();
     runEventRounds(kSettleRounds); // the first start's own layout is applied
     window.resetLayout();
-    QMdiSubWindow* control = window.subWindowOf(window.controlWindow());
-    QMdiSubWindow* position = window.subWindowOf(window.positionWindow());
+    QMdiSubWindow* control = window.subWindowOf(window.window<ControlWindow>());
+    QMdiSubWindow* position = window.subWindowOf(window.window<PositionWindow>());
     auto* area = window.findChild<QMdiArea*>();
     ASSERT_NE(area, nullptr);
 
@@ -228,14 +228,14 @@ TEST_P(DefaultLayout, EveryWindowIsReadableAndEightPointsAreInView) {
     }
     EXPECT_GE(visible, 4);
     EXPECT_EQ(problems.join(QStringLiteral("\n")).toStdString(), "");
-    for (const QWidget* original : {static_cast<QWidget*>(window.controlWindow()),
-                                    static_cast<QWidget*>(window.positionWindow()),
-                                    static_cast<QWidget*>(window.communicationWindow()),
-                                    static_cast<QWidget*>(window.robotViewWindow())}) {
+    for (const QWidget* original : {static_cast<QWidget*>(window.window<ControlWindow>()),
+                                    static_cast<QWidget*>(window.window<PositionWindow>()),
+                                    static_cast<QWidget*>(window.window<CommunicationWindow>()),
+                                    static_cast<QWidget*>(window.window<RobotViewWindow>())}) {
         EXPECT_TRUE(window.subWindowOf(original)->isVisible())
             << original->objectName().toStdString();
     }
-    const auto* table = window.positionWindow()->findChild<QTableView*>();
+    const auto* table = window.window<PositionWindow>()->findChild<QTableView*>();
     ASSERT_NE(table, nullptr);
     EXPECT_GE(table->viewport()->height() / table->verticalHeader()->defaultSectionSize(), 8);
     // The status bar is inside the window, below the MDI area.

@@ -66,14 +66,14 @@ TEST_F(MainWindowTest, HostsTheOriginalToolsSubwindowsAndDeltaLabsOwn) {
 
 TEST_F(MainWindowTest, ClosingASubwindowHidesItAndTheWindowMenuBringsItBack) {
     window.show();
-    QMdiSubWindow* control = window.subWindowOf(window.controlWindow());
+    QMdiSubWindow* control = window.subWindowOf(window.window<ControlWindow>());
     ASSERT_NE(control, nullptr);
     QAction* toggle = menuAction(QStringLiteral("Control"));
     ASSERT_NE(toggle, nullptr);
     control->close();
     EXPECT_FALSE(control->isVisible());
     EXPECT_FALSE(toggle->isChecked());
-    EXPECT_NE(window.subWindowOf(window.controlWindow()), nullptr); // hidden, not deleted
+    EXPECT_NE(window.subWindowOf(window.window<ControlWindow>()), nullptr); // hidden, not deleted
     toggle->trigger();
     EXPECT_TRUE(control->isVisible());
     EXPECT_TRUE(toggle->isChecked());
@@ -82,13 +82,13 @@ TEST_F(MainWindowTest, ClosingASubwindowHidesItAndTheWindowMenuBringsItBack) {
 TEST_F(MainWindowTest, ResetLayoutPutsControlOnTheLeftFortyPercent) {
     window.resize(1200, 800);
     window.show();
-    QMdiSubWindow* control = window.subWindowOf(window.controlWindow());
+    QMdiSubWindow* control = window.subWindowOf(window.window<ControlWindow>());
     control->setGeometry(500, 300, 100, 100);
     menuAction(QStringLiteral("Reset layout"))->trigger();
     const int width = window.findChild<QMdiArea*>()->viewport()->width();
     EXPECT_EQ(control->geometry().left(), 0);
     EXPECT_NEAR(control->geometry().width(), width * 0.4, 2);
-    QMdiSubWindow* position = window.subWindowOf(window.positionWindow());
+    QMdiSubWindow* position = window.subWindowOf(window.window<PositionWindow>());
     EXPECT_EQ(position->geometry().left(), control->geometry().right() + 1);
 }
 
@@ -104,15 +104,16 @@ TEST_F(MainWindowTest, StatusBarShowsTheLinkAndTheReachedLamp) {
 
 TEST_F(MainWindowTest, LayoutIsRestoredOnTheNextStart) {
     window.show();
-    QMdiSubWindow* dims = window.subWindowOf(window.dimensionsWindow());
+    QMdiSubWindow* dims = window.subWindowOf(window.window<DimensionsWindow>());
     dims->setGeometry(30, 40, 300, 250);
-    window.subWindowOf(window.controlWindow())->close();
+    window.subWindowOf(window.window<ControlWindow>())->close();
     window.close(); // saves (the point table is unmodified, so nothing is asked)
     RobotSession other;
     MainWindow again(other);
     again.show();
-    EXPECT_EQ(again.subWindowOf(again.dimensionsWindow())->geometry(), QRect(30, 40, 300, 250));
-    EXPECT_FALSE(again.subWindowOf(again.controlWindow())->isVisible());
+    EXPECT_EQ(again.subWindowOf(again.window<DimensionsWindow>())->geometry(),
+              QRect(30, 40, 300, 250));
+    EXPECT_FALSE(again.subWindowOf(again.window<ControlWindow>())->isVisible());
 }
 
 } // namespace

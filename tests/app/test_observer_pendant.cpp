@@ -103,7 +103,7 @@ TEST_F(ObserverPendantTest, InstructorsTargetIsRefusedWith01AndTheRobotKeepsTheS
 }
 
 TEST_F(ObserverPendantTest, InstructorsDimensionsAreRefusedWith01AndTheRobotKeepsItsOwn) {
-    DimensionsWindow* dims = window.dimensionsWindow();
+    DimensionsWindow* dims = window.window<DimensionsWindow>();
     ASSERT_EVENTUALLY(dims->robotGeometry().has_value(), kTimeoutMs);
     core::DeltaGeometry bigger = core::DeltaGeometry::labRobot();
     bigger.re = 260;

@@ -86,8 +86,8 @@ TEST_F(RestartTest, TheLastPointFileIsReopenedAndTheStatusSaysSo) {
     EXPECT_EQ(session.points().rowCount(), 0); // only the program's start reopens it
     window.reopenLastPointFile();
     EXPECT_EQ(session.points().rowCount(), 2);
-    EXPECT_EQ(window.positionWindow()->currentFile(), file);
-    const QString status = window.positionWindow()->statusText();
+    EXPECT_EQ(window.window<PositionWindow>()->currentFile(), file);
+    const QString status = window.window<PositionWindow>()->statusText();
     EXPECT_TRUE(status.startsWith(QStringLiteral("Reopened the last session's point file")))
         << status.toStdString();
     EXPECT_TRUE(status.contains(QStringLiteral("lab1.csv"))) << status.toStdString();
@@ -108,9 +108,10 @@ TEST_F(RestartTest, ALastPointFileThatIsGoneLeavesAnEmptyTableAndSaysWhy) {
     MainWindow window(session);
     window.reopenLastPointFile();
     EXPECT_EQ(session.points().rowCount(), 0);
-    EXPECT_TRUE(window.positionWindow()->currentFile().isEmpty());
-    EXPECT_TRUE(window.positionWindow()->statusText().contains(QStringLiteral("no longer there")))
-        << window.positionWindow()->statusText().toStdString();
+    EXPECT_TRUE(window.window<PositionWindow>()->currentFile().isEmpty());
+    EXPECT_TRUE(
+        window.window<PositionWindow>()->statusText().contains(QStringLiteral("no longer there")))
+        << window.window<PositionWindow>()->statusText().toStdString();
     EXPECT_TRUE(window.statusText().contains(QStringLiteral("gone.csv")));
 }
 

@@ -1,17 +1,17 @@
 #pragma once
 
-/// MainWindow: the pendant's frame — an MDI area hosting the subwindows of the original tool
-/// (Control, Position, Communication, Dimensions, Programming) and DeltaLab's own (Robot view,
-/// Monitor, I/O, Traffic log, Virtual robot), a Window menu that shows, hides, tiles and
-/// cascades them and restores the original layout, and a status bar with the link state, a
-/// position-reached lamp, the effector state and the last error. Closing a subwindow hides it
-/// (as in the original); layout and geometry are saved with QSettings.
+/// MainWindow: the pendant's frame — an MDI area hosting the subwindows of the registry
+/// (window_registry.h: the original tool's Control, Position, Communication, Dimensions,
+/// Programming, and DeltaLab's own Robot view, Monitor, I/O, Traffic log, Virtual robot), a
+/// Window menu that shows, hides, tiles and cascades them and restores the original layout, and
+/// a status bar with the link state, a position-reached lamp, the effector state and the last
+/// error. Closing a subwindow hides it (as in the original); layout and geometry are saved with
+/// QSettings.
 ///
 /// Map of the program: main.cpp builds a RobotSession (link, embedded robot, kinematics, point
-/// table, replay) and this window; each subwindow is its own class taking the session.
-/// GUI thread only.
+/// table, replay) and this window; each subwindow is its own class taking the session, built
+/// from its registry entry. GUI thread only.
 
-#include <functional>
 #include <memory>
 #include <vector>
 
@@ -30,17 +30,9 @@ class MainWindow;
 namespace deltalab::app {
 
 class RobotSession;
-class ControlWindow;
-class PositionWindow;
-class CommunicationWindow;
-class DimensionsWindow;
-class ProgrammingWindow;
-class RobotViewWindow;
-class MonitorWindow;
-class IoWindow;
-class TrafficLogWindow;
-class VirtualRobotWindow;
 class UserGuideWindow;
+struct WindowKind;
+enum class DefaultPlace;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -51,7 +43,8 @@ public:
                         const DataLocations& locations = DataLocations::forApplication());
     ~MainWindow() override;
 
-    /// Restores the default arrangement, scaled to the MDI area: Control on the left (~40 % of
+    /// Restores the default arrangement (each window at its registry entry's DefaultPlace),
+    /// scaled to the MDI area: Control on the left (~40 % of
     /// the width) above Communication, Position on the right (at least 8 rows of points)
     /// above the Robot view, with Dimensions beside the view when the area holds it whole.
     /// Each gets the size its controls need where the area allows it; the other subwindows
@@ -64,16 +57,17 @@ public:
     /// than it (the main window keeps its size).
     void tileWindows();
 
-    ControlWindow* controlWindow() const { return m_control; }
-    PositionWindow* positionWindow() const { return m_position; }
-    CommunicationWindow* communicationWindow() const { return m_communication; }
-    DimensionsWindow* dimensionsWindow() const { return m_dimensions; }
-    ProgrammingWindow* programmingWindow() const { return m_programming; }
-    RobotViewWindow* robotViewWindow() const { return m_robotView; }
-    MonitorWindow* monitorWindow() const { return m_monitor; }
-    IoWindow* ioWindow() const { return m_io; }
-    TrafficLogWindow* trafficLogWindow() const { return m_trafficLog; }
-    VirtualRobotWindow* virtualRobotWindow() const { return m_virtualRobot; }
+    /// The subwindow content of type `Window` (`window<ControlWindow>()`), never nullptr: a
+    /// type the registry does not build is a programming error (qFatal).
+    template <class Window>
+    Window* window() const {
+        for (const Pane& p : m_panes) {
+            if (auto* content = qobject_cast<Window*>(p.content)) {
+                return content;
+            }
+        }
+        noWindowOf(Window::staticMetaObject.className());
+    }
     /// The MDI subwindow holding `content`, or nullptr.
     QMdiSubWindow* subWindowOf(const QWidget* content) const;
     /// At start: the Position window reopens the last session's point file; the status bar
@@ -91,18 +85,22 @@ protected:
 
 private:
     struct Pane {
+        const WindowKind* kind = nullptr;
         QWidget* content = nullptr;
         QMdiSubWindow* window = nullptr;
         QAction* toggle = nullptr;
     };
 
-    QMdiSubWindow* addPane(QWidget* content, const QString& shortcut);
+    [[noreturn]] static void noWindowOf(const char* type);
+    void addPane(const WindowKind& kind, const QString& shortcut);
+    /// The content the registry puts at `place` (one of the arranged places).
+    QWidget* placed(DefaultPlace place) const;
     /// The size of `content`'s subwindow at which its controls need no scrolling [px].
     QSize neededSize(const QWidget* content) const;
     /// Where a subwindow outside the arrangement opens: its needed size, bounded by the area.
     QRect ownPlace(const QWidget* content) const;
     void restoreLayout();
-    /// Applies resetLayout() again if the six original subwindows are still where it put them.
+    /// Applies resetLayout() again if the subwindows it arranged are still where it put them.
     void reflowIfDefault();
     void saveLayout() const;
     void setupStatusBar();
@@ -118,18 +116,8 @@ private:
     RobotSession& m_session;
     std::unique_ptr<::Ui::MainWindow> m_ui;
     QAction* m_holdAction = nullptr;
-    ControlWindow* m_control = nullptr;
-    PositionWindow* m_position = nullptr;
-    CommunicationWindow* m_communication = nullptr;
-    DimensionsWindow* m_dimensions = nullptr;
-    ProgrammingWindow* m_programming = nullptr;
-    RobotViewWindow* m_robotView = nullptr;
-    MonitorWindow* m_monitor = nullptr;
-    IoWindow* m_io = nullptr;
-    TrafficLogWindow* m_trafficLog = nullptr;
-    VirtualRobotWindow* m_virtualRobot = nullptr;
     std::vector<Pane> m_panes;
-    /// Where resetLayout() last put each of the six original subwindows; empty once restored
+    /// Where resetLayout() last put each subwindow it arranged; empty once restored
     /// from the settings (the student's own arrangement).
     std::vector<std::pair<QMdiSubWindow*, QRect>> m_defaultRects;
     bool m_reflowQueued = false;
