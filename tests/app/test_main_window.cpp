@@ -44,7 +44,8 @@ TEST_F(MainWindowTest, HostsTheOriginalToolsSubwindowsAndDeltaLabsOwn) {
     for (QMdiSubWindow* w : area->subWindowList()) {
         titles << w->windowTitle();
     }
-    EXPECT_EQ(titles,
+    // In this order (Ctrl+1 … Ctrl+0); a window added to the registry comes after them.
+    EXPECT_EQ(titles.mid(0, 10),
               (QStringList{QStringLiteral("Control"), QStringLiteral("Position"),
                            QStringLiteral("Communication"), QStringLiteral("Dimensions"),
                            QStringLiteral("Programming"), QStringLiteral("Robot view"),

@@ -21,17 +21,19 @@ namespace deltalab::app {
 namespace {
 
 TEST(WindowRegistry, KeysAreTheSavedLayoutsKeys) {
-    // A user's saved layout names the windows by these keys: they never change.
+    // A user's saved layout names the windows by these keys, and the order gives Ctrl+1 …
+    // Ctrl+0: neither changes. A new window comes after them.
     QStringList keys;
     for (const WindowKind& kind : windowRegistry()) {
         keys << QLatin1String(kind.key);
     }
-    EXPECT_EQ(keys, (QStringList{
-                        QStringLiteral("ControlWindow"), QStringLiteral("PositionWindow"),
-                        QStringLiteral("CommunicationWindow"), QStringLiteral("DimensionsWindow"),
-                        QStringLiteral("ProgrammingWindow"), QStringLiteral("RobotViewWindow"),
-                        QStringLiteral("MonitorWindow"), QStringLiteral("IoWindow"),
-                        QStringLiteral("TrafficLogWindow"), QStringLiteral("VirtualRobotWindow")}));
+    EXPECT_EQ(
+        keys.mid(0, 10),
+        (QStringList{QStringLiteral("ControlWindow"), QStringLiteral("PositionWindow"),
+                     QStringLiteral("CommunicationWindow"), QStringLiteral("DimensionsWindow"),
+                     QStringLiteral("ProgrammingWindow"), QStringLiteral("RobotViewWindow"),
+                     QStringLiteral("MonitorWindow"), QStringLiteral("IoWindow"),
+                     QStringLiteral("TrafficLogWindow"), QStringLiteral("VirtualRobotWindow")}));
 }
 
 TEST(WindowRegistry, EachArrangedPlaceIsHeldByOneWindow) {
@@ -80,9 +82,11 @@ TEST(WindowRegistry, MainWindowBuildsEveryEntryNamedByItsKey) {
     for (QAction* a : menu->actions()) {
         items << (a->isSeparator() ? QStringLiteral("-") : a->text().remove('&'));
     }
-    EXPECT_EQ(items.join(QLatin1Char('|')).toStdString(),
+    EXPECT_EQ(items.mid(0, 11).join(QLatin1Char('|')).toStdString(),
               "Control|Position|Communication|Dimensions|Programming|Robot view|-|Monitor|I/O|"
-              "Traffic log|Virtual robot|-|Tile|Cascade|Reset layout");
+              "Traffic log|Virtual robot");
+    EXPECT_EQ(items.mid(items.size() - 4).join(QLatin1Char('|')).toStdString(),
+              "-|Tile|Cascade|Reset layout");
 }
 
 TEST(WindowRegistry, TheTypedLookupFindsTheWindowOfEachType) {
