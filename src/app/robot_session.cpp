@@ -164,7 +164,7 @@ RobotSession::setEmbeddedValues(const std::vector<std::pair<std::uint16_t, doubl
         server,
         [server, values, id, self] {
             const QString why = QString::fromStdString(
-                server->registers().setValues(core::regs::Writer::Instructor, values));
+                server->registers().setValues(core::regs::Writer::Instructor, values).describe());
             QMetaObject::invokeMethod(
                 QCoreApplication::instance(),
                 [self, id, why] {

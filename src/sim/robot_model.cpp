@@ -39,10 +39,10 @@ RobotModel::RobotModel(const RobotParameters& parameters)
     resetAt(home);
 }
 
-std::string RobotModel::setParameters(const RobotParameters& parameters) {
-    std::string why = validateParameters(parameters);
-    if (!why.empty()) {
-        return why;
+ParameterCheck RobotModel::setParameters(const RobotParameters& parameters) {
+    ParameterCheck check = validateParameters(parameters);
+    if (!check.ok()) {
+        return check;
     }
     const bool seedChanged = parameters.faults.seed != m_p.faults.seed;
     m_p = parameters;

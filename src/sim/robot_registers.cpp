@@ -269,19 +269,27 @@ ExceptionCode RobotRegisters::writeMoveBlock(std::uint16_t address,
     return ExceptionCode::None;
 }
 
-std::string RobotRegisters::setValues(regs::Writer who,
-                                      const std::vector<std::pair<std::uint16_t, double>>& values) {
+ParameterCheck
+RobotRegisters::setValues(regs::Writer who,
+                          const std::vector<std::pair<std::uint16_t, double>>& values) {
     RobotParameters p = m_model.parameters();
     for (const auto& [address, value] : values) {
         const regs::RegisterInfo* f = regs::find(regs::Table::HoldingRegisters, address);
+        ParameterCheck refused;
+        refused.address = address;
         if (f == nullptr || !f->set) {
-            return "holding " + std::to_string(address) + " is not a parameter of the robot";
+            refused.error = ParameterError::NotAParameter;
+            return refused;
         }
+        refused.row = f;
+        refused.value = value;
         if (!f->writable(who)) {
-            return f->label() + " is not writable here";
+            refused.error = ParameterError::NotWritable;
+            return refused;
         }
         if (!std::isfinite(value) || !f->limits.contains(value)) {
-            return f->label() + " must be " + f->limits.describe();
+            refused.error = ParameterError::ValueRefused;
+            return refused;
         }
         f->set(p, value);
     }
@@ -331,7 +339,7 @@ ExceptionCode RobotRegisters::writeParameters(std::uint16_t address,
         }
         f->set(p, v);
     }
-    if (!m_model.setParameters(p).empty()) {
+    if (!m_model.setParameters(p).ok()) {
         return reject(RejectReason::BadParameter, ExceptionCode::IllegalDataValue);
     }
     return ExceptionCode::None;

@@ -407,9 +407,9 @@ SimConfigResult parseSimConfig(const QByteArray& json, const QString& name, cons
         result.error = name + ": " + r.error;
         return result;
     }
-    const std::string why = validateParameters(result.config.robot);
-    if (!why.empty()) {
-        result.error = name + ": " + QString::fromStdString(why);
+    const ParameterCheck check = validateParameters(result.config.robot);
+    if (!check.ok()) {
+        result.error = name + ": " + QString::fromStdString(check.describe());
     }
     return result;
 }

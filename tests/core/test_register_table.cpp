@@ -235,15 +235,65 @@ TEST(RegisterTable, LimitsSayWhatTheyAccept) {
 
 TEST(RegisterTable, ValidationUsesTheRowsRanges) {
     RobotParameters p;
-    EXPECT_EQ(validateParameters(p), "");
+    EXPECT_TRUE(validateParameters(p).ok()) << validateParameters(p).describe();
+    EXPECT_EQ(validateParameters(p).describe(), "");
     p.motor.kt = 0;
-    EXPECT_NE(validateParameters(p).find("Kt torque constant [N·m/A] must be > 0 (got 0)"),
-              std::string::npos)
-        << validateParameters(p);
+    EXPECT_NE(
+        validateParameters(p).describe().find("Kt torque constant [N·m/A] must be > 0 (got 0)"),
+        std::string::npos)
+        << validateParameters(p).describe();
+    EXPECT_EQ(validateParameters(p).error, ParameterError::OutOfRange);
+    ASSERT_NE(validateParameters(p).row, nullptr);
+    EXPECT_EQ(validateParameters(p).row->address, kParMotorKt);
     p = RobotParameters{};
     p.driveEnableMask = 9;
-    EXPECT_NE(validateParameters(p).find("Drive powered must be 0–7"), std::string::npos);
+    EXPECT_NE(validateParameters(p).describe().find("Drive powered must be 0–7"),
+              std::string::npos);
 }
+
+struct BadParameters {
+    const char* name;
+    void (*spoil)(RobotParameters&);
+    ParameterError error;
+    const char* message; ///< describe(), whole; nullptr: validateGeometry()'s message
+};
+
+class ValidateParameters : public ::testing::TestWithParam<BadParameters> {};
+
+TEST_P(ValidateParameters, SaysWhichValueIsWrong) {
+    RobotParameters p;
+    GetParam().spoil(p);
+    const ParameterCheck check = validateParameters(p);
+    EXPECT_FALSE(check.ok());
+    EXPECT_EQ(check.error, GetParam().error);
+    const std::string expected =
+        GetParam().message ? GetParam().message : validateGeometry(p.geometry).message;
+    EXPECT_FALSE(expected.empty());
+    EXPECT_EQ(check.describe(), expected);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, ValidateParameters,
+    ::testing::Values(
+        BadParameters{"Geometry", [](RobotParameters& p) { p.geometry.limits[1].minDeg = 95; },
+                      ParameterError::Geometry, nullptr},
+        BadParameters{"Row", [](RobotParameters& p) { p.pid[2].kd = -0.5; },
+                      ParameterError::OutOfRange, "Kd, joint 3 [V·s/deg] must be ≥ 0 (got -0.5)"},
+        BadParameters{"FollowingError", [](RobotParameters& p) { p.motion.followingErrorDeg = 0; },
+                      ParameterError::NotPositive,
+                      "following error must be a positive number (got 0)"},
+        BadParameters{"SensorRange", [](RobotParameters& p) { p.sensorRangeMm = -2.5; },
+                      ParameterError::Negative, "sensor range must be a number ≥ 0 (got -2.5)"},
+        BadParameters{"TableObject",
+                      [](RobotParameters& p) {
+                          TableObject o;
+                          o.name = "box";
+                          o.radius = 0;
+                          p.objects.push_back(o);
+                      },
+                      ParameterError::BadObject,
+                      "table object 'box' needs finite x, y, z and a positive radius"}),
+    [](const ::testing::TestParamInfo<BadParameters>& p) { return p.param.name; });
 
 } // namespace
 } // namespace deltalab::core::regs

@@ -181,10 +181,10 @@ TEST(DeltasimRobotDimensions, ChangedWhileConnectedAreReadAgainNotAnError) {
     // than the check's tolerance.
     core::DeltaGeometry longer = core::DeltaGeometry::labRobot();
     longer.re += 40.0;
-    ASSERT_EQ(server.registers().setValues(
-                  regs::Writer::Instructor,
-                  {{static_cast<std::uint16_t>(regs::kParGeometry + 6), longer.re}}),
-              "");
+    const sim::ParameterCheck set = server.registers().setValues(
+        regs::Writer::Instructor,
+        {{static_cast<std::uint16_t>(regs::kParGeometry + 6), longer.re}});
+    ASSERT_TRUE(set.ok()) << set.describe();
     const core::Position expected =
         core::DeltaKinematics(longer).forward(core::JointAngles{20.0, 30.0, 40.0}).position;
     ASSERT_EVENTUALLY((link.lastFeedback().positionMm - expected).norm() < 0.01, 5000)

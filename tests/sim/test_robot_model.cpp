@@ -332,7 +332,8 @@ TEST(RobotModel, NewDimensionsMoveTheReportedPositionAtOnce) {
     model.resetAt({20, 30, 40});
     RobotParameters longer = model.parameters();
     longer.geometry.re += 40.0;
-    ASSERT_EQ(model.setParameters(longer), "");
+    const deltalab::sim::ParameterCheck set = model.setParameters(longer);
+    ASSERT_TRUE(set.ok()) << set.describe();
     const deltalab::core::FkResult fk =
         deltalab::core::DeltaKinematics(longer.geometry).forward({20, 30, 40});
     ASSERT_TRUE(fk.ok());

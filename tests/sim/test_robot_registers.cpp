@@ -2,6 +2,7 @@
 // client would: moves accepted or refused whole, read-only coils, the parameter block.
 
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -262,6 +263,66 @@ TEST(RobotRegisters, ParameterBlockReadsDefaultsAndTakesNewGains) {
     // The drive-enable mask is a plain register.
     EXPECT_EQ(call(robot, pduFor({0x06, 0, regs::kParDriveEnable, 0, 5}))[0], 0x06);
     EXPECT_EQ(robot.model().parameters().driveEnableMask, 5);
+}
+
+struct RefusedValues {
+    const char* name;
+    regs::Writer who;
+    std::vector<std::pair<std::uint16_t, double>> values;
+    deltalab::sim::ParameterError error;
+    const char* message; ///< describe(), whole
+};
+
+class RobotRegistersSetValues : public ::testing::TestWithParam<RefusedValues> {};
+
+TEST_P(RobotRegistersSetValues, RefusesAllOrNothingAndSaysWhy) {
+    RobotRegisters robot;
+    const deltalab::sim::RobotParameters before = robot.model().parameters();
+    const deltalab::sim::ParameterCheck check = robot.setValues(GetParam().who, GetParam().values);
+    EXPECT_FALSE(check.ok());
+    EXPECT_EQ(check.error, GetParam().error);
+    EXPECT_EQ(check.describe(), GetParam().message);
+    EXPECT_EQ(robot.model().parameters().faults.stalledJoint, before.faults.stalledJoint);
+    EXPECT_DOUBLE_EQ(robot.model().parameters().pid[0].kp, before.pid[0].kp);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, RobotRegistersSetValues,
+    ::testing::Values(
+        RefusedValues{"Reserved",
+                      regs::Writer::Instructor,
+                      {{regs::kParFaultStalledMotor, 2}, {14, 1}},
+                      deltalab::sim::ParameterError::NotAParameter,
+                      "holding 14 is not a parameter of the robot"},
+        RefusedValues{"HeldByTheServer",
+                      regs::Writer::Instructor,
+                      {{regs::kParFaultDelayMs, 50}},
+                      deltalab::sim::ParameterError::NotAParameter,
+                      "holding 191 is not a parameter of the robot"},
+        RefusedValues{"InstructorsOnly",
+                      regs::Writer::Student,
+                      {{regs::kParFaultStalledMotor, 2}},
+                      deltalab::sim::ParameterError::NotWritable,
+                      "Stalled motor is not writable here"},
+        RefusedValues{"OutsideTheRow",
+                      regs::Writer::Instructor,
+                      {{regs::kParFaultStalledMotor, 2}, {regs::kParPid, -1}},
+                      deltalab::sim::ParameterError::ValueRefused,
+                      "Kp, joint 1 must be ≥ 0"},
+        RefusedValues{"ForTheWholeRobot",
+                      regs::Writer::Instructor,
+                      {{regs::kParFaultStalledMotor, 2}, {regs::kParLimits, 95}},
+                      deltalab::sim::ParameterError::Geometry,
+                      "joint 1 limits [95.000, 89.000] deg must satisfy -180 <= min < max <= 180"}),
+    [](const ::testing::TestParamInfo<RefusedValues>& p) { return p.param.name; });
+
+TEST(RobotRegisters, SetValuesTakesAnInstructorsFaults) {
+    RobotRegisters robot;
+    const deltalab::sim::ParameterCheck check =
+        robot.setValues(regs::Writer::Instructor, {{regs::kParFaultStalledMotor, 2}});
+    EXPECT_TRUE(check.ok()) << check.describe();
+    EXPECT_EQ(check.describe(), "");
+    EXPECT_EQ(robot.model().parameters().faults.stalledJoint, 2);
 }
 
 TEST(RobotRegisters, FloatWordOrderFollowsTheConfiguration) {

@@ -89,9 +89,45 @@ struct RobotParameters {
     ModelFaults faults;
 };
 
-/// Empty when `p` is usable, else a sentence naming the offending value. The range of every
-/// value the register table holds is the table's (register_table.h); the checks that span
-/// several values (geometry, joint limits) are validateGeometry()'s.
-std::string validateParameters(const RobotParameters& p);
+namespace regs {
+struct RegisterInfo;
+}
+
+/// Why a set of parameters, or a change to them, cannot be used.
+enum class ParameterError {
+    None,
+    Geometry,    ///< validateGeometry() refused the dimensions or joint limits
+    OutOfRange,  ///< a value of the register table is NaN, infinite or outside its row's limits
+    NotPositive, ///< a value outside the table that must be > 0 is not (following error)
+    Negative,    ///< a value outside the table that must be ≥ 0 is not (sensor range)
+    BadObject,   ///< a table object has a non-finite centre or a radius ≤ 0
+    // Only from a change by address (sim::RobotRegisters::setValues):
+    NotAParameter, ///< the holding register is no parameter of the robot
+    NotWritable,   ///< the writer may not write the row
+    ValueRefused,  ///< OutOfRange for a value given by address, worded without unit and value
+};
+
+/// The outcome of validateParameters() (and of the sim's calls that set parameters): `ok()`,
+/// or the kind of problem with the value concerned.
+struct ParameterCheck {
+    ParameterError error = ParameterError::None;
+    GeometryCheck geometry; ///< Geometry: what validateGeometry() said
+    /// OutOfRange, NotWritable, ValueRefused: the register table's row (its label, unit,
+    /// limits); rows live as long as the program.
+    const regs::RegisterInfo* row = nullptr;
+    std::uint16_t address = 0; ///< NotAParameter: the holding register asked for
+    std::string name;          ///< NotPositive, Negative: the value's name; BadObject: the object's
+    double value = 0;          ///< OutOfRange, NotPositive, Negative: the value refused
+
+    bool ok() const { return error == ParameterError::None; }
+    /// A sentence naming the offending value, "" when ok: "Kt torque constant [N·m/A] must be
+    /// > 0 (got 0)", "Stalled motor is not writable here".
+    std::string describe() const;
+};
+
+/// Whether `p` is usable. The range of every value the register table holds is the table's
+/// (register_table.h); the checks that span several values (geometry, joint limits) are
+/// validateGeometry()'s.
+ParameterCheck validateParameters(const RobotParameters& p);
 
 } // namespace deltalab::core

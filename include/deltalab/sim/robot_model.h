@@ -42,9 +42,9 @@ public:
 
     const RobotParameters& parameters() const { return m_p; }
     const core::DeltaKinematics& kinematics() const { return m_kin; }
-    /// Replaces every parameter; the state (angles, speeds, move) is kept. Empty string when
-    /// accepted, else why not (nothing changed).
-    std::string setParameters(const RobotParameters& parameters);
+    /// Replaces every parameter; the state (angles, speeds, move) is kept. ok() when
+    /// accepted, else validateParameters()'s reason (nothing changed).
+    ParameterCheck setParameters(const RobotParameters& parameters);
 
     /// Why `targetDeg` would be refused (None when it would be accepted).
     core::regs::RejectReason checkTarget(const std::array<double, 3>& targetDeg) const;

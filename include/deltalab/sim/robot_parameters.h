@@ -12,6 +12,8 @@ using core::LinkMasses;
 using core::ModelFaults;
 using core::MotionParameters;
 using core::MotorParameters;
+using core::ParameterCheck;
+using core::ParameterError;
 using core::PidGains;
 using core::RobotParameters;
 using core::TableObject;

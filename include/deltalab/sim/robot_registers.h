@@ -47,10 +47,11 @@ public:
 
     /// Sets parameters by holding-register address with `who`'s rights, as a write would but
     /// from values instead of registers (the embedded robot's own panel: the instructor's model
-    /// faults, which Modbus cannot change). All or nothing: empty when every value was taken,
-    /// else why not, and nothing changed.
-    std::string setValues(core::regs::Writer who,
-                          const std::vector<std::pair<std::uint16_t, double>>& values);
+    /// faults, which Modbus cannot change). All or nothing: ok() when every value was taken,
+    /// else why not (NotAParameter, NotWritable, ValueRefused for the first value refused, or
+    /// validateParameters()'s reason for the whole), and nothing changed.
+    ParameterCheck setValues(core::regs::Writer who,
+                             const std::vector<std::pair<std::uint16_t, double>>& values);
 
     core::regs::RejectReason lastReject() const { return m_lastReject; }
     /// Number of move commands accepted so far.
