@@ -43,52 +43,85 @@ std::vector<std::uint8_t> packRegisters(std::uint8_t function,
     return out;
 }
 
+/// The address and count of a request for a range (FC 01–04, 15, 16), and the exception that
+/// refuses it before the data model is asked: 03 for a count outside 1…maxCount or a wrong
+/// length, 02 for a range past 0xFFFF.
+struct RangeRequest {
+    std::uint16_t address = 0;
+    std::uint16_t count = 0;
+    ExceptionCode refusal = ExceptionCode::None;
+};
+
+/// A read (FC 01–04) is exactly function, address, count.
+RangeRequest readRequest(const std::uint8_t* pdu, std::size_t size, unsigned maxCount) {
+    RangeRequest r;
+    if (size != 5) {
+        r.refusal = ExceptionCode::IllegalDataValue;
+        return r;
+    }
+    r.address = be16(pdu + 1);
+    r.count = be16(pdu + 3);
+    if (r.count < 1 || r.count > maxCount) {
+        r.refusal = ExceptionCode::IllegalDataValue;
+    } else if (!rangeFits(r.address, r.count)) {
+        r.refusal = ExceptionCode::IllegalDataAddress;
+    }
+    return r;
+}
+
+/// A multiple write (FC 15, 16) is function, address, count, byte count, then the bytes; the
+/// byte count must be what `count` items of `itemBits` bits take, and the frame must end there.
+RangeRequest multipleWriteRequest(const std::uint8_t* pdu, std::size_t size, unsigned maxCount,
+                                  unsigned itemBits) {
+    RangeRequest r;
+    if (size < 6) {
+        r.refusal = ExceptionCode::IllegalDataValue;
+        return r;
+    }
+    r.address = be16(pdu + 1);
+    r.count = be16(pdu + 3);
+    const std::size_t bytes = pdu[5];
+    if (r.count < 1 || r.count > maxCount || bytes != (std::size_t{r.count} * itemBits + 7) / 8 ||
+        size != 6 + bytes) {
+        r.refusal = ExceptionCode::IllegalDataValue;
+    } else if (!rangeFits(r.address, r.count)) {
+        r.refusal = ExceptionCode::IllegalDataAddress;
+    }
+    return r;
+}
+
 std::vector<std::uint8_t> readBits(DataModel& model, const std::uint8_t* pdu, std::size_t size) {
     const std::uint8_t fc = pdu[0];
-    if (size != 5) {
-        return exceptionPdu(fc, ExceptionCode::IllegalDataValue);
-    }
-    const std::uint16_t address = be16(pdu + 1);
-    const std::uint16_t count = be16(pdu + 3);
-    if (count < 1 || count > 2000) {
-        return exceptionPdu(fc, ExceptionCode::IllegalDataValue);
-    }
-    if (!rangeFits(address, count)) {
-        return exceptionPdu(fc, ExceptionCode::IllegalDataAddress);
+    const RangeRequest r = readRequest(pdu, size, 2000);
+    if (r.refusal != ExceptionCode::None) {
+        return exceptionPdu(fc, r.refusal);
     }
     std::vector<bool> bits;
     const ExceptionCode ex = fc == static_cast<std::uint8_t>(FunctionCode::ReadCoils)
-                                 ? model.readCoils(address, count, &bits)
-                                 : model.readDiscreteInputs(address, count, &bits);
+                                 ? model.readCoils(r.address, r.count, &bits)
+                                 : model.readDiscreteInputs(r.address, r.count, &bits);
     if (ex != ExceptionCode::None) {
         return exceptionPdu(fc, ex);
     }
-    bits.resize(count, false);
+    bits.resize(r.count, false);
     return packBits(fc, bits);
 }
 
 std::vector<std::uint8_t> readRegisters(DataModel& model, const std::uint8_t* pdu,
                                         std::size_t size) {
     const std::uint8_t fc = pdu[0];
-    if (size != 5) {
-        return exceptionPdu(fc, ExceptionCode::IllegalDataValue);
-    }
-    const std::uint16_t address = be16(pdu + 1);
-    const std::uint16_t count = be16(pdu + 3);
-    if (count < 1 || count > 125) {
-        return exceptionPdu(fc, ExceptionCode::IllegalDataValue);
-    }
-    if (!rangeFits(address, count)) {
-        return exceptionPdu(fc, ExceptionCode::IllegalDataAddress);
+    const RangeRequest r = readRequest(pdu, size, 125);
+    if (r.refusal != ExceptionCode::None) {
+        return exceptionPdu(fc, r.refusal);
     }
     std::vector<std::uint16_t> regs;
     const ExceptionCode ex = fc == static_cast<std::uint8_t>(FunctionCode::ReadHoldingRegisters)
-                                 ? model.readHoldingRegisters(address, count, &regs)
-                                 : model.readInputRegisters(address, count, &regs);
+                                 ? model.readHoldingRegisters(r.address, r.count, &regs)
+                                 : model.readInputRegisters(r.address, r.count, &regs);
     if (ex != ExceptionCode::None) {
         return exceptionPdu(fc, ex);
     }
-    regs.resize(count, 0);
+    regs.resize(r.count, 0);
     return packRegisters(fc, regs);
 }
 
@@ -125,23 +158,15 @@ std::vector<std::uint8_t> writeSingleRegister(DataModel& model, const std::uint8
 std::vector<std::uint8_t> writeMultipleCoils(DataModel& model, const std::uint8_t* pdu,
                                              std::size_t size) {
     const std::uint8_t fc = pdu[0];
-    if (size < 6) {
-        return exceptionPdu(fc, ExceptionCode::IllegalDataValue);
+    const RangeRequest r = multipleWriteRequest(pdu, size, 1968, 1);
+    if (r.refusal != ExceptionCode::None) {
+        return exceptionPdu(fc, r.refusal);
     }
-    const std::uint16_t address = be16(pdu + 1);
-    const std::uint16_t count = be16(pdu + 3);
-    const std::size_t bytes = pdu[5];
-    if (count < 1 || count > 1968 || bytes != (std::size_t{count} + 7) / 8 || size != 6 + bytes) {
-        return exceptionPdu(fc, ExceptionCode::IllegalDataValue);
-    }
-    if (!rangeFits(address, count)) {
-        return exceptionPdu(fc, ExceptionCode::IllegalDataAddress);
-    }
-    std::vector<bool> values(count);
-    for (std::size_t i = 0; i < count; ++i) {
+    std::vector<bool> values(r.count);
+    for (std::size_t i = 0; i < r.count; ++i) {
         values[i] = ((unsigned{pdu[6 + i / 8]} >> (i % 8)) & 1u) != 0;
     }
-    const ExceptionCode ex = model.writeCoils(address, values);
+    const ExceptionCode ex = model.writeCoils(r.address, values);
     if (ex != ExceptionCode::None) {
         return exceptionPdu(fc, ex);
     }
@@ -159,19 +184,12 @@ std::vector<std::uint16_t> registersFrom(const std::uint8_t* data, std::size_t c
 std::vector<std::uint8_t> writeMultipleRegisters(DataModel& model, const std::uint8_t* pdu,
                                                  std::size_t size) {
     const std::uint8_t fc = pdu[0];
-    if (size < 6) {
-        return exceptionPdu(fc, ExceptionCode::IllegalDataValue);
+    const RangeRequest r = multipleWriteRequest(pdu, size, 123, 16);
+    if (r.refusal != ExceptionCode::None) {
+        return exceptionPdu(fc, r.refusal);
     }
-    const std::uint16_t address = be16(pdu + 1);
-    const std::uint16_t count = be16(pdu + 3);
-    const std::size_t bytes = pdu[5];
-    if (count < 1 || count > 123 || bytes != 2u * count || size != 6 + bytes) {
-        return exceptionPdu(fc, ExceptionCode::IllegalDataValue);
-    }
-    if (!rangeFits(address, count)) {
-        return exceptionPdu(fc, ExceptionCode::IllegalDataAddress);
-    }
-    const ExceptionCode ex = model.writeHoldingRegisters(address, registersFrom(pdu + 6, count));
+    const ExceptionCode ex =
+        model.writeHoldingRegisters(r.address, registersFrom(pdu + 6, r.count));
     if (ex != ExceptionCode::None) {
         return exceptionPdu(fc, ex);
     }
