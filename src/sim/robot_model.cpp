@@ -25,6 +25,20 @@ std::size_t idx(int i) {
     return static_cast<std::size_t>(i);
 }
 
+/// Signal `index1` (1-based) of a bank; false for an index the bank does not have.
+template <std::size_t N>
+bool signalAt(const std::array<bool, N>& bank, int index1) {
+    return index1 >= 1 && idx(index1) <= N && bank[idx(index1 - 1)];
+}
+
+/// Sets signal `index1` (1-based) of a bank; an index the bank does not have is ignored.
+template <std::size_t N>
+void setSignal(std::array<bool, N>& bank, int index1, bool on) {
+    if (index1 >= 1 && idx(index1) <= N) {
+        bank[idx(index1 - 1)] = on;
+    }
+}
+
 } // namespace
 
 RobotModel::RobotModel(const RobotParameters& parameters)
@@ -516,25 +530,19 @@ std::uint16_t RobotModel::statusBits() const {
 }
 
 void RobotModel::setRobotOutput(int index1, bool on) {
-    if (index1 >= 1 && index1 <= core::regs::kRobotOutputCount) {
-        m_robotOutputs[idx(index1 - 1)] = on;
-    }
+    setSignal(m_robotOutputs, index1, on);
 }
 
 bool RobotModel::robotOutput(int index1) const {
-    return index1 >= 1 && index1 <= core::regs::kRobotOutputCount &&
-           m_robotOutputs[idx(index1 - 1)];
+    return signalAt(m_robotOutputs, index1);
 }
 
 void RobotModel::setDigitalOutput(int index1, bool on) {
-    if (index1 >= 1 && index1 <= core::regs::kDigitalOutputCount) {
-        m_digitalOutputs[idx(index1 - 1)] = on;
-    }
+    setSignal(m_digitalOutputs, index1, on);
 }
 
 bool RobotModel::digitalOutput(int index1) const {
-    return index1 >= 1 && index1 <= core::regs::kDigitalOutputCount &&
-           m_digitalOutputs[idx(index1 - 1)];
+    return signalAt(m_digitalOutputs, index1);
 }
 
 bool RobotModel::digitalInput(int index1) const {
