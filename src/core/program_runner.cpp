@@ -758,6 +758,26 @@ std::optional<double> ProgramRunner::eval(const Expr& e) {
     return std::nullopt;
 }
 
+bool ProgramRunner::resolvePose(const std::string& name, bool joint, const Eigen::Vector3d& values,
+                                JointAngles* angles) {
+    if (joint) {
+        const FkResult fk = m_kin.forward(values);
+        if (!fk.ok()) {
+            fail(name + " is not reachable: " + m_kin.describe(fk));
+            return false;
+        }
+        *angles = values;
+        return true;
+    }
+    const IkResult ik = m_kin.inverse(values);
+    if (!ik.ok()) {
+        fail(name + " is not reachable: " + m_kin.describe(ik));
+        return false;
+    }
+    *angles = ik.angles;
+    return true;
+}
+
 bool ProgramRunner::resolveP(int index, JointAngles* angles) {
     const std::string name = "P[" + std::to_string(index) + "]";
     const Program& program = m_programs[m_stack.back().program].program;
@@ -767,22 +787,7 @@ bool ProgramRunner::resolveP(int index, JointAngles* angles) {
             fail(name + " is not taught");
             return false;
         }
-        if (p->joint) {
-            const FkResult fk = m_kin.forward(p->values);
-            if (!fk.ok()) {
-                fail(name + " is not reachable: " + m_kin.describe(fk));
-                return false;
-            }
-            *angles = p->values;
-            return true;
-        }
-        const IkResult ik = m_kin.inverse(p->values);
-        if (!ik.ok()) {
-            fail(name + " is not reachable: " + m_kin.describe(ik));
-            return false;
-        }
-        *angles = ik.angles;
-        return true;
+        return resolvePose(name, p->joint, p->values, angles);
     }
     const TaughtPoint* row =
         index >= 1 ? m_points.at(static_cast<std::size_t>(index - 1)) : nullptr;
@@ -790,13 +795,7 @@ bool ProgramRunner::resolveP(int index, JointAngles* angles) {
         fail(name + " is not taught");
         return false;
     }
-    const FkResult fk = m_kin.forward(row->anglesDeg);
-    if (!fk.ok()) {
-        fail(name + " is not reachable: " + m_kin.describe(fk));
-        return false;
-    }
-    *angles = row->anglesDeg;
-    return true;
+    return resolvePose(name, true, row->anglesDeg, angles);
 }
 
 bool ProgramRunner::resolveTarget(const MotionStatement& m, JointAngles* angles) {
@@ -805,23 +804,10 @@ bool ProgramRunner::resolveTarget(const MotionStatement& m, JointAngles* angles)
             return false;
         }
     } else {
-        const std::string name = "PR[" + std::to_string(m.target.index) + "]";
         const PositionRegister pr = positionRegister(m.target.index);
-        const Eigen::Vector3d v(pr.values[0], pr.values[1], pr.values[2]);
-        if (pr.joint) {
-            const FkResult fk = m_kin.forward(v);
-            if (!fk.ok()) {
-                fail(name + " is not reachable: " + m_kin.describe(fk));
-                return false;
-            }
-            *angles = v;
-        } else {
-            const IkResult ik = m_kin.inverse(v);
-            if (!ik.ok()) {
-                fail(name + " is not reachable: " + m_kin.describe(ik));
-                return false;
-            }
-            *angles = ik.angles;
+        if (!resolvePose("PR[" + std::to_string(m.target.index) + "]", pr.joint,
+                         Eigen::Vector3d(pr.values[0], pr.values[1], pr.values[2]), angles)) {
+            return false;
         }
     }
     // Tool_Offset is in the tool frame, which on the delta's effector has the base frame's

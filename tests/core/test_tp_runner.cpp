@@ -205,6 +205,56 @@ TEST(ProgramRunner, UntaughtPositionIsARunTimeErrorAtTheLine) {
     EXPECT_EQ(rig.runner.error().toString(), "2:1: P[7] is not taught");
 }
 
+struct UnreachablePose {
+    const char* name;
+    const char* program;
+    PointList points;  ///< the Position table
+    const char* error; ///< RunError::toString()
+};
+
+class ProgramRunnerUnreachable : public ::testing::TestWithParam<UnreachablePose> {};
+
+TEST_P(ProgramRunnerUnreachable, FailsAtTheMoveSayingWhyAndSendsNothing) {
+    Rig rig;
+    rig.points = GetParam().points;
+    EXPECT_EQ(rig.run(GetParam().program), RunState::Failed);
+    EXPECT_EQ(rig.runner.error().toString(), GetParam().error);
+    EXPECT_EQ(rig.targets(), 0u);
+}
+
+const char* const kPosJ1At100 =
+    "/PROG FAR\n/MN\n 1: J P[1] 50% FINE ;\n/POS\nP[1]{\n GP1:\n"
+    " UF : 0, UT : 0,\n J1 = 100 deg, J2 = 30 deg, J3 = 30 deg\n};\n/END\n";
+const char* const kPosAboveTheBase = "/PROG FAR\n/MN\n 1: J P[1] 50% FINE ;\n/POS\nP[1]{\n GP1:\n"
+                                     " UF : 0, UT : 0,\n X = 0 mm, Y = 0 mm, Z = 50 mm\n};\n/END\n";
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, ProgramRunnerUnreachable,
+    ::testing::Values(
+        UnreachablePose{"JointPosition",
+                        kPosJ1At100,
+                        {},
+                        "3:5: P[1] is not reachable: joint 1 at 100.000 deg is outside its limits "
+                        "[-20.000, 89.000] deg"},
+        UnreachablePose{"WorldPosition",
+                        kPosAboveTheBase,
+                        {},
+                        "3:5: P[1] is not reachable: above base: z must be < 0 (the effector hangs "
+                        "below the base)"},
+        UnreachablePose{"TableRow", "R[1]=1 ;\nJ P[1] 50% FINE ;\n",
+                        PointList{{{"P[1]", {100, 30, 30}, {0, 0, 0}}}},
+                        "2:1: P[1] is not reachable: joint 1 at 100.000 deg is outside its limits "
+                        "[-20.000, 89.000] deg"},
+        UnreachablePose{"JointRegister", "PR[1]=P[1] ;\nPR[1,1]=100 ;\nJ PR[1] 50% FINE ;\n",
+                        PointList{{{"P[1]", {30, 30, 30}, {0, 0, 0}}}},
+                        "3:1: PR[1] is not reachable: joint 1 at 100.000 deg is outside its limits "
+                        "[-20.000, 89.000] deg"},
+        UnreachablePose{"WorldRegister",
+                        "PR[1,1]=0 ;\nPR[1,2]=0 ;\nPR[1,3]=50 ;\nJ PR[1] 50% FINE ;\n", PointList{},
+                        "4:1: PR[1] is not reachable: above base: z must be < 0 (the effector "
+                        "hangs below the base)"}),
+    [](const ::testing::TestParamInfo<UnreachablePose>& p) { return p.param.name; });
+
 TEST(ProgramRunner, APositionRecordedButNeverTaughtIsNotMovedTo) {
     // A controller writes ******** for a position that was declared but never taught. The
     // Position table's P[1] must not stand in for it: the program's /POS section decides.

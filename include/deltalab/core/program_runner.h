@@ -273,6 +273,10 @@ private:
     void executeTimer(const ins::Timer& t);
     bool resolveTarget(const MotionStatement& m, JointAngles* angles);
     bool resolveP(int index, JointAngles* angles);
+    /// The joint angles of pose `name`: `values` themselves when `joint` [deg], else x, y, z
+    /// [mm] through IK; fails "NAME is not reachable: …" when the robot cannot take them.
+    bool resolvePose(const std::string& name, bool joint, const Eigen::Vector3d& values,
+                     JointAngles* angles);
     bool startMotion(const MotionStatement& m);
     std::uint16_t takeSequence();
 
