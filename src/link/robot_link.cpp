@@ -27,60 +27,94 @@ void registerMetaTypes() {
 } // namespace
 
 RobotLink::RobotLink(QObject* parent)
-    : QObject(parent) {
-    registerMetaTypes();
-    m_thread.setObjectName(QStringLiteral("RobotLink"));
-    m_worker = new RobotLinkWorker;
-    m_worker->moveToThread(&m_thread);
-    connect(&m_thread, &QThread::finished, m_worker, &QObject::deleteLater);
+    : RobotLink(LinkThread::Own, parent) {}
 
-    // Worker signals arrive queued in this object's thread.
-    connect(m_worker, &RobotLinkWorker::stateChanged, this, &RobotLink::onWorkerStateChanged);
-    connect(m_worker, &RobotLinkWorker::mapDetected, this, [this](MapSupport s) {
-        m_support = s;
-        emit mapDetected(s);
-    });
-    connect(m_worker, &RobotLinkWorker::feedbackReceived, this, [this](const RobotFeedback& f) {
-        m_feedback = f;
-        emit feedbackReceived(f);
-    });
-    connect(m_worker, &RobotLinkWorker::targetAccepted, this, [this](quint16 sequence) {
-        if (sequence == kHoldSequence && m_holdTargetPending) {
-            m_holdTargetPending = false;
-            emit holdDone(true, {});
-        }
-        emit targetAccepted(sequence);
-    });
-    connect(m_worker, &RobotLinkWorker::targetRefused, this,
-            [this](quint16 sequence, int code, const QString& reason) {
-                if (sequence == kHoldSequence && m_holdTargetPending) {
-                    m_holdTargetPending = false;
-                    emit holdDone(false, reason);
-                }
-                emit targetRefused(sequence, code, reason);
-            });
-    connect(m_worker, &RobotLinkWorker::positionReached, this, &RobotLink::positionReached);
-    connect(m_worker, &RobotLinkWorker::coilWritten, this,
-            [this](int address, bool on, bool ok, const QString& error, quint64 id) {
-                if (id == m_holdCoilId) {
-                    m_holdCoilId = 0;
-                    emit holdDone(ok, error);
-                }
-                emit coilWritten(address, on, ok, error, id);
-            });
+RobotLink::RobotLink(LinkThread thread, QObject* parent)
+    : QObject(parent)
+    , m_ownThread(thread == LinkThread::Own) {
+    registerMetaTypes();
+    m_worker = new RobotLinkWorker;
+    if (m_ownThread) {
+        m_thread.setObjectName(QStringLiteral("RobotLink"));
+        m_worker->moveToThread(&m_thread);
+        connect(&m_thread, &QThread::finished, m_worker, &QObject::deleteLater);
+    }
+
+    // Worker signals arrive queued in this object's thread: explicitly queued, so that with
+    // LinkThread::Caller too a handler runs only after the worker has returned to the event
+    // loop, never inside it.
+    connect(m_worker, &RobotLinkWorker::stateChanged, this, &RobotLink::onWorkerStateChanged,
+            Qt::QueuedConnection);
+    connect(
+        m_worker, &RobotLinkWorker::mapDetected, this,
+        [this](MapSupport s) {
+            m_support = s;
+            emit mapDetected(s);
+        },
+        Qt::QueuedConnection);
+    connect(
+        m_worker, &RobotLinkWorker::feedbackReceived, this,
+        [this](const RobotFeedback& f) {
+            m_feedback = f;
+            emit feedbackReceived(f);
+        },
+        Qt::QueuedConnection);
+    connect(
+        m_worker, &RobotLinkWorker::targetAccepted, this,
+        [this](quint16 sequence) {
+            if (sequence == kHoldSequence && m_holdTargetPending) {
+                m_holdTargetPending = false;
+                emit holdDone(true, {});
+            }
+            emit targetAccepted(sequence);
+        },
+        Qt::QueuedConnection);
+    connect(
+        m_worker, &RobotLinkWorker::targetRefused, this,
+        [this](quint16 sequence, int code, const QString& reason) {
+            if (sequence == kHoldSequence && m_holdTargetPending) {
+                m_holdTargetPending = false;
+                emit holdDone(false, reason);
+            }
+            emit targetRefused(sequence, code, reason);
+        },
+        Qt::QueuedConnection);
+    connect(m_worker, &RobotLinkWorker::positionReached, this, &RobotLink::positionReached,
+            Qt::QueuedConnection);
+    connect(
+        m_worker, &RobotLinkWorker::coilWritten, this,
+        [this](int address, bool on, bool ok, const QString& error, quint64 id) {
+            if (id == m_holdCoilId) {
+                m_holdCoilId = 0;
+                emit holdDone(ok, error);
+            }
+            emit coilWritten(address, on, ok, error, id);
+        },
+        Qt::QueuedConnection);
     connect(m_worker, &RobotLinkWorker::holdingRegistersRead, this,
-            &RobotLink::holdingRegistersRead);
+            &RobotLink::holdingRegistersRead, Qt::QueuedConnection);
     connect(m_worker, &RobotLinkWorker::holdingRegistersWritten, this,
-            &RobotLink::holdingRegistersWritten);
-    connect(m_worker, &RobotLinkWorker::trafficLogged, this, &RobotLink::trafficLogged);
-    connect(m_worker, &RobotLinkWorker::errorOccurred, this, [this](const QString& message) {
-        m_lastError = message;
-        emit errorOccurred(message);
-    });
-    m_thread.start();
+            &RobotLink::holdingRegistersWritten, Qt::QueuedConnection);
+    connect(m_worker, &RobotLinkWorker::trafficLogged, this, &RobotLink::trafficLogged,
+            Qt::QueuedConnection);
+    connect(
+        m_worker, &RobotLinkWorker::errorOccurred, this,
+        [this](const QString& message) {
+            m_lastError = message;
+            emit errorOccurred(message);
+        },
+        Qt::QueuedConnection);
+    if (m_ownThread) {
+        m_thread.start();
+    }
 }
 
 RobotLink::~RobotLink() {
+    if (!m_ownThread) {
+        m_worker->stop();
+        delete m_worker;
+        return;
+    }
     // The worker closes its client in its own thread before the thread ends.
     QMetaObject::invokeMethod(
         m_worker, [w = m_worker] { w->stop(); }, Qt::QueuedConnection);

@@ -1,15 +1,18 @@
 #pragma once
 
-/// What the link tests share: link settings for a peer on 127.0.0.1 tuned for tests, and the
-/// rows a replay reported reached.
+/// What the link tests share: link settings for a peer on 127.0.0.1 tuned for tests, the rows
+/// a replay reported reached, and names for suites run with both kinds of link thread.
 
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include <QSignalSpy>
+#include <gtest/gtest.h>
 
 #include <deltalab/core/replay_engine.h>
 #include <deltalab/link/link_types.h>
+#include <deltalab/link/robot_link.h>
 
 namespace deltalab::test {
 
@@ -38,6 +41,11 @@ inline std::vector<std::size_t> reachedRows(const QSignalSpy& events) {
         }
     }
     return rows;
+}
+
+/// The test-name suffix of a suite instantiated over link::LinkThread.
+inline std::string linkThreadName(const ::testing::TestParamInfo<link::LinkThread>& info) {
+    return info.param == link::LinkThread::Own ? "OwnThread" : "CallerThread";
 }
 
 } // namespace deltalab::test

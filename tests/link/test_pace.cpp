@@ -27,7 +27,7 @@ namespace {
 /// Longer than any run here may take: a poll cycle would mean the run waited for one.
 constexpr int kLongPollMs = 60000;
 
-class PaceAgainstPeer : public ::testing::Test {
+class PaceAgainstPeer : public ::testing::TestWithParam<LinkThread> {
 protected:
     void SetUp() override {
         ASSERT_TRUE(peer.start(QStringLiteral("/usr/bin/python3"),
@@ -52,11 +52,11 @@ protected:
 
     QTemporaryDir dir;
     test::PeerProcess peer;
-    RobotLink link;
+    RobotLink link{GetParam()};
     std::vector<int> functionCodes;
 };
 
-TEST_F(PaceAgainstPeer, AReplayGoesOnAsSoonAsEachPointIsReached) {
+TEST_P(PaceAgainstPeer, AReplayGoesOnAsSoonAsEachPointIsReached) {
     ReplayDriver replay(link);
     QSignalSpy ended(&replay, &ReplayDriver::replayEnded);
     const core::PointList points{{{"P[1]", {10, 20, 30}, {0, 0, 0}},
@@ -72,7 +72,7 @@ TEST_F(PaceAgainstPeer, AReplayGoesOnAsSoonAsEachPointIsReached) {
     EXPECT_EQ(count(2), 0);
 }
 
-TEST_F(PaceAgainstPeer, AProgramGoesOnAsSoonAsEachMoveIsReached) {
+TEST_P(PaceAgainstPeer, AProgramGoesOnAsSoonAsEachMoveIsReached) {
     const core::PointList points{
         {{"P[1]", {10, 20, 30}, {0, 0, 0}}, {"P[2]", {20, 10, 5}, {0, 0, 0}}}};
     const core::tp::ParseResult parsed = core::tp::TpParser::parse(
@@ -99,6 +99,10 @@ TEST_F(PaceAgainstPeer, AProgramGoesOnAsSoonAsEachMoveIsReached) {
     EXPECT_EQ(count(1), 0);
     EXPECT_EQ(count(2), 0);
 }
+
+INSTANTIATE_TEST_SUITE_P(Threads, PaceAgainstPeer,
+                         ::testing::Values(LinkThread::Own, LinkThread::Caller),
+                         test::linkThreadName);
 
 } // namespace
 } // namespace deltalab::link

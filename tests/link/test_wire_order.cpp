@@ -28,7 +28,7 @@ using test::FaultProxy;
 constexpr int kRuns = 50;
 constexpr int kRunLimitMs = 20000;
 
-class ProgramDriverWireOrder : public ::testing::Test {
+class ProgramDriverWireOrder : public ::testing::TestWithParam<LinkThread> {
 protected:
     void SetUp() override {
         sim::SimConfig c = sim::SimConfig::labDefaults();
@@ -62,11 +62,11 @@ protected:
 
     std::unique_ptr<sim::VirtualRobotServer> server;
     std::unique_ptr<FaultProxy> proxy;
-    RobotLink link;
+    RobotLink link{GetParam()};
     std::unique_ptr<ProgramDriver> driver;
 };
 
-TEST_F(ProgramDriverWireOrder, EveryRunPutsTheProgramsOrderOnTheWireEveryOutputAcknowledged) {
+TEST_P(ProgramDriverWireOrder, EveryRunPutsTheProgramsOrderOnTheWireEveryOutputAcknowledged) {
     std::size_t from = 0;
     for (int i = 1; i <= kRuns; ++i) {
         bool ok = false;
@@ -84,7 +84,7 @@ TEST_F(ProgramDriverWireOrder, EveryRunPutsTheProgramsOrderOnTheWireEveryOutputA
     }
 }
 
-TEST_F(ProgramDriverWireOrder, TheOutputBeforeEndIsAcknowledgedWhenTheProgramFinishes) {
+TEST_P(ProgramDriverWireOrder, TheOutputBeforeEndIsAcknowledgedWhenTheProgramFinishes) {
     bool ok = false;
     QString message;
     ASSERT_TRUE(run(QStringLiteral("DO[5]=ON ;\nEND ;\n"), &ok, &message));
@@ -99,6 +99,10 @@ TEST_F(ProgramDriverWireOrder, TheOutputBeforeEndIsAcknowledgedWhenTheProgramFin
               QStringList{QStringLiteral("DO[5]=ON")});
     EXPECT_TRUE(unacknowledged.isEmpty());
 }
+
+INSTANTIATE_TEST_SUITE_P(Threads, ProgramDriverWireOrder,
+                         ::testing::Values(LinkThread::Own, LinkThread::Caller),
+                         test::linkThreadName);
 
 } // namespace
 } // namespace deltalab::link

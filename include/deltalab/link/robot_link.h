@@ -10,6 +10,12 @@
 /// getters (state(), lastFeedback()) are updated from those signals, so they are read and
 /// written only in the RobotLink's thread.
 ///
+/// LinkThread::Caller runs the worker in the RobotLink's own thread instead, for a program
+/// whose thread does nothing but drive the link (deltactl): the calls and signals stay queued,
+/// so the order of events is the same, but no reply waits for another thread to be scheduled.
+/// The worker never blocks, so this is safe in any event loop; a GUI keeps the default
+/// (LinkThread::Own), so that a busy window never delays the link's replies and timers.
+///
 /// Behaviour (docs/design.md §4, §9): at most one request in flight; commands (targets, coil and
 /// register writes, register reads) reach the wire in the order they were issued, and only a
 /// target issued directly after another one not yet sent replaces it (jogging: latest wins);
@@ -37,10 +43,17 @@ namespace deltalab::link {
 
 class RobotLinkWorker;
 
+/// Where a RobotLink's worker runs (see the threading note above).
+enum class LinkThread {
+    Own,    ///< a thread of its own (the default: the pendant)
+    Caller, ///< the thread that creates the RobotLink (deltactl)
+};
+
 class RobotLink : public QObject {
     Q_OBJECT
 public:
     explicit RobotLink(QObject* parent = nullptr);
+    explicit RobotLink(LinkThread thread, QObject* parent = nullptr);
     ~RobotLink() override;
 
     /// Connects (or re-connects with new settings). Progress arrives as stateChanged.
@@ -138,7 +151,8 @@ signals:
 private:
     void onWorkerStateChanged(LinkState state, const QString& reason);
 
-    QThread m_thread;
+    const bool m_ownThread;
+    QThread m_thread;                    ///< unused with LinkThread::Caller
     RobotLinkWorker* m_worker = nullptr; ///< lives in m_thread; deleted when it finishes
     LinkSettings m_settings;
     LinkState m_state = LinkState::Disconnected;
