@@ -5,7 +5,9 @@
 #include <ostream>
 
 #include <QCoreApplication>
+#include <QElapsedTimer>
 #include <QEventLoop>
+#include <QTimer>
 
 #include <deltalab/link/replay_driver.h>
 #include <deltalab/link/robot_link.h>
@@ -66,6 +68,45 @@ private:
     QEventLoop m_loop;
     Deadline m_deadline;
     bool m_timedOut = false;
+};
+
+/// A command's progress lines on `out`, flushed at most every kProgressFlushMs: a script reading
+/// the pipe sees each line at most that late, and a replay of points the robot reaches at once
+/// does not wake its reader for every line. The destructor flushes what is left.
+class ProgressOut {
+public:
+    static constexpr int kProgressFlushMs = 100;
+
+    explicit ProgressOut(std::ostream& out)
+        : m_out(out) {
+        m_timer.setSingleShot(true);
+        QObject::connect(&m_timer, &QTimer::timeout, &m_timer, [this] { flush(); });
+        m_sinceFlush.start();
+    }
+    ~ProgressOut() { m_out.flush(); }
+    ProgressOut(const ProgressOut&) = delete;
+    ProgressOut& operator=(const ProgressOut&) = delete;
+
+    void line(const std::string& text) {
+        m_out << text << '\n';
+        const qint64 left = kProgressFlushMs - m_sinceFlush.elapsed();
+        if (left <= 0) {
+            flush();
+        } else if (!m_timer.isActive()) {
+            m_timer.start(static_cast<int>(left));
+        }
+    }
+
+private:
+    void flush() {
+        m_timer.stop();
+        m_out.flush();
+        m_sinceFlush.restart();
+    }
+
+    std::ostream& m_out;
+    QTimer m_timer;
+    QElapsedTimer m_sinceFlush;
 };
 
 /// Most times the link may drop before the replay's current point is reached (counted from the
@@ -148,7 +189,7 @@ int runMove(const Tokens& tokens, std::ostream& out, std::ostream& err) {
     }
 
     AppGuard app;
-    link::RobotLink robot;
+    link::RobotLink robot(link::LinkThread::Caller);
     CommandLoop loop(link->timeoutMs());
     endOnLinkError(robot, loop.loop(), err);
     quint16 sequence = 0;
@@ -240,7 +281,7 @@ int runReplay(const Tokens& tokens, std::ostream& out, std::ostream& err) {
     }
 
     AppGuard app;
-    link::RobotLink robot;
+    link::RobotLink robot(link::LinkThread::Caller);
     // Connected before the driver's own handler, which may end the replay at once.
     int refusalCode = 0;
     QObject::connect(&robot, &link::RobotLink::targetRefused, &robot,
@@ -253,6 +294,7 @@ int runReplay(const Tokens& tokens, std::ostream& out, std::ostream& err) {
     // --timeout), and the outages before a point is reached (kMaxOutagesPerPoint).
     CommandLoop loop(0);
     endOnLinkError(robot, loop.loop(), err);
+    ProgressOut progress(out);
     int outagesThisPoint = 0;
     bool started = false;
     QObject::connect(&robot, &link::RobotLink::stateChanged, &loop.loop(),
@@ -265,8 +307,8 @@ int runReplay(const Tokens& tokens, std::ostream& out, std::ostream& err) {
                                  loop.done(kExitBadInput);
                              }
                          } else if (started && state != link::LinkState::Connected) {
-                             out << "link " << link::toString(state) << ": " << reason.toStdString()
-                                 << "\n";
+                             progress.line(std::string("link ") + link::toString(state) + ": " +
+                                           reason.toStdString());
                          }
                      });
     QObject::connect(
@@ -281,7 +323,7 @@ int runReplay(const Tokens& tokens, std::ostream& out, std::ostream& err) {
             }
             if (e.type == core::ReplayEventType::PointReached ||
                 e.type == core::ReplayEventType::Resumed) {
-                out << e.describe() << "\n" << std::flush;
+                progress.line(e.describe());
             }
         });
     QObject::connect(
@@ -323,7 +365,7 @@ int runMonitor(const Tokens& tokens, std::ostream& out, std::ostream& err) {
     }
 
     AppGuard app;
-    link::RobotLink robot;
+    link::RobotLink robot(link::LinkThread::Caller);
     // Without --count it runs until interrupted; the timeout guards only the silence.
     QEventLoop loop;
     Deadline silence([&] {
@@ -367,7 +409,7 @@ int runStop(const Tokens& tokens, std::ostream& out, std::ostream& err) {
     }
 
     AppGuard app;
-    link::RobotLink robot;
+    link::RobotLink robot(link::LinkThread::Caller);
     CommandLoop loop(link->timeoutMs());
     endOnLinkError(robot, loop.loop(), err);
     link::RobotLink::HoldMethod method = link::RobotLink::HoldMethod::None;

@@ -8,6 +8,7 @@
 
 #include <deltalab/version.h>
 
+#include "app_guard.h"
 #include "commands.h"
 
 namespace {
@@ -84,6 +85,7 @@ int main(int argc, char** argv) {
         std::cout << "deltactl " << deltalab::kVersion << '\n';
         return deltalab::cli::kExitOk;
     }
+    deltalab::cli::useQtEventLoop();
     QCoreApplication app(argc, argv); // the robot commands run an event loop
     // QCoreApplication adopts the user's locale; numbers are printed and parsed the C way.
     std::setlocale(LC_NUMERIC, "C");

@@ -354,7 +354,7 @@ int runRun(const Tokens& tokens, std::ostream& out, std::ostream& err) {
     };
 
     AppGuard app;
-    link::RobotLink robot;
+    link::RobotLink robot(link::LinkThread::Caller);
     link::ProgramDriver driver(robot, kinematics);
     driver.setMotionTimeout(static_cast<int>(link->timeoutMs())); // fits: --timeout is bounded
     QEventLoop loop;
