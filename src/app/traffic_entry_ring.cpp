@@ -15,12 +15,20 @@ void TrafficEntryRing::setCapacity(int capacity) {
         return;
     }
     const quint64 dropped = m_dropped;
-    const QVector<link::TrafficEntry> kept = takeAll();
+    QVector<link::TrafficEntry> kept;
+    QVector<core::regs::WordOrder> orders;
+    kept.reserve(m_size);
+    orders.reserve(m_size);
+    for (int i = 0; i < m_size; ++i) {
+        kept.push_back(at(i));
+        orders.push_back(m_slots[slotIndex(i)].order);
+    }
+    clear();
     m_slots = std::vector<Slot>(static_cast<std::size_t>(capacity));
     m_first = 0;
     m_size = 0;
-    for (const link::TrafficEntry& e : kept) {
-        push(e);
+    for (qsizetype i = 0; i < kept.size(); ++i) {
+        push(kept[i], orders[i]);
     }
     m_dropped += dropped;
 }
@@ -29,7 +37,7 @@ std::size_t TrafficEntryRing::slotIndex(int index) const {
     return static_cast<std::size_t>((m_first + index) % capacity());
 }
 
-void TrafficEntryRing::push(const link::TrafficEntry& e) {
+void TrafficEntryRing::push(const link::TrafficEntry& e, core::regs::WordOrder order) {
     Slot* slot = nullptr;
     if (m_size < capacity()) {
         slot = &m_slots[slotIndex(m_size)];
@@ -46,6 +54,7 @@ void TrafficEntryRing::push(const link::TrafficEntry& e) {
     slot->count = e.count;
     slot->exceptionCode = e.exceptionCode;
     slot->ok = e.ok;
+    slot->order = order;
     if (e.values.size() <= kInlineValues) {
         slot->valueCount = static_cast<int>(e.values.size());
         std::copy(e.values.cbegin(), e.values.cend(), slot->inlineValues.begin());
@@ -77,6 +86,42 @@ link::TrafficEntry TrafficEntryRing::at(int index) const {
     return e;
 }
 
+TrafficEntryRing::EntryView TrafficEntryRing::view(int index) const {
+    const Slot& s = m_slots[slotIndex(index)];
+    EntryView v;
+    v.timestampMs = s.timestampMs;
+    v.roundTripMs = s.roundTripMs;
+    v.functionCode = s.functionCode;
+    v.address = s.address;
+    v.count = s.count;
+    v.exceptionCode = s.exceptionCode;
+    v.ok = s.ok;
+    if (s.valueCount >= 0) {
+        v.values = s.inlineValues.data();
+        v.valueCount = s.valueCount;
+    } else {
+        v.values = s.heapValues.constData();
+        v.valueCount = s.heapValues.size();
+    }
+    v.error = &s.error;
+    v.order = s.order;
+    return v;
+}
+
+void TrafficEntryRing::release(Slot& s) {
+    s.heapValues = {};
+    s.error = {};
+}
+
+void TrafficEntryRing::removeOldest(int count) {
+    count = std::clamp(count, 0, m_size);
+    for (int i = 0; i < count; ++i) {
+        release(m_slots[slotIndex(i)]);
+    }
+    m_first = (m_first + count) % capacity();
+    m_size -= count;
+}
+
 QVector<link::TrafficEntry> TrafficEntryRing::takeAll() {
     QVector<link::TrafficEntry> all;
     all.reserve(m_size);
@@ -90,9 +135,7 @@ QVector<link::TrafficEntry> TrafficEntryRing::takeAll() {
 void TrafficEntryRing::clear() {
     // Only the slots that own heap memory need emptying; the rest is overwritten by push().
     for (int i = 0; i < m_size; ++i) {
-        Slot& s = m_slots[slotIndex(i)];
-        s.heapValues = {};
-        s.error = {};
+        release(m_slots[slotIndex(i)]);
     }
     m_first = 0;
     m_size = 0;

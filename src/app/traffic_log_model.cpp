@@ -38,14 +38,16 @@ bool tableOf(int functionCode, regs::Table* table) {
 } // namespace
 
 TrafficLogModel::TrafficLogModel(QObject* parent)
-    : QAbstractTableModel(parent) {}
+    : QAbstractTableModel(parent)
+    , m_rows(kDefaultCapacity) {}
 
 void TrafficLogModel::setCapacity(int rows) {
     m_capacity = std::max(1, rows);
-    const int excess = static_cast<int>(m_rows.size()) - m_capacity;
+    const int excess = m_rows.size() - m_capacity;
     if (excess > 0) {
         dropOldest(excess);
     }
+    m_rows.setCapacity(m_capacity); // the rows left all fit: none is lost
 }
 
 int TrafficLogModel::trimBatch() const {
@@ -57,7 +59,7 @@ void TrafficLogModel::dropOldest(int count) {
         return;
     }
     beginRemoveRows({}, 0, count - 1);
-    m_rows.erase(m_rows.begin(), m_rows.begin() + count);
+    m_rows.removeOldest(count);
     endRemoveRows();
     m_dropped += static_cast<quint64>(count);
 }
@@ -70,16 +72,16 @@ void TrafficLogModel::append(const QVector<link::TrafficEntry>& entries, regs::W
     const int fresh = static_cast<int>(std::min<qsizetype>(entries.size(), m_capacity));
     const qsizetype skipped = entries.size() - fresh;
     m_dropped += static_cast<quint64>(skipped);
-    const int excess = static_cast<int>(m_rows.size()) + fresh - m_capacity;
+    const int excess = m_rows.size() + fresh - m_capacity;
     if (excess > 0) {
         // A whole batch at once: every removal costs the proxy and the view a pass over all
         // their rows, so a full buffer pays it once per trimBatch() entries, not per append.
-        dropOldest(std::min(static_cast<int>(m_rows.size()), std::max(excess, trimBatch())));
+        dropOldest(std::min(m_rows.size(), std::max(excess, trimBatch())));
     }
-    const int first = static_cast<int>(m_rows.size());
+    const int first = m_rows.size();
     beginInsertRows({}, first, first + fresh - 1);
     for (qsizetype i = skipped; i < entries.size(); ++i) {
-        m_rows.push_back(makeRow(entries[i], order));
+        m_rows.push(entries[i], order); // never full here: nothing is overwritten
     }
     endInsertRows();
 }
@@ -91,60 +93,57 @@ void TrafficLogModel::clear() {
     endResetModel();
 }
 
-const link::TrafficEntry& TrafficLogModel::entry(int row) const {
-    return m_rows.at(static_cast<std::size_t>(row)).entry;
-}
-
-TrafficLogModel::Row TrafficLogModel::makeRow(const link::TrafficEntry& e,
-                                              regs::WordOrder order) const {
-    Row r;
-    r.entry = e;
-    r.time = QString::number(static_cast<double>(e.timestampMs) / 1000.0, 'f', 3);
-    r.function = QStringLiteral("%1 %2")
-                     .arg(e.functionCode, 2, 10, QLatin1Char('0'))
-                     .arg(functionName(e.functionCode));
-    r.values = decodeValues(e, order);
-    r.result = resultText(e);
-    r.roundTrip = QString::number(e.roundTripMs, 'f', 3);
-    return r;
+link::TrafficEntry TrafficLogModel::entry(int row) const {
+    Q_ASSERT(row >= 0 && row < m_rows.size());
+    return m_rows.at(row);
 }
 
 int TrafficLogModel::rowCount(const QModelIndex& parent) const {
-    return parent.isValid() ? 0 : static_cast<int>(m_rows.size());
+    return parent.isValid() ? 0 : m_rows.size();
 }
 
 int TrafficLogModel::columnCount(const QModelIndex& parent) const {
     return parent.isValid() ? 0 : ColumnCount;
 }
 
+QString TrafficLogModel::displayText(const EntryView& e, int column) const {
+    switch (column) {
+    case Time:
+        return QString::number(static_cast<double>(e.timestampMs) / 1000.0, 'f', 3);
+    case Function:
+        return QStringLiteral("%1 %2")
+            .arg(e.functionCode, 2, 10, QLatin1Char('0'))
+            .arg(functionName(e.functionCode));
+    case Values:
+        return decodeValues(e.functionCode, e.address, e.values, e.valueCount, e.order);
+    case Result:
+        return resultText(e.ok, e.exceptionCode, *e.error);
+    case RoundTrip:
+        return QString::number(e.roundTripMs, 'f', 3);
+    default:
+        return {};
+    }
+}
+
 QVariant TrafficLogModel::data(const QModelIndex& index, int role) const {
     if (!index.isValid() || index.row() >= rowCount()) {
         return {};
     }
-    const Row& r = m_rows[static_cast<std::size_t>(index.row())];
+    // Made here, for the rows asked for: nothing is formatted for a row nobody looks at.
+    const EntryView e = m_rows.view(index.row());
     switch (role) {
     case Qt::DisplayRole:
         switch (index.column()) {
-        case Time:
-            return r.time;
-        case Function:
-            return r.function;
         case Address:
-            return r.entry.address;
+            return e.address;
         case Count:
-            return r.entry.count;
-        case Values:
-            return r.values;
-        case Result:
-            return r.result;
-        case RoundTrip:
-            return r.roundTrip;
+            return e.count;
         default:
-            return {};
+            return displayText(e, index.column());
         }
     case Qt::ToolTipRole:
         if (index.column() == Values) {
-            return tr("raw: %1").arg(rawText(r.entry));
+            return tr("raw: %1").arg(rawText(e.functionCode, e.values, e.valueCount));
         }
         return {};
     case Qt::TextAlignmentRole:
@@ -154,20 +153,20 @@ QVariant TrafficLogModel::data(const QModelIndex& index, int role) const {
         }
         return {};
     case Qt::ForegroundRole:
-        if (!r.entry.ok && index.column() == Result) {
+        if (!e.ok && index.column() == Result) {
             return QColor(Qt::red).darker(130);
         }
         return {};
     case FunctionCodeRole:
-        return r.entry.functionCode;
+        return e.functionCode;
     case ErrorRole:
-        return !r.entry.ok;
+        return !e.ok;
     case AddressRole:
-        return r.entry.address;
+        return e.address;
     case CountRole:
-        return r.entry.count;
+        return e.count;
     case RawRole:
-        return rawText(r.entry);
+        return rawText(e.functionCode, e.values, e.valueCount);
     default:
         return {};
     }
@@ -221,29 +220,34 @@ QString TrafficLogModel::functionName(int functionCode) {
 }
 
 QString TrafficLogModel::decodeValues(const link::TrafficEntry& e, regs::WordOrder order) {
+    return decodeValues(e.functionCode, e.address, e.values.constData(), e.values.size(), order);
+}
+
+QString TrafficLogModel::decodeValues(int functionCode, int address, const quint16* values,
+                                      qsizetype count, regs::WordOrder order) {
     regs::Table table = regs::Table::HoldingRegisters;
-    if (e.values.isEmpty() || !tableOf(e.functionCode, &table)) {
+    if (count == 0 || !tableOf(functionCode, &table)) {
         return {};
     }
     QStringList parts;
-    parts.reserve(e.values.size());
+    parts.reserve(count);
     if (table == regs::Table::Coils || table == regs::Table::DiscreteInputs) {
         // Bits in groups of eight, first address first.
         QString bits;
-        for (qsizetype i = 0; i < e.values.size(); ++i) {
+        for (qsizetype i = 0; i < count; ++i) {
             if (i > 0 && i % 8 == 0) {
                 parts << bits;
                 bits.clear();
             }
-            bits += e.values[i] != 0 ? QLatin1Char('1') : QLatin1Char('0');
+            bits += values[i] != 0 ? QLatin1Char('1') : QLatin1Char('0');
         }
         parts << bits;
         return parts.join(QLatin1Char(' '));
     }
-    for (qsizetype i = 0; i < e.values.size();) {
-        const auto address = static_cast<std::uint16_t>(e.address + i);
-        if (regs::startsFloat(table, address) && i + 1 < e.values.size()) {
-            const float v = regs::decodeFloat(e.values[i], e.values[i + 1], order);
+    for (qsizetype i = 0; i < count;) {
+        const auto at = static_cast<std::uint16_t>(address + i);
+        if (regs::startsFloat(table, at) && i + 1 < count) {
+            const float v = regs::decodeFloat(values[i], values[i + 1], order);
             QString s = QString::number(static_cast<double>(v), 'f', 3);
             if (s == QLatin1String("-0.000")) {
                 s = QStringLiteral("0.000");
@@ -251,7 +255,7 @@ QString TrafficLogModel::decodeValues(const link::TrafficEntry& e, regs::WordOrd
             parts << s;
             i += 2;
         } else {
-            parts << QString::number(e.values[i]);
+            parts << QString::number(values[i]);
             ++i;
         }
     }
@@ -259,25 +263,34 @@ QString TrafficLogModel::decodeValues(const link::TrafficEntry& e, regs::WordOrd
 }
 
 QString TrafficLogModel::resultText(const link::TrafficEntry& e) {
-    if (e.ok) {
+    return resultText(e.ok, e.exceptionCode, e.error);
+}
+
+QString TrafficLogModel::resultText(bool ok, int exceptionCode, const QString& error) {
+    if (ok) {
         return tr("ok");
     }
-    if (e.exceptionCode != 0) {
-        const QString name = link::modbusExceptionName(e.exceptionCode);
+    if (exceptionCode != 0) {
+        const QString name = link::modbusExceptionName(exceptionCode);
         return name.isEmpty()
-                   ? tr("exception %1").arg(e.exceptionCode, 2, 10, QLatin1Char('0'))
-                   : tr("exception %1: %2").arg(e.exceptionCode, 2, 10, QLatin1Char('0')).arg(name);
+                   ? tr("exception %1").arg(exceptionCode, 2, 10, QLatin1Char('0'))
+                   : tr("exception %1: %2").arg(exceptionCode, 2, 10, QLatin1Char('0')).arg(name);
     }
-    return e.error.isEmpty() ? tr("failed") : e.error;
+    return error.isEmpty() ? tr("failed") : error;
 }
 
 QString TrafficLogModel::rawText(const link::TrafficEntry& e) {
+    return rawText(e.functionCode, e.values.constData(), e.values.size());
+}
+
+QString TrafficLogModel::rawText(int functionCode, const quint16* values, qsizetype count) {
     regs::Table table = regs::Table::HoldingRegisters;
-    const bool bits = tableOf(e.functionCode, &table) &&
+    const bool bits = tableOf(functionCode, &table) &&
                       (table == regs::Table::Coils || table == regs::Table::DiscreteInputs);
     QStringList parts;
-    parts.reserve(e.values.size());
-    for (quint16 v : e.values) {
+    parts.reserve(count);
+    for (qsizetype i = 0; i < count; ++i) {
+        const quint16 v = values[i];
         parts << (bits ? QString::number(v != 0 ? 1 : 0)
                        : QStringLiteral("%1").arg(v, 4, 16, QLatin1Char('0')).toUpper());
     }

@@ -211,7 +211,7 @@ bool TrafficLogWindow::saveToFile(const QString& path) {
     const int rows = m_filter->rowCount();
     for (int r = 0; r < rows; ++r) {
         const int source = m_filter->mapToSource(m_filter->index(r, 0)).row();
-        const link::TrafficEntry& e = m_model->entry(source);
+        const link::TrafficEntry e = m_model->entry(source);
         const auto cell = [&](int column) {
             return m_model->data(m_model->index(source, column)).toString();
         };

@@ -287,6 +287,59 @@ TEST(TrafficLogWindowMemory, AHiddenLogTakesNoMoreHeapAsRequestsArrive) {
     EXPECT_EQ(w.model().droppedCount(), static_cast<quint64>(100 + 3 * capacity - capacity));
 }
 
+TEST(TrafficLogWindowMemory, AnOpenLogTakesNoMoreHeapAsItsTableFillsAndTrims) {
+    // An open Traffic log fills its table for minutes (10 000 rows at ≈ 56 requests/s) and then
+    // trims it: its rows must take their memory when the window is built, not one block of
+    // formatted text per request. Heap in use, compared within this run; counted in
+    // requests, not time.
+    RobotSession session; // not connected: only the entries this test reports
+    TrafficLogWindow w(session);
+    w.show();
+    const int capacity = w.model().capacity();
+    qint64 t = 0;
+    const auto feed = [&](int entries) {
+        for (int i = 0; i < entries; ++i) {
+            emit session.link().trafficLogged(coilPoll(t++));
+            if (t % 6 == 0) { // a flush every two polls' worth, as at the 20 Hz poll
+                w.flush();
+            }
+        }
+        w.flush();
+        QCoreApplication::processEvents(); // the view lays out and paints the newest rows
+    };
+    feed(300); // first-use allocations of the signal path, the view and the proxy
+    const std::size_t start = heapInUse();
+    feed(capacity - 300);
+    ASSERT_EQ(w.model().rowCount(), capacity);
+    const std::size_t full = heapInUse();
+    feed(2 * capacity);
+    const std::size_t after = heapInUse();
+    // Before the fix: ≈ 6 MiB while the table filled (a row of five formatted strings and
+    // the entry's values, ≈ 560 bytes, per request). What is left is the proxy's and the
+    // header's row index (a few bytes per row).
+    EXPECT_LT(full, start + 512 * 1024) << "filling grew " << (full - start) / 1024 << " KiB";
+    EXPECT_LT(after, full + 256 * 1024) << "trimming grew " << (after - full) / 1024 << " KiB";
+
+    // It shows the newest rows, whole, and counts the rest as dropped.
+    const TrafficLogModel& m = w.model();
+    ASSERT_GE(m.rowCount(), capacity - m.trimBatch());
+    ASSERT_LE(m.rowCount(), capacity);
+    EXPECT_EQ(m.entry(m.rowCount() - 1).timestampMs, t - 1);
+    EXPECT_EQ(m.entry(0).timestampMs, t - m.rowCount());
+    EXPECT_EQ(m.droppedCount(), static_cast<quint64>(t - m.rowCount()));
+    EXPECT_EQ(w.filter().rowCount(), m.rowCount());
+    const int last = m.rowCount() - 1;
+    EXPECT_EQ(cell(m, last, TrafficLogModel::Time),
+              QString::number(static_cast<double>(t - 1) / 1000.0, 'f', 3));
+    EXPECT_EQ(cell(m, last, TrafficLogModel::Values),
+              QStringLiteral("11111111 11111111 11111111 11111111"));
+    EXPECT_EQ(m.data(m.index(last, TrafficLogModel::Values), Qt::ToolTipRole).toString(),
+              QStringLiteral("raw: ") +
+                  QStringList(32, QStringLiteral("1")).join(QLatin1Char(' ')));
+    EXPECT_TRUE(w.statusText().contains(QStringLiteral("older ones dropped (buffer of 10000)")))
+        << w.statusText().toStdString();
+}
+
 TEST(TrafficEntryRing, KeepsTheNewestEntriesWholeInTheMemoryItTookAtConstruction) {
     TrafficEntryRing ring(4);
     EXPECT_EQ(ring.capacity(), 4);
@@ -453,6 +506,81 @@ TEST(TrafficLogModel, KeepsTheNewestEntriesWithinItsCapacity) {
     model.clear();
     EXPECT_EQ(model.rowCount(), 0);
     EXPECT_EQ(model.droppedCount(), 0u);
+}
+
+TEST(TrafficLogModel, DecodesEachRowInTheWordOrderItWasAppendedWith) {
+    // Rows are decoded only when shown, maybe after the link's order changed: each keeps its own.
+    TrafficLogModel model;
+    TrafficEntry target;
+    target.functionCode = 16;
+    target.count = 2;
+    target.ok = true;
+    target.values = floatWords({12.5f}, regs::WordOrder::CDAB);
+    model.append({target}, regs::WordOrder::CDAB);
+    target.values = floatWords({-3.0f}, regs::WordOrder::ABCD);
+    model.append({target}, regs::WordOrder::ABCD);
+    ASSERT_EQ(model.rowCount(), 2);
+    EXPECT_EQ(cell(model, 0, TrafficLogModel::Values), QStringLiteral("12.500"));
+    EXPECT_EQ(cell(model, 1, TrafficLogModel::Values), QStringLiteral("-3.000"));
+    EXPECT_EQ(cell(model, 1, TrafficLogModel::Function),
+              QStringLiteral("16 Write multiple registers"));
+    EXPECT_EQ(cell(model, 1, TrafficLogModel::Result), QStringLiteral("ok"));
+    // Shrinking keeps the newest rows, with their order.
+    model.setCapacity(1);
+    ASSERT_EQ(model.rowCount(), 1);
+    EXPECT_EQ(cell(model, 0, TrafficLogModel::Values), QStringLiteral("-3.000"));
+    EXPECT_EQ(model.droppedCount(), 1u);
+}
+
+/// A filter that counts the rows it is asked about.
+class CountingFilter : public TrafficLogFilter {
+public:
+    mutable int asked = 0;
+
+protected:
+    bool filterAcceptsRow(int sourceRow, const QModelIndex& sourceParent) const override {
+        ++asked;
+        return TrafficLogFilter::filterAcceptsRow(sourceRow, sourceParent);
+    }
+};
+
+TEST(TrafficLogFilter, LooksOnlyAtTheNewRowsOfAnAppendEvenWhenTheBufferTrims) {
+    // Text filters format the cells they search: a full table must not be searched again on
+    // every append or trim, only the rows that came.
+    TrafficLogModel model;
+    model.setCapacity(100);
+    CountingFilter filter;
+    filter.setSourceModel(&model);
+    filter.setText(QStringLiteral("watchdog"));
+    int appended = 0;
+    const auto poll = [&] {
+        QVector<TrafficEntry> batch(3);
+        for (TrafficEntry& e : batch) {
+            e.functionCode = 1;
+            e.count = 8;
+            e.values = QVector<quint16>(8, 1);
+            e.ok = appended++ % 2 == 0;
+            e.error = e.ok ? QString() : QStringLiteral("no reply (watchdog)");
+        }
+        model.append(batch, regs::WordOrder::ABCD);
+    };
+    while (appended < 2 * model.capacity()) { // full, and trimmed several times
+        poll();
+    }
+    ASSERT_GT(filter.rowCount(), 0); // the proxy maps its rows now, and from here follows
+    filter.asked = 0;
+    const quint64 dropped = model.droppedCount();
+    for (int i = 0; i < 20; ++i) {
+        poll();
+    }
+    ASSERT_GT(model.droppedCount(), dropped); // it trimmed meanwhile
+    EXPECT_EQ(filter.asked, 60);
+    // Every other request had no reply, and only those show.
+    EXPECT_NEAR(filter.rowCount(), model.rowCount() / 2.0, 0.5);
+    for (int r = 0; r < filter.rowCount(); ++r) {
+        ASSERT_EQ(cell(filter, r, TrafficLogModel::Result), QStringLiteral("no reply (watchdog)"))
+            << r;
+    }
 }
 
 TEST(TrafficLogModel, AFullBufferDropsItsOldestRowsInBatches) {

@@ -6,23 +6,27 @@
 /// append would overflow it, the oldest rows go, at least trimBatch() of them at once (so a
 /// full buffer holds between capacity() − trimBatch() and capacity() rows).
 ///
-/// Values are decoded once, when an entry is appended, in the word order it was sent with:
-/// registers that are float pairs in the register map (core::regs::startsFloat — targets,
-/// speeds, actuals, x,y,z, the float parameters) as floats with 3 significant decimals, other
-/// registers as unsigned words, coils and discrete inputs as bits. The raw words stay available
-/// (RawRole, the tooltip and the CSV).
+/// Values are decoded in the word order the entry was sent with: registers that are float
+/// pairs in the register map (core::regs::startsFloat — targets, speeds, actuals, x,y,z, the
+/// float parameters) as floats with 3 significant decimals, other registers as unsigned words,
+/// coils and discrete inputs as bits. The raw words stay available (RawRole, the tooltip and
+/// the CSV).
 ///
-/// Cheap at high rates: rows are appended in batches (one beginInsertRows per batch) and
-/// data() only picks precomputed strings.
+/// Flat in memory and cheap at high rates: the rows are the raw entries in a TrafficEntryRing
+/// of the model's capacity, allocated at construction (so an open log takes no more memory
+/// after its first minute than before it), and a cell's text is made only when data() is
+/// asked for it — by the view for the rows on screen, by the filter when it searches text, by
+/// the CSV. Rows are appended in batches (one beginInsertRows per batch) and a full buffer
+/// drops its oldest rows in one beginRemoveRows per trimBatch(), which moves the ring's start
+/// and frees nothing but the rare entry's own heap block.
 ///
 /// Threading: GUI thread only (a Qt model).
-
-#include <deque>
 
 #include <QAbstractTableModel>
 #include <QString>
 #include <QVector>
 
+#include <deltalab/app/traffic_entry_ring.h>
 #include <deltalab/core/register_map.h>
 #include <deltalab/link/link_types.h>
 
@@ -56,8 +60,8 @@ public:
     /// Appends `entries` (sent with `order`), dropping the oldest rows beyond capacity.
     void append(const QVector<link::TrafficEntry>& entries, core::regs::WordOrder order);
     void clear();
-    /// The entry behind `row`.
-    const link::TrafficEntry& entry(int row) const;
+    /// The entry behind `row` (a copy).
+    link::TrafficEntry entry(int row) const;
     /// Entries dropped because the buffer was full, since the last clear().
     quint64 droppedCount() const { return m_dropped; }
     /// Counts `entries` dropped before they reached the model (a full queue of the window's).
@@ -80,19 +84,16 @@ public:
     static QString rawText(const link::TrafficEntry& entry);
 
 private:
-    struct Row {
-        link::TrafficEntry entry;
-        QString time;     ///< [s] since the link started
-        QString function; ///< "16 Write multiple registers"
-        QString values;   ///< decoded
-        QString result;
-        QString roundTrip; ///< [ms]
-    };
+    using EntryView = TrafficEntryRing::EntryView;
 
-    Row makeRow(const link::TrafficEntry& entry, core::regs::WordOrder order) const;
+    static QString decodeValues(int functionCode, int address, const quint16* values,
+                                qsizetype count, core::regs::WordOrder order);
+    static QString resultText(bool ok, int exceptionCode, const QString& error);
+    static QString rawText(int functionCode, const quint16* values, qsizetype count);
+    QString displayText(const EntryView& entry, int column) const;
     void dropOldest(int count);
 
-    std::deque<Row> m_rows;
+    TrafficEntryRing m_rows; ///< the rows, oldest first; its capacity is the model's
     int m_capacity = kDefaultCapacity;
     quint64 m_dropped = 0;
 };

@@ -9,8 +9,9 @@
 ///
 /// Cheap at 60+ entries/s: the link's entries are collected in a vector and appended to the
 /// model in one batch per kFlushIntervalMs; the table follows the newest row unless the user
-/// scrolled up; column widths are fixed (no per-row size measuring); a full buffer drops its
-/// oldest rows in batches (TrafficLogModel::trimBatch()). While the window is hidden (the
+/// scrolled up; column widths are fixed (no per-row size measuring); the table's rows are raw
+/// entries in a ring allocated at construction, formatted only when shown, and a full buffer
+/// drops its oldest rows in batches (TrafficLogModel::trimBatch()). While the window is hidden (the
 /// default layout) it does no table work at all: the flush timer stops, the entries wait as
 /// they came in a TrafficEntryRing of the model's capacity (the newest kept; its memory taken
 /// at construction, so that a whole session's queue costs nothing more after the start) and go
