@@ -41,10 +41,8 @@ TripleCommand parseTriple(const Tokens& tokens, const char* usage, std::ostream&
             return c;
         }
     }
-    std::string error;
-    const auto geometry = geometryFromArgs(args, &error);
+    const auto geometry = commandGeometry(args, err);
     if (!geometry) {
-        err << "error: " << error << "\n";
         return c;
     }
     c.kinematics.emplace(*geometry);
@@ -124,10 +122,8 @@ int runWorkspace(const Tokens& tokens, std::ostream& out, std::ostream& err) {
             << "\nusage: " << kWorkspaceUsage << "\n";
         return kExitBadInput;
     }
-    std::string error;
-    const auto geometry = geometryFromArgs(args, &error);
+    const auto geometry = commandGeometry(args, err);
     if (!geometry) {
-        err << "error: " << error << "\n";
         return kExitBadInput;
     }
     core::WorkspaceOptions options;

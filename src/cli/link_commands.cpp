@@ -173,10 +173,8 @@ int runMove(const Tokens& tokens, std::ostream& out, std::ostream& err) {
             return kExitBadInput;
         }
     }
-    std::string error;
-    const auto options = robotCommandOptionsFromArgs(args, 30.0, &error);
+    const auto options = robotCommandOptions(args, err);
     if (!options) {
-        err << "error: " << error << "\n";
         return kExitBadInput;
     }
     const core::DeltaGeometry* geometry = &options->geometry;
@@ -246,10 +244,8 @@ int runReplay(const Tokens& tokens, std::ostream& out, std::ostream& err) {
             << "\nusage: " << kReplayUsage << "\n";
         return kExitBadInput;
     }
-    std::string error;
-    const auto options = robotCommandOptionsFromArgs(args, 30.0, &error);
+    const auto options = robotCommandOptions(args, err);
     if (!options) {
-        err << "error: " << error << "\n";
         return kExitBadInput;
     }
     const core::DeltaGeometry* geometry = &options->geometry;

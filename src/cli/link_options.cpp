@@ -111,14 +111,15 @@ std::optional<LinkOptions> linkOptionsFromArgs(const CliArgs& args, double defau
     return o;
 }
 
-std::optional<RobotCommandOptions>
-robotCommandOptionsFromArgs(const CliArgs& args, double defaultTimeoutS, std::string* error) {
-    const auto geometry = geometryFromArgs(args, error);
+std::optional<RobotCommandOptions> robotCommandOptions(const CliArgs& args, std::ostream& err) {
+    const auto geometry = commandGeometry(args, err);
     if (!geometry) {
         return std::nullopt;
     }
-    auto link = linkOptionsFromArgs(args, defaultTimeoutS, error);
+    std::string error;
+    auto link = linkOptionsFromArgs(args, 30.0, &error);
     if (!link) {
+        err << "error: " << error << "\n";
         return std::nullopt;
     }
     // The link checks the robot's x, y, z against this geometry's FK of its angles: a wrong

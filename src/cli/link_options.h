@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <initializer_list>
 #include <optional>
+#include <ostream>
 #include <set>
 #include <string>
 
@@ -51,8 +52,8 @@ struct RobotCommandOptions {
     LinkOptions link;
 };
 
-/// Both of the above; nullopt with `error` set at the first bad option.
-std::optional<RobotCommandOptions>
-robotCommandOptionsFromArgs(const CliArgs& args, double defaultTimeoutS, std::string* error);
+/// Both of the above, with a 30 s default timeout: nullopt after writing "error: …" to `err`
+/// at the first bad option (the command then exits 2).
+std::optional<RobotCommandOptions> robotCommandOptions(const CliArgs& args, std::ostream& err);
 
 } // namespace deltalab::cli

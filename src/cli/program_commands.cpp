@@ -241,10 +241,8 @@ int runCheck(const Tokens& tokens, std::ostream& out, std::ostream& err) {
         err << "error: expected a program file\nusage: " << kCheckUsage << "\n";
         return kExitBadInput;
     }
-    std::string error;
-    const auto geometry = geometryFromArgs(args, &error);
+    const auto geometry = commandGeometry(args, err);
     if (!geometry) {
-        err << "error: " << error << "\n";
         return kExitBadInput;
     }
     const core::DeltaKinematics kinematics(*geometry);
@@ -290,15 +288,14 @@ int runRun(const Tokens& tokens, std::ostream& out, std::ostream& err) {
             << "\nusage: " << kRunUsage << "\n";
         return kExitBadInput;
     }
-    std::string error;
-    const auto options = robotCommandOptionsFromArgs(args, 30.0, &error);
+    const auto options = robotCommandOptions(args, err);
     if (!options) {
-        err << "error: " << error << "\n";
         return kExitBadInput;
     }
     const core::DeltaGeometry* geometry = &options->geometry;
     const LinkOptions* link = &options->link;
     // --time-limit: the longest the program may run, from its start [s]; 0 = no limit.
+    std::string error;
     const auto timeLimitS = secondsFromArgs(args, "time-limit", 0.0, &error);
     if (!timeLimitS) {
         err << "error: " << error << "\n";

@@ -36,4 +36,13 @@ std::optional<core::DeltaGeometry> geometryFromArgs(const CliArgs& args, std::st
     return g;
 }
 
+std::optional<core::DeltaGeometry> commandGeometry(const CliArgs& args, std::ostream& err) {
+    std::string error;
+    auto geometry = geometryFromArgs(args, &error);
+    if (!geometry) {
+        err << "error: " << error << "\n";
+    }
+    return geometry;
+}
+
 } // namespace deltalab::cli

@@ -3,6 +3,7 @@
 /// The `--geometry f,e,rf,re` and `--limits MIN,MAX` options shared by deltactl's commands.
 
 #include <optional>
+#include <ostream>
 #include <set>
 #include <string>
 
@@ -18,5 +19,8 @@ std::set<std::string> robotValueOptions();
 /// The lab robot, changed by --geometry and --limits, then validated. nullopt with `error`
 /// set when an option is malformed or the resulting geometry is invalid.
 std::optional<core::DeltaGeometry> geometryFromArgs(const CliArgs& args, std::string* error);
+
+/// geometryFromArgs() for a command: nullopt after writing "error: …" to `err`.
+std::optional<core::DeltaGeometry> commandGeometry(const CliArgs& args, std::ostream& err);
 
 } // namespace deltalab::cli

@@ -381,54 +381,42 @@ void RobotLinkWorker::writeCoil(int address, bool on, quint64 requestId) {
     c.address = address;
     c.on = on;
     c.id = requestId;
-    if (m_state != LinkState::Connected) {
-        failCommand(c, QStringLiteral("not connected"));
-        return;
-    }
     // Never merged with an earlier write of the same coil: a program's ON then OFF (a pulse)
     // must both reach the robot, in their place among the other commands.
-    m_commands.push_back(c);
-    pump();
+    queue(c);
 }
 
 void RobotLinkWorker::readHoldingRegisters(int address, int count, quint64 requestId) {
-    if (address < 0 || count < 1 || count > kMaxReadRegisters || address + count > 0x10000) {
-        emit holdingRegistersRead(
-            requestId, {}, false,
-            QStringLiteral("bad read: %1 registers at %2").arg(count).arg(address));
-        return;
-    }
-    if (m_state != LinkState::Connected) {
-        emit holdingRegistersRead(requestId, {}, false, QStringLiteral("not connected"));
-        return;
-    }
     Command c;
     c.kind = Command::Kind::ReadHolding;
     c.address = address;
     c.count = count;
     c.id = requestId;
-    m_commands.push_back(c);
-    pump();
+    const bool bad =
+        address < 0 || count < 1 || count > kMaxReadRegisters || address + count > 0x10000;
+    queue(c,
+          bad ? QStringLiteral("bad read: %1 registers at %2").arg(count).arg(address) : QString());
 }
 
 void RobotLinkWorker::writeHoldingRegisters(int address, const QVector<quint16>& values,
                                             quint64 requestId) {
-    const auto count = static_cast<int>(values.size());
-    if (address < 0 || count < 1 || count > kMaxWriteRegisters || address + count > 0x10000) {
-        emit holdingRegistersWritten(
-            requestId, false, 0,
-            QStringLiteral("bad write: %1 registers at %2").arg(count).arg(address));
-        return;
-    }
-    if (m_state != LinkState::Connected) {
-        emit holdingRegistersWritten(requestId, false, 0, QStringLiteral("not connected"));
-        return;
-    }
     Command c;
     c.kind = Command::Kind::WriteHolding;
     c.address = address;
     c.values = values;
     c.id = requestId;
+    const auto count = static_cast<int>(values.size());
+    const bool bad =
+        address < 0 || count < 1 || count > kMaxWriteRegisters || address + count > 0x10000;
+    queue(c, bad ? QStringLiteral("bad write: %1 registers at %2").arg(count).arg(address)
+                 : QString());
+}
+
+void RobotLinkWorker::queue(const Command& c, const QString& problem) {
+    if (!problem.isEmpty() || m_state != LinkState::Connected) {
+        failCommand(c, problem.isEmpty() ? QStringLiteral("not connected") : problem);
+        return;
+    }
     m_commands.push_back(c);
     pump();
 }

@@ -150,6 +150,9 @@ private:
     /// Answers a command that will not reach the robot: ok = false with `reason` (a target is
     /// dropped silently: its sender learns of the drop from stateChanged).
     void failCommand(const Command& command, const QString& reason);
+    /// Puts `command` behind those issued before it, or fails it at once: with `problem` (a
+    /// request the robot could not take) or "not connected".
+    void queue(const Command& command, const QString& problem = QString());
     /// failCommand() for every command still queued; the queue is empty afterwards.
     void failQueuedCommands(const QString& reason);
     /// Puts a command whose request failed back at the front of the queue, to go again first
