@@ -47,14 +47,9 @@ void TrafficEntryRing::push(const link::TrafficEntry& e, core::regs::WordOrder o
         m_first = (m_first + 1) % capacity();
         ++m_dropped;
     }
-    slot->timestampMs = e.timestampMs;
-    slot->roundTripMs = e.roundTripMs;
-    slot->functionCode = e.functionCode;
-    slot->address = e.address;
-    slot->count = e.count;
-    slot->exceptionCode = e.exceptionCode;
-    slot->ok = e.ok;
-    slot->order = order;
+    static_cast<EntryHead&>(*slot) =
+        EntryHead{e.timestampMs, e.roundTripMs,   e.functionCode, e.address,
+                  e.count,       e.exceptionCode, e.ok,           order};
     if (e.values.size() <= kInlineValues) {
         slot->valueCount = static_cast<int>(e.values.size());
         std::copy(e.values.cbegin(), e.values.cend(), slot->inlineValues.begin());
@@ -89,13 +84,7 @@ link::TrafficEntry TrafficEntryRing::at(int index) const {
 TrafficEntryRing::EntryView TrafficEntryRing::view(int index) const {
     const Slot& s = m_slots[slotIndex(index)];
     EntryView v;
-    v.timestampMs = s.timestampMs;
-    v.roundTripMs = s.roundTripMs;
-    v.functionCode = s.functionCode;
-    v.address = s.address;
-    v.count = s.count;
-    v.exceptionCode = s.exceptionCode;
-    v.ok = s.ok;
+    static_cast<EntryHead&>(v) = s;
     if (s.valueCount >= 0) {
         v.values = s.inlineValues.data();
         v.valueCount = s.valueCount;
@@ -104,7 +93,6 @@ TrafficEntryRing::EntryView TrafficEntryRing::view(int index) const {
         v.valueCount = s.heapValues.size();
     }
     v.error = &s.error;
-    v.order = s.order;
     return v;
 }
 

@@ -46,8 +46,9 @@ public:
     /// Entries overwritten because the ring was full, since the last takeAll() or clear().
     quint64 droppedCount() const { return m_dropped; }
 
-    /// An entry where it is stored, without a copy: valid until the ring next changes.
-    struct EntryView {
+    /// An entry's plain fields (link::TrafficEntry's without the values and the error), and the
+    /// word order it is to be decoded with.
+    struct EntryHead {
         qint64 timestampMs = 0;
         double roundTripMs = 0;
         int functionCode = 0;
@@ -55,10 +56,14 @@ public:
         int count = 0;
         int exceptionCode = 0;
         bool ok = false;
+        core::regs::WordOrder order = core::regs::WordOrder::ABCD;
+    };
+
+    /// An entry where it is stored, without a copy: valid until the ring next changes.
+    struct EntryView : EntryHead {
         const quint16* values = nullptr; ///< `valueCount` of them
         qsizetype valueCount = 0;
         const QString* error = nullptr; ///< never null
-        core::regs::WordOrder order = core::regs::WordOrder::ABCD;
     };
 
     /// Re-allocates for `capacity` entries (≥ 1), keeping the newest ones that fit.
@@ -78,16 +83,8 @@ public:
     void clear();
 
 private:
-    struct Slot {
-        qint64 timestampMs = 0;
-        double roundTripMs = 0;
-        int functionCode = 0;
-        int address = 0;
-        int count = 0;
-        int exceptionCode = 0;
+    struct Slot : EntryHead {
         int valueCount = 0; ///< values in `inlineValues`; −1: they are in `heapValues`
-        bool ok = false;
-        core::regs::WordOrder order = core::regs::WordOrder::ABCD;
         std::array<quint16, kInlineValues> inlineValues{};
         QVector<quint16> heapValues; ///< only for more than kInlineValues values
         QString error;
