@@ -197,12 +197,11 @@ void ProgramDriver::onTick() {
 
 void ProgramDriver::sendJointTarget(const core::JointAngles& targetDeg,
                                     const Eigen::Vector3d& speedsDegPerS, std::uint16_t sequence) {
-    const quint16 linkSequence =
-        m_motion.sendJointTarget(MotionSource::Program, targetDeg, speedsDegPerS);
+    const quint16 linkSequence = sendOwnTarget(m_motion, MotionSource::Program, m_sequences,
+                                               targetDeg, speedsDegPerS, sequence);
     if (linkSequence == 0) {
         return; // the program owns the robot while it runs: cannot happen
     }
-    m_sequences.remember(linkSequence, sequence);
     m_lastLinkSequence = linkSequence;
     m_commanded = targetDeg;
     m_moving = true;

@@ -88,12 +88,8 @@ core::ReplayResult ReplayDriver::stop() {
 
 void ReplayDriver::sendJointTarget(const core::JointAngles& targetDeg,
                                    const Eigen::Vector3d& speedsDegPerS, std::uint16_t sequence) {
-    const quint16 linkSequence =
-        m_motion.sendJointTarget(MotionSource::Replay, targetDeg, speedsDegPerS);
-    if (linkSequence == 0) {
-        return; // the replay owns the robot while it sends: cannot happen
-    }
-    m_sequences.remember(linkSequence, sequence);
+    // The replay owns the robot while it sends: the target always goes.
+    sendOwnTarget(m_motion, MotionSource::Replay, m_sequences, targetDeg, speedsDegPerS, sequence);
 }
 
 void ReplayDriver::onLinkStateChanged(LinkState state) {

@@ -124,6 +124,19 @@ private:
     bool m_holding = false;    ///< inside hold(), while holdRequested() is delivered
 };
 
+/// A replay's or a program's target: sent through `motion` as `source`'s, and remembered in
+/// `sequences` under the source's own number `own`. The link's sequence, 0 when `source` does
+/// not own the robot (nothing was sent).
+inline quint16 sendOwnTarget(MotionControl& motion, MotionSource source,
+                             SequenceTranslation& sequences, const core::JointAngles& targetDeg,
+                             const Eigen::Vector3d& speedsDegPerS, std::uint16_t own) {
+    const quint16 linkSequence = motion.sendJointTarget(source, targetDeg, speedsDegPerS);
+    if (linkSequence != 0) {
+        sequences.remember(linkSequence, own);
+    }
+    return linkSequence;
+}
+
 } // namespace deltalab::link
 
 Q_DECLARE_METATYPE(deltalab::link::MotionSource)
