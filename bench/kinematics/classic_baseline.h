@@ -4,8 +4,8 @@
 /// forum, "Delta robot kinematics"), ported straight to double: the baseline the kinematics
 /// benchmark measures deltalab::core against.
 ///
-/// Same convention as docs/design.md §3 (it is where the convention comes from). The geometry is the
-/// default lab robot as compile-time constants, as in the original. Angles [deg], lengths [mm].
+/// Same convention as docs/design.md §3 (it is where the convention comes from). The geometry is
+/// the default lab robot as compile-time constants, as in the original. Angles [deg], lengths [mm].
 /// The functions keep their original names and signatures so they can be compared with the post
 /// line by line; they do no input, limit or singularity checks.
 

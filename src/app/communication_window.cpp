@@ -24,15 +24,11 @@ constexpr struct {
 
 QString stateColor(link::LinkState state) {
     switch (state) {
-    case link::LinkState::Connected:
-        return toneColor(Tone::Good);
+    case link::LinkState::Connected: return toneColor(Tone::Good);
     case link::LinkState::Connecting:
-    case link::LinkState::Reconnecting:
-        return toneColor(Tone::Pending);
-    case link::LinkState::Error:
-        return toneColor(Tone::Error);
-    case link::LinkState::Disconnected:
-        break;
+    case link::LinkState::Reconnecting: return toneColor(Tone::Pending);
+    case link::LinkState::Error: return toneColor(Tone::Error);
+    case link::LinkState::Disconnected: break;
     }
     return toneColor(Tone::Unknown);
 }

@@ -439,14 +439,11 @@ void PositionWindow::send() {
     const core::ReplayResult result =
         m_session.replay().start(points, m_session.kinematics(), options);
     switch (result) {
-    case core::ReplayResult::Ok:
-        break;
+    case core::ReplayResult::Ok: break;
     case core::ReplayResult::LinkDown:
         setStatus(tr("Not sent: not connected to a robot"), true);
         break;
-    case core::ReplayResult::EmptyList:
-        setStatus(tr("Not sent: the table is empty"), true);
-        break;
+    case core::ReplayResult::EmptyList: setStatus(tr("Not sent: the table is empty"), true); break;
     case core::ReplayResult::InvalidState:
         setStatus(tr("Not sent: a replay is already running"), true);
         break;
@@ -494,8 +491,7 @@ void PositionWindow::onReplayEvent(const core::ReplayEvent& event) {
                       ? tr("Moving to %1 (%2)").arg(toQString(event.label), text)
                       : tr("%1; moving to %2").arg(m_lastReached, toQString(event.label)));
         break;
-    case ReplayEventType::PointAccepted:
-        break;
+    case ReplayEventType::PointAccepted: break;
     case ReplayEventType::PointReached: {
         m_lastReached = text; // "row k of n reached"
         const int rows = static_cast<int>(event.rowCount);
@@ -511,22 +507,15 @@ void PositionWindow::onReplayEvent(const core::ReplayEvent& event) {
                                 : tr("%1. Resume continues.").arg(text));
         m_linkWasLost = false;
         break;
-    case ReplayEventType::Resumed:
-        setStatus(text);
-        break;
+    case ReplayEventType::Resumed: setStatus(text); break;
     case ReplayEventType::LinkLost:
         m_linkWasLost = true;
         setStatus(tr("%1: the replay is paused until the link is back").arg(text), true);
         break;
-    case ReplayEventType::LinkRestored:
-        setStatus(text);
-        break;
-    case ReplayEventType::Failed:
-        selectRow(row);
-        break;
+    case ReplayEventType::LinkRestored: setStatus(text); break;
+    case ReplayEventType::Failed: selectRow(row); break;
     case ReplayEventType::Finished:
-    case ReplayEventType::Stopped:
-        break; // replayEnded follows with the sentence
+    case ReplayEventType::Stopped: break; // replayEnded follows with the sentence
     }
     updateControls();
 }

@@ -8,16 +8,11 @@ namespace deltalab::app {
 
 QString toneColor(Tone tone) {
     switch (tone) {
-    case Tone::Normal:
-        return {};
-    case Tone::Good:
-        return QStringLiteral("#1b7f3b");
-    case Tone::Pending:
-        return QStringLiteral("#a06000");
-    case Tone::Error:
-        return QStringLiteral("#b00020");
-    case Tone::Unknown:
-        return QStringLiteral("#555555");
+    case Tone::Normal: return {};
+    case Tone::Good: return QStringLiteral("#1b7f3b");
+    case Tone::Pending: return QStringLiteral("#a06000");
+    case Tone::Error: return QStringLiteral("#b00020");
+    case Tone::Unknown: return QStringLiteral("#555555");
     }
     return {};
 }

@@ -49,8 +49,8 @@ TpHighlighter::TpHighlighter(QTextDocument* document)
         {pattern(QStringLiteral(R"(\b\d+(\.\d+)?\b)")), makeFormat(QColor(0x09, 0x86, 0x58))});
     using core::tp::WordRole;
     m_rules.push_back({pattern(QStringLiteral(R"(\b(%1)\b)")
-                                   .arg(words({WordRole::Command, WordRole::Clause,
-                                               WordRole::Value, WordRole::Operator}))),
+                                   .arg(words({WordRole::Command, WordRole::Clause, WordRole::Value,
+                                               WordRole::Operator}))),
                        makeFormat(QColor(0x00, 0x4f, 0xb5), true)});
     m_rules.push_back({pattern(QStringLiteral(R"(\b(mm/sec|cm/min|sec)\b|%)")),
                        makeFormat(QColor(0x09, 0x86, 0x58))});

@@ -16,22 +16,13 @@ bool tableOf(int functionCode, regs::Table* table) {
     switch (functionCode) {
     case 1:
     case 5:
-    case 15:
-        *table = regs::Table::Coils;
-        return true;
-    case 2:
-        *table = regs::Table::DiscreteInputs;
-        return true;
+    case 15: *table = regs::Table::Coils; return true;
+    case 2: *table = regs::Table::DiscreteInputs; return true;
     case 3:
     case 6:
-    case 16:
-        *table = regs::Table::HoldingRegisters;
-        return true;
-    case 4:
-        *table = regs::Table::InputRegisters;
-        return true;
-    default:
-        return false;
+    case 16: *table = regs::Table::HoldingRegisters; return true;
+    case 4: *table = regs::Table::InputRegisters; return true;
+    default: return false;
     }
 }
 
@@ -108,20 +99,15 @@ int TrafficLogModel::columnCount(const QModelIndex& parent) const {
 
 QString TrafficLogModel::displayText(const EntryView& e, int column) const {
     switch (column) {
-    case Time:
-        return QString::number(static_cast<double>(e.timestampMs) / 1000.0, 'f', 3);
+    case Time: return QString::number(static_cast<double>(e.timestampMs) / 1000.0, 'f', 3);
     case Function:
         return QStringLiteral("%1 %2")
             .arg(e.functionCode, 2, 10, QLatin1Char('0'))
             .arg(functionName(e.functionCode));
-    case Values:
-        return decodeValues(e.functionCode, e.address, e.values, e.valueCount, e.order);
-    case Result:
-        return resultText(e.ok, e.exceptionCode, *e.error);
-    case RoundTrip:
-        return QString::number(e.roundTripMs, 'f', 3);
-    default:
-        return {};
+    case Values: return decodeValues(e.functionCode, e.address, e.values, e.valueCount, e.order);
+    case Result: return resultText(e.ok, e.exceptionCode, *e.error);
+    case RoundTrip: return QString::number(e.roundTripMs, 'f', 3);
+    default: return {};
     }
 }
 
@@ -134,12 +120,9 @@ QVariant TrafficLogModel::data(const QModelIndex& index, int role) const {
     switch (role) {
     case Qt::DisplayRole:
         switch (index.column()) {
-        case Address:
-            return e.address;
-        case Count:
-            return e.count;
-        default:
-            return displayText(e, index.column());
+        case Address: return e.address;
+        case Count: return e.count;
+        default: return displayText(e, index.column());
         }
     case Qt::ToolTipRole:
         if (index.column() == Values) {
@@ -157,18 +140,12 @@ QVariant TrafficLogModel::data(const QModelIndex& index, int role) const {
             return QColor(Qt::red).darker(130);
         }
         return {};
-    case FunctionCodeRole:
-        return e.functionCode;
-    case ErrorRole:
-        return !e.ok;
-    case AddressRole:
-        return e.address;
-    case CountRole:
-        return e.count;
-    case RawRole:
-        return rawText(e.functionCode, e.values, e.valueCount);
-    default:
-        return {};
+    case FunctionCodeRole: return e.functionCode;
+    case ErrorRole: return !e.ok;
+    case AddressRole: return e.address;
+    case CountRole: return e.count;
+    case RawRole: return rawText(e.functionCode, e.values, e.valueCount);
+    default: return {};
     }
 }
 
@@ -177,45 +154,28 @@ QVariant TrafficLogModel::headerData(int section, Qt::Orientation orientation, i
         return QAbstractTableModel::headerData(section, orientation, role);
     }
     switch (section) {
-    case Time:
-        return tr("Time [s]");
-    case Function:
-        return tr("Function");
-    case Address:
-        return tr("Address");
-    case Count:
-        return tr("Count");
-    case Values:
-        return tr("Values");
-    case Result:
-        return tr("Result");
-    case RoundTrip:
-        return tr("Round trip [ms]");
-    default:
-        return {};
+    case Time: return tr("Time [s]");
+    case Function: return tr("Function");
+    case Address: return tr("Address");
+    case Count: return tr("Count");
+    case Values: return tr("Values");
+    case Result: return tr("Result");
+    case RoundTrip: return tr("Round trip [ms]");
+    default: return {};
     }
 }
 
 QString TrafficLogModel::functionName(int functionCode) {
     switch (functionCode) {
-    case 1:
-        return tr("Read coils");
-    case 2:
-        return tr("Read discrete inputs");
-    case 3:
-        return tr("Read holding registers");
-    case 4:
-        return tr("Read input registers");
-    case 5:
-        return tr("Write single coil");
-    case 6:
-        return tr("Write single register");
-    case 15:
-        return tr("Write multiple coils");
-    case 16:
-        return tr("Write multiple registers");
-    default:
-        return tr("function %1").arg(functionCode);
+    case 1: return tr("Read coils");
+    case 2: return tr("Read discrete inputs");
+    case 3: return tr("Read holding registers");
+    case 4: return tr("Read input registers");
+    case 5: return tr("Write single coil");
+    case 6: return tr("Write single register");
+    case 15: return tr("Write multiple coils");
+    case 16: return tr("Write multiple registers");
+    default: return tr("function %1").arg(functionCode);
     }
 }
 

@@ -38,10 +38,8 @@ QString refusalText(int exceptionCode, const QString& error) {
     case 0:
         // Timeout or link lost: the write may or may not have landed; the re-read tells.
         return QObject::tr("%1 (not confirmed; read back to see what the robot holds)").arg(error);
-    case 2:
-        return QObject::tr("not writable on this robot (exception 02, %1)").arg(error);
-    case 3:
-        return QObject::tr("the robot refuses this value (exception 03, %1)").arg(error);
+    case 2: return QObject::tr("not writable on this robot (exception 02, %1)").arg(error);
+    case 3: return QObject::tr("the robot refuses this value (exception 03, %1)").arg(error);
     default:
         return QObject::tr("exception %1: %2")
             .arg(exceptionCode, 2, 10, QLatin1Char('0'))
@@ -150,9 +148,7 @@ VirtualRobotWindow::~VirtualRobotWindow() = default;
 
 void VirtualRobotWindow::buildPage(regs::Page page, QGridLayout* grid) {
     const std::vector<const regs::RegisterInfo*> rows = regs::rowsOf(page);
-    auto editable = [](const regs::RegisterInfo* r) {
-        return r->writable(regs::Writer::Student);
-    };
+    auto editable = [](const regs::RegisterInfo* r) { return r->writable(regs::Writer::Student); };
     int gridRow = 0;
     // What the robot reports (or an instructor sets) first, then the editors.
     for (const regs::RegisterInfo* r : rows) {

@@ -9,15 +9,11 @@ namespace {
 std::string describe(const core::CommandLine& line) {
     const std::string& what = line.offender();
     switch (line.problem()) {
-    case core::CommandLineProblem::None:
-        return {};
+    case core::CommandLineProblem::None: return {};
     case core::CommandLineProblem::UnknownOption:
-    case core::CommandLineProblem::UnexpectedArgument:
-        return "unknown option '" + what + "'";
-    case core::CommandLineProblem::FlagWithValue:
-        return "option '" + what + "' takes no value";
-    case core::CommandLineProblem::MissingValue:
-        return "option '" + what + "' needs a value";
+    case core::CommandLineProblem::UnexpectedArgument: return "unknown option '" + what + "'";
+    case core::CommandLineProblem::FlagWithValue: return "option '" + what + "' takes no value";
+    case core::CommandLineProblem::MissingValue: return "option '" + what + "' needs a value";
     }
     return {};
 }

@@ -419,9 +419,7 @@ int runRun(const Tokens& tokens, std::ostream& out, std::ostream& err) {
                 return;
             }
             switch (driver.endReason()) {
-            case Reason::ProgramError:
-                err << where << runner.error().message << "\n";
-                break;
+            case Reason::ProgramError: err << where << runner.error().message << "\n"; break;
             case Reason::LinkLost:
                 err << where << runner.error().message;
                 if (robot.state() == link::LinkState::Error) {
@@ -429,9 +427,7 @@ int runRun(const Tokens& tokens, std::ostream& out, std::ostream& err) {
                 }
                 err << "\n";
                 break;
-            default:
-                err << where << message.toStdString() << "\n";
-                break;
+            default: err << where << message.toStdString() << "\n"; break;
             }
             const bool communication =
                 driver.endReason() == Reason::LinkLost || driver.endReason() == Reason::Timeout;

@@ -60,20 +60,13 @@ void forChunks(std::size_t count, Body body) {
 
 const char* toString(KinematicsStatus status) {
     switch (status) {
-    case KinematicsStatus::Ok:
-        return "ok";
-    case KinematicsStatus::InvalidInput:
-        return "invalid input";
-    case KinematicsStatus::InvalidGeometry:
-        return "invalid geometry";
-    case KinematicsStatus::Unreachable:
-        return "unreachable";
-    case KinematicsStatus::JointLimit:
-        return "joint limit";
-    case KinematicsStatus::Singular:
-        return "singular";
-    case KinematicsStatus::AboveBase:
-        return "above base";
+    case KinematicsStatus::Ok: return "ok";
+    case KinematicsStatus::InvalidInput: return "invalid input";
+    case KinematicsStatus::InvalidGeometry: return "invalid geometry";
+    case KinematicsStatus::Unreachable: return "unreachable";
+    case KinematicsStatus::JointLimit: return "joint limit";
+    case KinematicsStatus::Singular: return "singular";
+    case KinematicsStatus::AboveBase: return "above base";
     }
     return "unknown";
 }
@@ -323,10 +316,8 @@ namespace {
 std::string describeCommon(KinematicsStatus status, int joint, double value,
                            const DeltaGeometry& g) {
     switch (status) {
-    case KinematicsStatus::Ok:
-        return "ok";
-    case KinematicsStatus::InvalidInput:
-        return "input is not a finite number";
+    case KinematicsStatus::Ok: return "ok";
+    case KinematicsStatus::InvalidInput: return "input is not a finite number";
     case KinematicsStatus::InvalidGeometry:
         return "the robot geometry is invalid: " + validateGeometry(g).message;
     case KinematicsStatus::JointLimit: {
@@ -337,8 +328,7 @@ std::string describeCommon(KinematicsStatus status, int joint, double value,
                       l.minDeg, l.maxDeg);
         return buffer;
     }
-    default:
-        return {};
+    default: return {};
     }
 }
 
@@ -349,15 +339,13 @@ std::string DeltaKinematics::describe(const FkResult& r) const {
     switch (r.status) {
     case KinematicsStatus::Unreachable:
         return "unreachable: the forearms cannot close on these angles (no real solution)";
-    case KinematicsStatus::Singular:
-        return "singular: the forearms meet in a single tangent point";
+    case KinematicsStatus::Singular: return "singular: the forearms meet in a single tangent point";
     case KinematicsStatus::AboveBase:
         std::snprintf(buffer, sizeof buffer,
                       "above base: the effector would be at z = %.3f mm (z must be < 0)",
                       r.position.z());
         return buffer;
-    default:
-        return describeCommon(r.status, r.joint, r.jointValue, m_geometry);
+    default: return describeCommon(r.status, r.joint, r.jointValue, m_geometry);
     }
 }
 
@@ -375,8 +363,7 @@ std::string DeltaKinematics::describe(const IkResult& r) const {
         return buffer;
     case KinematicsStatus::AboveBase:
         return "above base: z must be < 0 (the effector hangs below the base)";
-    default:
-        return describeCommon(r.status, r.joint, r.jointValue, m_geometry);
+    default: return describeCommon(r.status, r.joint, r.jointValue, m_geometry);
     }
 }
 

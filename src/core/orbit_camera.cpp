@@ -43,15 +43,9 @@ void OrbitCamera::setFov(double fovDeg) {
 
 void OrbitCamera::applyPreset(CameraPreset preset) {
     switch (preset) {
-    case CameraPreset::Top:
-        setAngles(0.0, 90.0);
-        break;
-    case CameraPreset::Front:
-        setAngles(0.0, 0.0);
-        break;
-    case CameraPreset::Side:
-        setAngles(90.0, 0.0);
-        break;
+    case CameraPreset::Top: setAngles(0.0, 90.0); break;
+    case CameraPreset::Front: setAngles(0.0, 0.0); break;
+    case CameraPreset::Side: setAngles(90.0, 0.0); break;
     case CameraPreset::Iso:
         // The true isometric elevation: atan(1/√2).
         setAngles(45.0, std::atan(1.0 / std::sqrt(2.0)) / kDegToRad);

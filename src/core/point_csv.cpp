@@ -44,9 +44,7 @@ struct LineError {
 };
 
 std::string_view trim(std::string_view s) {
-    const auto isSpace = [](char c) {
-        return c == ' ' || c == '\t' || c == '\r' || c == '\f';
-    };
+    const auto isSpace = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f'; };
     while (!s.empty() && isSpace(s.front())) {
         s.remove_prefix(1);
     }

@@ -5,28 +5,20 @@ namespace deltalab::core {
 
 const char* toString(IoSignal signal) {
     switch (signal) {
-    case IoSignal::RI:
-        return "RI";
-    case IoSignal::DI:
-        return "DI";
-    case IoSignal::RO:
-        return "RO";
-    case IoSignal::DO:
-        return "DO";
+    case IoSignal::RI: return "RI";
+    case IoSignal::DI: return "DI";
+    case IoSignal::RO: return "RO";
+    case IoSignal::DO: return "DO";
     }
     return "?";
 }
 
 int signalCountInMap(IoSignal signal) {
     switch (signal) {
-    case IoSignal::RI:
-        return 1; // the effector sensor, coil 2
-    case IoSignal::DI:
-        return regs::kDigitalInputCount;
-    case IoSignal::RO:
-        return regs::kRobotOutputCount;
-    case IoSignal::DO:
-        return regs::kDigitalOutputCount;
+    case IoSignal::RI: return 1; // the effector sensor, coil 2
+    case IoSignal::DI: return regs::kDigitalInputCount;
+    case IoSignal::RO: return regs::kRobotOutputCount;
+    case IoSignal::DO: return regs::kDigitalOutputCount;
     }
     return 0;
 }

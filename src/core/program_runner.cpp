@@ -24,21 +24,17 @@ bool sameName(const std::string& a, const std::string& b) {
 
 IoSignal signalOf(RefKind kind) {
     switch (kind) {
-    case RefKind::RI:
-        return IoSignal::RI;
+    case RefKind::RI: return IoSignal::RI;
     case RefKind::DI:
-    case RefKind::GI:
-        return IoSignal::DI;
+    case RefKind::GI: return IoSignal::DI;
     case RefKind::DO:
-    case RefKind::GO:
-        return IoSignal::DO;
+    case RefKind::GO: return IoSignal::DO;
     case RefKind::RO:
     case RefKind::R:
     case RefKind::PR:
     case RefKind::F:
     case RefKind::AR:
-    case RefKind::TIMER:
-        return IoSignal::RO;
+    case RefKind::TIMER: return IoSignal::RO;
     }
     return IoSignal::RO;
 }
@@ -55,14 +51,12 @@ std::optional<IoSignal> ioSignalOf(RefKind kind) {
     case RefKind::RO:
     case RefKind::DO:
     case RefKind::GI:
-    case RefKind::GO:
-        return signalOf(kind);
+    case RefKind::GO: return signalOf(kind);
     case RefKind::R:
     case RefKind::PR:
     case RefKind::F:
     case RefKind::AR:
-    case RefKind::TIMER:
-        return std::nullopt;
+    case RefKind::TIMER: return std::nullopt;
     }
     return std::nullopt;
 }
@@ -107,18 +101,12 @@ std::string mm3(const Position& p) {
 
 const char* toString(RunState state) {
     switch (state) {
-    case RunState::Idle:
-        return "idle";
-    case RunState::Running:
-        return "running";
-    case RunState::Paused:
-        return "paused";
-    case RunState::Finished:
-        return "finished";
-    case RunState::Aborted:
-        return "aborted";
-    case RunState::Failed:
-        return "failed";
+    case RunState::Idle: return "idle";
+    case RunState::Running: return "running";
+    case RunState::Paused: return "paused";
+    case RunState::Finished: return "finished";
+    case RunState::Aborted: return "aborted";
+    case RunState::Failed: return "failed";
     }
     return "?";
 }
@@ -637,9 +625,7 @@ void ProgramRunner::executeTimer(const ins::Timer& t) {
             timer.sinceS.reset();
         }
         break;
-    case TimerOp::Reset:
-        timer = Timer{};
-        break;
+    case TimerOp::Reset: timer = Timer{}; break;
     }
 }
 
@@ -654,12 +640,10 @@ void ProgramRunner::takeBranch(const Branch& b, std::size_t returnLine) {
 std::optional<double> ProgramRunner::eval(const Expr& e) {
     switch (e.kind) {
     case ExprKind::Number:
-    case ExprKind::OnOff:
-        return e.number;
+    case ExprKind::OnOff: return e.number;
     case ExprKind::Ref:
         switch (e.ref) {
-        case RefKind::R:
-            return registerValue(e.index);
+        case RefKind::R: return registerValue(e.index);
         case RefKind::PR: {
             if (e.element < 1 || e.element > 6) {
                 fail("PR element " + std::to_string(e.element) + " is outside 1..6");
@@ -672,10 +656,8 @@ std::optional<double> ProgramRunner::eval(const Expr& e) {
             return it != m_flags.end() && it->second ? 1.0 : 0.0;
         }
         case RefKind::GI:
-        case RefKind::GO:
-            return groupValue(e.ref, e.index);
-        case RefKind::AR:
-            return argument(e.index);
+        case RefKind::GO: return groupValue(e.ref, e.index);
+        case RefKind::AR: return argument(e.index);
         case RefKind::TIMER: {
             const auto it = m_timers.find(e.index);
             if (it == m_timers.end()) {
@@ -694,8 +676,7 @@ std::optional<double> ProgramRunner::eval(const Expr& e) {
             return m_port.readSignal(signalOf(e.ref), e.index) ? 1.0 : 0.0;
         }
         return std::nullopt;
-    case ExprKind::Paren:
-        return eval(e.operands[0]);
+    case ExprKind::Paren: return eval(e.operands[0]);
     case ExprKind::Negate: {
         const auto v = eval(e.operands[0]);
         return v ? std::optional<double>(-*v) : std::nullopt;
@@ -715,12 +696,9 @@ std::optional<double> ProgramRunner::eval(const Expr& e) {
         }
         const double x = *a, y = *b;
         switch (e.op) {
-        case BinaryOp::Add:
-            return x + y;
-        case BinaryOp::Sub:
-            return x - y;
-        case BinaryOp::Mul:
-            return x * y;
+        case BinaryOp::Add: return x + y;
+        case BinaryOp::Sub: return x - y;
+        case BinaryOp::Mul: return x * y;
         case BinaryOp::Div:
         case BinaryOp::IntDiv:
         case BinaryOp::Mod:
@@ -735,22 +713,14 @@ std::optional<double> ProgramRunner::eval(const Expr& e) {
                 return std::trunc(x / y);
             }
             return std::fmod(std::trunc(x), std::trunc(y));
-        case BinaryOp::Eq:
-            return x == y ? 1.0 : 0.0;
-        case BinaryOp::Ne:
-            return x != y ? 1.0 : 0.0;
-        case BinaryOp::Lt:
-            return x < y ? 1.0 : 0.0;
-        case BinaryOp::Le:
-            return x <= y ? 1.0 : 0.0;
-        case BinaryOp::Gt:
-            return x > y ? 1.0 : 0.0;
-        case BinaryOp::Ge:
-            return x >= y ? 1.0 : 0.0;
-        case BinaryOp::And:
-            return x != 0 && y != 0 ? 1.0 : 0.0;
-        case BinaryOp::Or:
-            return x != 0 || y != 0 ? 1.0 : 0.0;
+        case BinaryOp::Eq: return x == y ? 1.0 : 0.0;
+        case BinaryOp::Ne: return x != y ? 1.0 : 0.0;
+        case BinaryOp::Lt: return x < y ? 1.0 : 0.0;
+        case BinaryOp::Le: return x <= y ? 1.0 : 0.0;
+        case BinaryOp::Gt: return x > y ? 1.0 : 0.0;
+        case BinaryOp::Ge: return x >= y ? 1.0 : 0.0;
+        case BinaryOp::And: return x != 0 && y != 0 ? 1.0 : 0.0;
+        case BinaryOp::Or: return x != 0 || y != 0 ? 1.0 : 0.0;
         }
         return std::nullopt;
     }
@@ -991,12 +961,9 @@ bool ProgramRunner::pollMotion() {
 
 bool ProgramRunner::pollWait() {
     switch (m_wait.kind) {
-    case WaitKind::None:
-        return true;
-    case WaitKind::Motion:
-        return pollMotion();
-    case WaitKind::Time:
-        return m_now >= m_wait.deadlineS;
+    case WaitKind::None: return true;
+    case WaitKind::Motion: return pollMotion();
+    case WaitKind::Time: return m_now >= m_wait.deadlineS;
     case WaitKind::Condition: {
         const ins::WaitCondition& w = m_wait.statement->get<ins::WaitCondition>();
         const auto v = eval(w.condition);
@@ -1029,20 +996,13 @@ void ProgramRunner::execute(const Statement& s) {
     case StatementKind::Empty:
     case StatementKind::Comment:
     case StatementKind::Disabled:
-    case StatementKind::Label:
-        break;
-    case StatementKind::Invalid:
-        fail("syntax error");
-        break;
-    case StatementKind::Jump:
-        jumpTo(s.get<ins::Jump>().label);
-        break;
+    case StatementKind::Label: break;
+    case StatementKind::Invalid: fail("syntax error"); break;
+    case StatementKind::Jump: jumpTo(s.get<ins::Jump>().label); break;
     case StatementKind::Call:
         call(s.get<ins::Call>().program, here + 1, s.get<ins::Call>().args);
         break;
-    case StatementKind::End:
-        m_stack.pop_back();
-        break;
+    case StatementKind::End: m_stack.pop_back(); break;
     case StatementKind::Abort:
         m_state = RunState::Aborted;
         notify(RunEventType::Aborted);
@@ -1053,24 +1013,12 @@ void ProgramRunner::execute(const Statement& s) {
         m_stepping = false;
         notify(RunEventType::Paused);
         break;
-    case StatementKind::Message:
-        notify(RunEventType::Message, s.get<ins::Message>().text);
-        break;
-    case StatementKind::Motion:
-        startMotion(s.get<ins::Motion>());
-        break;
-    case StatementKind::UFrame:
-        m_userFrame = s.get<ins::UFrame>().index;
-        break;
-    case StatementKind::UTool:
-        m_userTool = s.get<ins::UTool>().index;
-        break;
-    case StatementKind::Override:
-        setOverride(s.get<ins::Override>().percent);
-        break;
-    case StatementKind::Output:
-        setOutputs(s.get<ins::Output>());
-        break;
+    case StatementKind::Message: notify(RunEventType::Message, s.get<ins::Message>().text); break;
+    case StatementKind::Motion: startMotion(s.get<ins::Motion>()); break;
+    case StatementKind::UFrame: m_userFrame = s.get<ins::UFrame>().index; break;
+    case StatementKind::UTool: m_userTool = s.get<ins::UTool>().index; break;
+    case StatementKind::Override: setOverride(s.get<ins::Override>().percent); break;
+    case StatementKind::Output: setOutputs(s.get<ins::Output>()); break;
     case StatementKind::RegisterAssign: {
         const ins::RegisterAssign& r = s.get<ins::RegisterAssign>();
         if (const auto v = eval(r.value)) {
@@ -1107,9 +1055,7 @@ void ProgramRunner::execute(const Statement& s) {
             }
             break;
         }
-        case PosRegSource::PR:
-            pr = positionRegister(a.sourceIndex);
-            break;
+        case PosRegSource::PR: pr = positionRegister(a.sourceIndex); break;
         }
         m_posRegisters[a.index] = pr;
         break;
@@ -1246,17 +1192,12 @@ void ProgramRunner::execute(const Statement& s) {
         frame.pc = endIf + 1;
         break;
     }
-    case StatementKind::EndIf:
-        break;
-    case StatementKind::Payload:
-        m_payload = s.get<ins::Payload>().index;
-        break;
+    case StatementKind::EndIf: break;
+    case StatementKind::Payload: m_payload = s.get<ins::Payload>().index; break;
     case StatementKind::UserAlarm:
         fail("UALM[" + std::to_string(s.get<ins::UserAlarm>().index) + "]: user alarm");
         break;
-    case StatementKind::Timer:
-        executeTimer(s.get<ins::Timer>());
-        break;
+    case StatementKind::Timer: executeTimer(s.get<ins::Timer>()); break;
     case StatementKind::SkipCondition:
         m_skipCondition = s.get<ins::SkipCondition>().condition;
         break;

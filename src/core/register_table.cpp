@@ -32,9 +32,7 @@ void assign(ModelFaults::StuckSensor& field, double v) {
 /// The getter and the setter of `p.expr`, for a row.
 #define DELTALAB_VALUE(expr)                                                                       \
     [](const RobotParameters& p) -> double { return static_cast<double>(p.expr); },                \
-        [](RobotParameters& p, double v) {                                                         \
-            assign(p.expr, v);                                                                     \
-        }
+        [](RobotParameters& p, double v) { assign(p.expr, v); }
 
 using Getter = double (*)(const RobotParameters&);
 using Setter = void (*)(RobotParameters&, double);
@@ -127,9 +125,7 @@ std::uint16_t at(std::uint16_t base, int index, int stride) {
 std::vector<RegisterInfo> buildTable() {
     using T = Table;
     std::vector<RegisterInfo> rows;
-    auto add = [&rows](const RegisterInfo& r) {
-        rows.push_back(r);
-    };
+    auto add = [&rows](const RegisterInfo& r) { rows.push_back(r); };
 
     // ---- holding: the move block 0–13 ----
     const char* const targetName[] = {"θ1 target", "θ2 target", "θ3 target"};
@@ -377,14 +373,10 @@ std::vector<RegisterInfo> buildTable() {
 
 const char* tableKey(Table table) {
     switch (table) {
-    case Table::Coils:
-        return "coils";
-    case Table::DiscreteInputs:
-        return "discrete";
-    case Table::HoldingRegisters:
-        return "holding";
-    case Table::InputRegisters:
-        return "input";
+    case Table::Coils: return "coils";
+    case Table::DiscreteInputs: return "discrete";
+    case Table::HoldingRegisters: return "holding";
+    case Table::InputRegisters: return "input";
     }
     return "";
 }
@@ -397,26 +389,19 @@ std::string number(double v) {
 
 std::string typeText(const RegisterInfo& r) {
     switch (r.type) {
-    case Type::Bit:
-        return "bit";
-    case Type::Float:
-        return "float";
-    case Type::UInt16:
-        return "uint16";
-    case Type::Bits:
-        return "bits";
+    case Type::Bit: return "bit";
+    case Type::Float: return "float";
+    case Type::UInt16: return "uint16";
+    case Type::Bits: return "bits";
     }
     return "";
 }
 
 std::string accessText(Writer writer) {
     switch (writer) {
-    case Writer::Nobody:
-        return "R";
-    case Writer::Student:
-        return "RW";
-    case Writer::Instructor:
-        return "R (instructor)";
+    case Writer::Nobody: return "R";
+    case Writer::Student: return "RW";
+    case Writer::Instructor: return "R (instructor)";
     }
     return "";
 }
@@ -466,12 +451,9 @@ std::string Limits::describe() const {
 
 bool RegisterInfo::writable(Writer who) const {
     switch (writer) {
-    case Writer::Nobody:
-        return false;
-    case Writer::Student:
-        return who == Writer::Student || who == Writer::Instructor;
-    case Writer::Instructor:
-        return who == Writer::Instructor;
+    case Writer::Nobody: return false;
+    case Writer::Student: return who == Writer::Student || who == Writer::Instructor;
+    case Writer::Instructor: return who == Writer::Instructor;
     }
     return false;
 }

@@ -6,40 +6,26 @@ namespace deltalab::core {
 
 const char* toString(ReplayState state) {
     switch (state) {
-    case ReplayState::Idle:
-        return "idle";
-    case ReplayState::Running:
-        return "running";
-    case ReplayState::Pausing:
-        return "pausing";
-    case ReplayState::Paused:
-        return "paused";
-    case ReplayState::LinkLost:
-        return "link lost";
-    case ReplayState::Finished:
-        return "finished";
-    case ReplayState::Stopped:
-        return "stopped";
-    case ReplayState::Failed:
-        return "failed";
+    case ReplayState::Idle: return "idle";
+    case ReplayState::Running: return "running";
+    case ReplayState::Pausing: return "pausing";
+    case ReplayState::Paused: return "paused";
+    case ReplayState::LinkLost: return "link lost";
+    case ReplayState::Finished: return "finished";
+    case ReplayState::Stopped: return "stopped";
+    case ReplayState::Failed: return "failed";
     }
     return "?";
 }
 
 const char* toString(ReplayResult result) {
     switch (result) {
-    case ReplayResult::Ok:
-        return "ok";
-    case ReplayResult::InvalidState:
-        return "not possible in this state";
-    case ReplayResult::LinkDown:
-        return "the link is down";
-    case ReplayResult::EmptyList:
-        return "the point list is empty";
-    case ReplayResult::InvalidPoint:
-        return "a point is not usable";
-    case ReplayResult::Busy:
-        return "another source moves the robot";
+    case ReplayResult::Ok: return "ok";
+    case ReplayResult::InvalidState: return "not possible in this state";
+    case ReplayResult::LinkDown: return "the link is down";
+    case ReplayResult::EmptyList: return "the point list is empty";
+    case ReplayResult::InvalidPoint: return "a point is not usable";
+    case ReplayResult::Busy: return "another source moves the robot";
     }
     return "?";
 }
@@ -55,26 +41,16 @@ std::string ReplayEvent::describe() const {
     const std::string rowText =
         "row " + std::to_string(row + 1) + " of " + std::to_string(rowCount);
     switch (type) {
-    case ReplayEventType::PointSent:
-        return prefix + rowText + " sent";
-    case ReplayEventType::PointAccepted:
-        return prefix + rowText + " accepted";
-    case ReplayEventType::PointReached:
-        return prefix + rowText + " reached";
-    case ReplayEventType::Paused:
-        return prefix + "paused at " + rowText;
-    case ReplayEventType::Resumed:
-        return prefix + "resumed at " + rowText;
-    case ReplayEventType::LinkLost:
-        return prefix + "link lost at " + rowText;
-    case ReplayEventType::LinkRestored:
-        return prefix + "link restored at " + rowText;
-    case ReplayEventType::Finished:
-        return "replay finished";
-    case ReplayEventType::Stopped:
-        return prefix + "stopped at " + rowText;
-    case ReplayEventType::Failed:
-        return "replay failed: " + message;
+    case ReplayEventType::PointSent: return prefix + rowText + " sent";
+    case ReplayEventType::PointAccepted: return prefix + rowText + " accepted";
+    case ReplayEventType::PointReached: return prefix + rowText + " reached";
+    case ReplayEventType::Paused: return prefix + "paused at " + rowText;
+    case ReplayEventType::Resumed: return prefix + "resumed at " + rowText;
+    case ReplayEventType::LinkLost: return prefix + "link lost at " + rowText;
+    case ReplayEventType::LinkRestored: return prefix + "link restored at " + rowText;
+    case ReplayEventType::Finished: return "replay finished";
+    case ReplayEventType::Stopped: return prefix + "stopped at " + rowText;
+    case ReplayEventType::Failed: return "replay failed: " + message;
     }
     return {};
 }
@@ -148,15 +124,13 @@ ReplayResult ReplayEngine::pause() {
     case ReplayState::LinkLost:
         m_userPaused = true; // no automatic resume once the link is back
         return ReplayResult::Ok;
-    default:
-        return ReplayResult::InvalidState;
+    default: return ReplayResult::InvalidState;
     }
 }
 
 ReplayResult ReplayEngine::resume() {
     switch (m_state) {
-    case ReplayState::Running:
-        return ReplayResult::Ok;
+    case ReplayState::Running: return ReplayResult::Ok;
     case ReplayState::Pausing:
         m_userPaused = false;
         m_state = ReplayState::Running;
@@ -173,10 +147,8 @@ ReplayResult ReplayEngine::resume() {
         scheduleCurrentRow();
         settle();
         return ReplayResult::Ok;
-    case ReplayState::LinkLost:
-        return ReplayResult::LinkDown;
-    default:
-        return ReplayResult::InvalidState;
+    case ReplayState::LinkLost: return ReplayResult::LinkDown;
+    default: return ReplayResult::InvalidState;
     }
 }
 
@@ -237,8 +209,7 @@ void ReplayEngine::onLinkLost() {
         notify(ReplayEventType::LinkLost);
         settle();
         break;
-    default:
-        break;
+    default: break;
     }
 }
 

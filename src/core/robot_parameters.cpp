@@ -9,10 +9,8 @@ namespace deltalab::core {
 std::string ParameterCheck::describe() const {
     std::ostringstream why;
     switch (error) {
-    case ParameterError::None:
-        break;
-    case ParameterError::Geometry:
-        return geometry.message;
+    case ParameterError::None: break;
+    case ParameterError::Geometry: return geometry.message;
     case ParameterError::OutOfRange:
         why << row->label() << (*row->unit ? std::string(" [") + row->unit + "]" : std::string())
             << " must be " << row->limits.describe() << " (got " << value << ")";
@@ -29,9 +27,7 @@ std::string ParameterCheck::describe() const {
     case ParameterError::NotAParameter:
         why << "holding " << address << " is not a parameter of the robot";
         break;
-    case ParameterError::NotWritable:
-        why << row->label() << " is not writable here";
-        break;
+    case ParameterError::NotWritable: why << row->label() << " is not writable here"; break;
     case ParameterError::ValueRefused:
         why << row->label() << " must be " << row->limits.describe();
         break;

@@ -32,16 +32,12 @@ TextFileRead failed(TextFileStatus status, std::string reason = {}) {
 
 std::string TextFileRead::describe(std::size_t maxBytes) const {
     switch (status) {
-    case TextFileStatus::Ok:
-        return {};
-    case TextFileStatus::CannotOpen:
-        return "cannot open: " + reason;
-    case TextFileStatus::NotRegularFile:
-        return "not a regular file";
+    case TextFileStatus::Ok: return {};
+    case TextFileStatus::CannotOpen: return "cannot open: " + reason;
+    case TextFileStatus::NotRegularFile: return "not a regular file";
     case TextFileStatus::TooLarge:
         return "the file is larger than " + std::to_string(maxBytes) + " bytes";
-    case TextFileStatus::ReadFailed:
-        return "cannot read the file: " + reason;
+    case TextFileStatus::ReadFailed: return "cannot read the file: " + reason;
     }
     return {};
 }

@@ -26,23 +26,17 @@ constexpr int kGroupCount = 2;
 /// registers, which have no upper bound.
 int ioCount(RefKind kind) {
     switch (kind) {
-    case RefKind::RI:
-        return 1; // the effector sensor is the only robot input
-    case RefKind::DI:
-        return regs::kDigitalInputCount;
-    case RefKind::RO:
-        return regs::kRobotOutputCount;
-    case RefKind::DO:
-        return regs::kDigitalOutputCount;
+    case RefKind::RI: return 1; // the effector sensor is the only robot input
+    case RefKind::DI: return regs::kDigitalInputCount;
+    case RefKind::RO: return regs::kRobotOutputCount;
+    case RefKind::DO: return regs::kDigitalOutputCount;
     case RefKind::GI:
-    case RefKind::GO:
-        return kGroupCount;
+    case RefKind::GO: return kGroupCount;
     case RefKind::R:
     case RefKind::PR:
     case RefKind::F:
     case RefKind::AR:
-    case RefKind::TIMER:
-        return 0;
+    case RefKind::TIMER: return 0;
     }
     return 0;
 }

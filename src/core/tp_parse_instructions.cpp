@@ -41,53 +41,28 @@ bool LineParser::parseStatement(Statement* s) {
     m_lx.next();
     // Every word of the table is listed: a new word must say here whether it starts a statement.
     switch (*t.word) {
-    case Word::LBL:
-        return parseLabel(s);
-    case Word::JMP:
-        return parseJump(s);
-    case Word::CALL:
-        return parseCall(s);
-    case Word::END:
-        s->instruction = ins::End{};
-        return true;
-    case Word::ABORT:
-        s->instruction = ins::Abort{};
-        return true;
-    case Word::PAUSE:
-        s->instruction = ins::Pause{};
-        return true;
-    case Word::ENDFOR:
-        s->instruction = ins::EndFor{};
-        return true;
-    case Word::ENDIF:
-        s->instruction = ins::EndIf{};
-        return true;
+    case Word::LBL: return parseLabel(s);
+    case Word::JMP: return parseJump(s);
+    case Word::CALL: return parseCall(s);
+    case Word::END: s->instruction = ins::End{}; return true;
+    case Word::ABORT: s->instruction = ins::Abort{}; return true;
+    case Word::PAUSE: s->instruction = ins::Pause{}; return true;
+    case Word::ENDFOR: s->instruction = ins::EndFor{}; return true;
+    case Word::ENDIF: s->instruction = ins::EndIf{}; return true;
     case Word::PAYLOAD:
-    case Word::UALM:
-        return parseIndexStatement(s, *t.word);
-    case Word::SKIP:
-        return parseSkip(s);
-    case Word::MESSAGE:
-        return parseMessage(s);
-    case Word::J:
-        return parseMotion(s, MotionType::Joint);
-    case Word::L:
-        return parseMotion(s, MotionType::Linear);
+    case Word::UALM: return parseIndexStatement(s, *t.word);
+    case Word::SKIP: return parseSkip(s);
+    case Word::MESSAGE: return parseMessage(s);
+    case Word::J: return parseMotion(s, MotionType::Joint);
+    case Word::L: return parseMotion(s, MotionType::Linear);
     case Word::UFRAME_NUM:
-    case Word::UTOOL_NUM:
-        return parseFrame(s, *t.word);
-    case Word::OVERRIDE:
-        return parseOverride(s);
-    case Word::IF:
-        return parseIfAction(s);
-    case Word::SELECT:
-        return parseSelect(s);
-    case Word::ELSE:
-        return parseElse(s);
-    case Word::FOR:
-        return parseFor(s);
-    case Word::WAIT:
-        return parseWait(s);
+    case Word::UTOOL_NUM: return parseFrame(s, *t.word);
+    case Word::OVERRIDE: return parseOverride(s);
+    case Word::IF: return parseIfAction(s);
+    case Word::SELECT: return parseSelect(s);
+    case Word::ELSE: return parseElse(s);
+    case Word::FOR: return parseFor(s);
+    case Word::WAIT: return parseWait(s);
     case Word::R:
     case Word::PR:
     case Word::RI:
@@ -98,8 +73,7 @@ bool LineParser::parseStatement(Statement* s) {
     case Word::GI:
     case Word::GO:
     case Word::AR:
-    case Word::TIMER:
-        return parseRegisterStatement(s, *t.word, t);
+    case Word::TIMER: return parseRegisterStatement(s, *t.word, t);
     case Word::P:
     case Word::TO:
     case Word::DOWNTO:
@@ -484,20 +458,14 @@ bool LineParser::parseRegisterStatement(Statement* s, Word which, const Token& t
     case RefKind::RO:
     case RefKind::DO:
     case RefKind::F:
-    case RefKind::GO:
-        return parseOutput(s, ref);
+    case RefKind::GO: return parseOutput(s, ref);
     case RefKind::RI:
     case RefKind::DI:
-    case RefKind::GI:
-        return fail(t.pos, upper(t.text) + " is an input: it cannot be assigned");
-    case RefKind::AR:
-        return fail(t.pos, "AR is an argument of the CALL: it cannot be assigned");
-    case RefKind::TIMER:
-        return parseTimer(s);
-    case RefKind::R:
-        return parseRegisterAssign(s);
-    case RefKind::PR:
-        return parsePosRegAssign(s);
+    case RefKind::GI: return fail(t.pos, upper(t.text) + " is an input: it cannot be assigned");
+    case RefKind::AR: return fail(t.pos, "AR is an argument of the CALL: it cannot be assigned");
+    case RefKind::TIMER: return parseTimer(s);
+    case RefKind::R: return parseRegisterAssign(s);
+    case RefKind::PR: return parsePosRegAssign(s);
     }
     return false;
 }

@@ -54,10 +54,8 @@ std::string TpPrinter::number(double value) {
 
 std::string TpPrinter::expression(const Expr& e) {
     switch (e.kind) {
-    case ExprKind::Number:
-        return number(e.number);
-    case ExprKind::OnOff:
-        return word(e.number != 0 ? Word::ON : Word::OFF);
+    case ExprKind::Number: return number(e.number);
+    case ExprKind::OnOff: return word(e.number != 0 ? Word::ON : Word::OFF);
     case ExprKind::Ref: {
         std::string s = std::string(toString(e.ref)) + "[" + std::to_string(e.index);
         if (e.ref == RefKind::PR) {
@@ -68,10 +66,8 @@ std::string TpPrinter::expression(const Expr& e) {
         }
         return s + "]";
     }
-    case ExprKind::Paren:
-        return "(" + expression(e.operands[0]) + ")";
-    case ExprKind::Negate:
-        return "-" + expression(e.operands[0]);
+    case ExprKind::Paren: return "(" + expression(e.operands[0]) + ")";
+    case ExprKind::Negate: return "-" + expression(e.operands[0]);
     case ExprKind::Not:
         return e.bang ? "!" + expression(e.operands[0])
                       : word(Word::NOT) + " " + expression(e.operands[0]);
@@ -146,15 +142,12 @@ struct InstructionPrinter {
     std::string operator()(const ins::Output& o) const {
         std::string text = bracket(toString(o.io), o.index, o.name) + "=";
         switch (o.value) {
-        case OutputValue::On:
-            return text + word(Word::ON);
-        case OutputValue::Off:
-            return text + word(Word::OFF);
+        case OutputValue::On: return text + word(Word::ON);
+        case OutputValue::Off: return text + word(Word::OFF);
         case OutputValue::Pulse:
             return text + word(Word::PULSE) +
                    (o.pulseS ? "," + TpPrinter::number(*o.pulseS) + "sec" : "");
-        case OutputValue::Expression:
-            return text + TpPrinter::expression(o.expr);
+        case OutputValue::Expression: return text + TpPrinter::expression(o.expr);
         }
         return text;
     }
@@ -164,14 +157,10 @@ struct InstructionPrinter {
     std::string operator()(const ins::PosRegAssign& a) const {
         std::string text = bracket(word(Word::PR), a.index, a.name) + "=";
         switch (a.source) {
-        case PosRegSource::Lpos:
-            return text + word(Word::LPOS);
-        case PosRegSource::Jpos:
-            return text + word(Word::JPOS);
-        case PosRegSource::P:
-            return text + bracket(word(Word::P), a.sourceIndex, {});
-        case PosRegSource::PR:
-            return text + bracket(word(Word::PR), a.sourceIndex, {});
+        case PosRegSource::Lpos: return text + word(Word::LPOS);
+        case PosRegSource::Jpos: return text + word(Word::JPOS);
+        case PosRegSource::P: return text + bracket(word(Word::P), a.sourceIndex, {});
+        case PosRegSource::PR: return text + bracket(word(Word::PR), a.sourceIndex, {});
         }
         return text;
     }

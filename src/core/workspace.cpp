@@ -79,8 +79,7 @@ double finestCellWithinLimit(const Eigen::AlignedBox3d& box, double cellMm) {
 std::string WorkspaceSample::describe() const {
     char buffer[200];
     switch (status) {
-    case WorkspaceStatus::Ok:
-        return {};
+    case WorkspaceStatus::Ok: return {};
     case WorkspaceStatus::InvalidGeometry:
         return "the dimensions make no robot (or the cell is not > 0 mm)";
     case WorkspaceStatus::NothingReachable:

@@ -4,14 +4,10 @@ namespace deltalab::link {
 
 QString describe(MotionSource source) {
     switch (source) {
-    case MotionSource::None:
-        return {};
-    case MotionSource::Jog:
-        return QStringLiteral("a jog");
-    case MotionSource::Replay:
-        return QStringLiteral("the replay");
-    case MotionSource::Program:
-        return QStringLiteral("a program");
+    case MotionSource::None: return {};
+    case MotionSource::Jog: return QStringLiteral("a jog");
+    case MotionSource::Replay: return QStringLiteral("the replay");
+    case MotionSource::Program: return QStringLiteral("a program");
     }
     return {};
 }

@@ -258,10 +258,8 @@ bool ProgramDriver::readSignal(core::IoSignal signal, int index) const {
     }
     const auto i = static_cast<std::size_t>(index - 1);
     switch (signal) {
-    case core::IoSignal::RI:
-        return index == 1 && f.sensor;
-    case core::IoSignal::DI:
-        return i < f.digitalInputs.size() && f.digitalInputs[i];
+    case core::IoSignal::RI: return index == 1 && f.sensor;
+    case core::IoSignal::DI: return i < f.digitalInputs.size() && f.digitalInputs[i];
     case core::IoSignal::RO:
     case core::IoSignal::DO: {
         const auto written = m_writtenCoils.find(coilAddress(signal, index));
@@ -353,9 +351,7 @@ void ProgramDriver::onRunnerEvent(const RunEvent& e) {
             withLine(m_runner->error()));
         return;
     }
-    default:
-        emit programEvent(e);
-        return;
+    default: emit programEvent(e); return;
     }
 }
 

@@ -114,9 +114,7 @@ void ReplayDriver::onEngineEvent(const core::ReplayEvent& e) {
         }
         break;
     case ReplayEventType::PointReached:
-    case ReplayEventType::Paused:
-        m_pointTimer.stop();
-        break;
+    case ReplayEventType::Paused: m_pointTimer.stop(); break;
     case ReplayEventType::LinkLost:
         // The wait for the point becomes a wait for the link, with the whole timeout again:
         // a dropped link pauses the replay; only one that stays away that long ends it.
@@ -125,8 +123,7 @@ void ReplayDriver::onEngineEvent(const core::ReplayEvent& e) {
             m_pointTimer.start(m_pointTimeoutMs);
         }
         break;
-    default:
-        break;
+    default: break;
     }
     if (e.type == ReplayEventType::Finished || e.type == ReplayEventType::Stopped ||
         e.type == ReplayEventType::Failed) {
@@ -156,8 +153,7 @@ void ReplayDriver::onEngineEvent(const core::ReplayEvent& e) {
         m_pointTimer.stop();
         emit replayEnded(false, QString::fromStdString(e.message));
         break;
-    default:
-        break;
+    default: break;
     }
 }
 

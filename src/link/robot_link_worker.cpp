@@ -35,16 +35,11 @@ constexpr int kExceptionServerBusy = 6;
 
 int functionCode(QModbusDataUnit::RegisterType type, qsizetype count, bool write) {
     switch (type) {
-    case QModbusDataUnit::Coils:
-        return write ? (count == 1 ? 5 : 15) : 1;
-    case QModbusDataUnit::DiscreteInputs:
-        return 2;
-    case QModbusDataUnit::HoldingRegisters:
-        return write ? (count == 1 ? 6 : 16) : 3;
-    case QModbusDataUnit::InputRegisters:
-        return 4;
-    default:
-        return 0;
+    case QModbusDataUnit::Coils: return write ? (count == 1 ? 5 : 15) : 1;
+    case QModbusDataUnit::DiscreteInputs: return 2;
+    case QModbusDataUnit::HoldingRegisters: return write ? (count == 1 ? 6 : 16) : 3;
+    case QModbusDataUnit::InputRegisters: return 4;
+    default: return 0;
     }
 }
 
@@ -77,24 +72,15 @@ QString exceptionSentence(int code) {
 
 QString modbusExceptionName(int code) {
     switch (code) {
-    case 1:
-        return QStringLiteral("illegal function");
-    case 2:
-        return QStringLiteral("illegal data address");
-    case 3:
-        return QStringLiteral("illegal data value");
-    case 4:
-        return QStringLiteral("server device failure");
-    case 5:
-        return QStringLiteral("acknowledge");
-    case 6:
-        return QStringLiteral("server busy");
-    case 10:
-        return QStringLiteral("gateway path unavailable");
-    case 11:
-        return QStringLiteral("gateway target failed to respond");
-    default:
-        return {};
+    case 1: return QStringLiteral("illegal function");
+    case 2: return QStringLiteral("illegal data address");
+    case 3: return QStringLiteral("illegal data value");
+    case 4: return QStringLiteral("server device failure");
+    case 5: return QStringLiteral("acknowledge");
+    case 6: return QStringLiteral("server busy");
+    case 10: return QStringLiteral("gateway path unavailable");
+    case 11: return QStringLiteral("gateway target failed to respond");
+    default: return {};
     }
 }
 
@@ -104,16 +90,11 @@ QString attemptReason(const LinkSettings& settings) {
 
 const char* toString(LinkState state) {
     switch (state) {
-    case LinkState::Disconnected:
-        return "disconnected";
-    case LinkState::Connecting:
-        return "connecting";
-    case LinkState::Connected:
-        return "connected";
-    case LinkState::Reconnecting:
-        return "reconnecting";
-    case LinkState::Error:
-        return "error";
+    case LinkState::Disconnected: return "disconnected";
+    case LinkState::Connecting: return "connecting";
+    case LinkState::Connected: return "connected";
+    case LinkState::Reconnecting: return "reconnecting";
+    case LinkState::Error: return "error";
     }
     return "unknown";
 }
@@ -434,15 +415,9 @@ void RobotLinkWorker::failCommand(const Command& c, const QString& reason) {
     switch (c.kind) {
     case Command::Kind::Target:
         break; // its sender learns of the drop from stateChanged and decides
-    case Command::Kind::Coil:
-        emit coilWritten(c.address, c.on, false, reason, c.id);
-        break;
-    case Command::Kind::WriteHolding:
-        emit holdingRegistersWritten(c.id, false, 0, reason);
-        break;
-    case Command::Kind::ReadHolding:
-        emit holdingRegistersRead(c.id, {}, false, reason);
-        break;
+    case Command::Kind::Coil: emit coilWritten(c.address, c.on, false, reason, c.id); break;
+    case Command::Kind::WriteHolding: emit holdingRegistersWritten(c.id, false, 0, reason); break;
+    case Command::Kind::ReadHolding: emit holdingRegistersRead(c.id, {}, false, reason); break;
     }
 }
 
@@ -556,17 +531,14 @@ void RobotLinkWorker::issueRead(RequestKind kind) {
               false);
         break;
     case RequestKind::ReadPose:
-    case RequestKind::ReadBack:
-        issue(kind, poseUnit(), false);
-        break;
+    case RequestKind::ReadBack: issue(kind, poseUnit(), false); break;
     case RequestKind::ReadGeometry: {
         const regs::Span span = regs::geometrySpan();
         issue(kind, QModbusDataUnit(QModbusDataUnit::HoldingRegisters, span.first, span.count),
               false);
         break;
     }
-    default:
-        break;
+    default: break;
     }
 }
 
@@ -740,9 +712,7 @@ void RobotLinkWorker::finishInFlight(QModbusReply* reply, bool timedOut) {
         case RequestKind::WriteHolding:
             emit holdingRegistersWritten(f.command->id, true, 0, {});
             break;
-        default:
-            handleRead(f, result);
-            break;
+        default: handleRead(f, result); break;
         }
     } else {
         handleRequestFailure(f, reply,
@@ -771,26 +741,18 @@ QString RobotLinkWorker::describeFailure(const InFlight& f, QModbusReply* reply,
     case RequestKind::Detect:
         what = QStringLiteral("the map detection (FC04 input %1)").arg(span);
         break;
-    case RequestKind::WriteTarget:
-        what = QStringLiteral("the move (holding %1)").arg(span);
-        break;
-    case RequestKind::WriteCoil:
-        what = QStringLiteral("the write of coil %1").arg(span);
-        break;
+    case RequestKind::WriteTarget: what = QStringLiteral("the move (holding %1)").arg(span); break;
+    case RequestKind::WriteCoil: what = QStringLiteral("the write of coil %1").arg(span); break;
     case RequestKind::ReadInputs:
         what = QStringLiteral("the status read (FC04 input %1)").arg(span);
         break;
-    case RequestKind::ReadCoils:
-        what = QStringLiteral("the coil read (FC01 %1)").arg(span);
-        break;
+    case RequestKind::ReadCoils: what = QStringLiteral("the coil read (FC01 %1)").arg(span); break;
     case RequestKind::ReadDiscrete:
         what = QStringLiteral("the input read (FC02 %1)").arg(span);
         break;
     case RequestKind::ReadPose:
     case RequestKind::ReadBack:
-    case RequestKind::ReadHolding:
-        what = QStringLiteral("the read of holding %1").arg(span);
-        break;
+    case RequestKind::ReadHolding: what = QStringLiteral("the read of holding %1").arg(span); break;
     case RequestKind::ReadGeometry:
         what = QStringLiteral("the read of the robot's dimensions (holding %1)").arg(span);
         break;
@@ -1210,9 +1172,7 @@ void RobotLinkWorker::handleRead(const InFlight& f, const QModbusDataUnit& resul
         break;
     }
     case RequestKind::ReadCoils: {
-        auto coil = [&](int a) {
-            return result.value(a) != 0;
-        };
+        auto coil = [&](int a) { return result.value(a) != 0; };
         m_feedback.support = m_support;
         m_feedback.effectorOn = coil(regs::kCoilEffector);
         m_feedback.reached = coil(regs::kCoilReached);
@@ -1248,8 +1208,7 @@ void RobotLinkWorker::handleRead(const InFlight& f, const QModbusDataUnit& resul
         m_feedback.timestampMs = nowMs();
         emit feedbackReceived(m_feedback);
         break;
-    default:
-        break;
+    default: break;
     }
 }
 

@@ -246,12 +246,9 @@ std::vector<std::uint8_t> wrapAdu(const std::uint8_t* frame, const std::vector<s
 
 const char* toString(FrameError error) {
     switch (error) {
-    case FrameError::None:
-        return "none";
-    case FrameError::BadProtocolId:
-        return "MBAP protocol id is not 0";
-    case FrameError::BadLength:
-        return "MBAP length outside 2…254";
+    case FrameError::None: return "none";
+    case FrameError::BadProtocolId: return "MBAP protocol id is not 0";
+    case FrameError::BadLength: return "MBAP length outside 2…254";
     }
     return "unknown";
 }
@@ -291,13 +288,11 @@ bool writesData(std::uint8_t functionCode) {
     case FunctionCode::WriteSingleRegister:
     case FunctionCode::WriteMultipleCoils:
     case FunctionCode::WriteMultipleRegisters:
-    case FunctionCode::ReadWriteMultipleRegisters:
-        return true;
+    case FunctionCode::ReadWriteMultipleRegisters: return true;
     case FunctionCode::ReadCoils:
     case FunctionCode::ReadDiscreteInputs:
     case FunctionCode::ReadHoldingRegisters:
-    case FunctionCode::ReadInputRegisters:
-        return false;
+    case FunctionCode::ReadInputRegisters: return false;
     }
     return false;
 }
@@ -313,21 +308,14 @@ std::vector<std::uint8_t> answerPdu(DataModel& model, const std::uint8_t* pdu, s
     }
     switch (static_cast<FunctionCode>(pdu[0])) {
     case FunctionCode::ReadCoils:
-    case FunctionCode::ReadDiscreteInputs:
-        return readBits(model, pdu, size);
+    case FunctionCode::ReadDiscreteInputs: return readBits(model, pdu, size);
     case FunctionCode::ReadHoldingRegisters:
-    case FunctionCode::ReadInputRegisters:
-        return readRegisters(model, pdu, size);
-    case FunctionCode::WriteSingleCoil:
-        return writeSingleCoil(model, pdu, size);
-    case FunctionCode::WriteSingleRegister:
-        return writeSingleRegister(model, pdu, size);
-    case FunctionCode::WriteMultipleCoils:
-        return writeMultipleCoils(model, pdu, size);
-    case FunctionCode::WriteMultipleRegisters:
-        return writeMultipleRegisters(model, pdu, size);
-    case FunctionCode::ReadWriteMultipleRegisters:
-        return readWriteRegisters(model, pdu, size);
+    case FunctionCode::ReadInputRegisters: return readRegisters(model, pdu, size);
+    case FunctionCode::WriteSingleCoil: return writeSingleCoil(model, pdu, size);
+    case FunctionCode::WriteSingleRegister: return writeSingleRegister(model, pdu, size);
+    case FunctionCode::WriteMultipleCoils: return writeMultipleCoils(model, pdu, size);
+    case FunctionCode::WriteMultipleRegisters: return writeMultipleRegisters(model, pdu, size);
+    case FunctionCode::ReadWriteMultipleRegisters: return readWriteRegisters(model, pdu, size);
     }
     // Everything else — including FC08 diagnostics, which could restart a server — is refused.
     return exceptionPdu(pdu[0], ExceptionCode::IllegalFunction);

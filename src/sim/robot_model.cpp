@@ -483,15 +483,9 @@ void RobotModel::updateOutputsAndReached() {
         }
     }
     switch (m_p.faults.stuckSensor) {
-    case ModelFaults::StuckSensor::None:
-        m_sensor = seen;
-        break;
-    case ModelFaults::StuckSensor::StuckOff:
-        m_sensor = false;
-        break;
-    case ModelFaults::StuckSensor::StuckOn:
-        m_sensor = true;
-        break;
+    case ModelFaults::StuckSensor::None: m_sensor = seen; break;
+    case ModelFaults::StuckSensor::StuckOff: m_sensor = false; break;
+    case ModelFaults::StuckSensor::StuckOn: m_sensor = true; break;
     }
 }
 

@@ -102,18 +102,12 @@ ExceptionCode RobotRegisters::readDiscreteInputs(std::uint16_t address, std::uin
 
 double RobotRegisters::serverValue(std::uint16_t address) const {
     switch (address) {
-    case regs::kParFaultDropAfter:
-        return m_transport.dropAfterRequests;
-    case regs::kParFaultDelayMs:
-        return m_transport.replyDelayMs;
-    case regs::kParFaultExceptionPermille:
-        return m_transport.exceptionFraction * 1000.0;
-    case regs::kParFaultExceptionCode:
-        return m_transport.exceptionCode;
-    case regs::kParTimeFactor:
-        return m_timeFactor;
-    default:
-        return 0;
+    case regs::kParFaultDropAfter: return m_transport.dropAfterRequests;
+    case regs::kParFaultDelayMs: return m_transport.replyDelayMs;
+    case regs::kParFaultExceptionPermille: return m_transport.exceptionFraction * 1000.0;
+    case regs::kParFaultExceptionCode: return m_transport.exceptionCode;
+    case regs::kParTimeFactor: return m_timeFactor;
+    default: return 0;
     }
 }
 
@@ -228,9 +222,7 @@ ExceptionCode RobotRegisters::writeMoveBlock(std::uint16_t address,
     for (unsigned a = begin; a < end; ++a) {
         image[a] = values[a - begin];
     }
-    auto touches = [&](unsigned from, unsigned to) {
-        return begin < to && end > from;
-    };
+    auto touches = [&](unsigned from, unsigned to) { return begin < to && end > from; };
     std::array<double, 3> target{};
     std::array<double, 3> speeds{};
     for (int k = 0; k < 3; ++k) {

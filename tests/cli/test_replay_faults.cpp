@@ -188,38 +188,15 @@ TEST_F(DeltactlReplayFaults, ReachesEveryPointInOrderThroughEveryFault) {
     bool robotRestarted = true;
     // deltactl's link: 500 ms per request, 3 timeouts in a row drop the connection.
     const std::map<int, std::function<void()>> schedule = {
-        {2,
-         [&] {
-             proxy->armFault(Fault::Exception, 1, true, 6);
-         }},
-        {4,
-         [&] {
-             proxy->armFault(Fault::Exception, 2, true, 4);
-         }},
-        {6,
-         [&] {
-             proxy->armFault(Fault::Exception, 3, false, 4);
-         }},
-        {8,
-         [&] {
-             proxy->armFault(Fault::Truncate, 1, true);
-         }},
-        {10,
-         [&] {
-             proxy->armFault(Fault::TruncateAndClose, 1, true);
-         }},
-        {12,
-         [&] {
-             proxy->armFault(Fault::Oversized, 1, true);
-         }},
-        {14,
-         [&] {
-             proxy->armFault(Fault::TrailingGarbage, 1, true);
-         }},
+        {2, [&] { proxy->armFault(Fault::Exception, 1, true, 6); }},
+        {4, [&] { proxy->armFault(Fault::Exception, 2, true, 4); }},
+        {6, [&] { proxy->armFault(Fault::Exception, 3, false, 4); }},
+        {8, [&] { proxy->armFault(Fault::Truncate, 1, true); }},
+        {10, [&] { proxy->armFault(Fault::TruncateAndClose, 1, true); }},
+        {12, [&] { proxy->armFault(Fault::Oversized, 1, true); }},
+        {14, [&] { proxy->armFault(Fault::TrailingGarbage, 1, true); }},
         {15,
-         [&] {
-             QTimer::singleShot(0, proxy.get(), [&] { proxy->armFault(Fault::Truncate, 1); });
-         }},
+         [&] { QTimer::singleShot(0, proxy.get(), [&] { proxy->armFault(Fault::Truncate, 1); }); }},
         {17,
          [&] {
              proxy->setReplyDelay(250);

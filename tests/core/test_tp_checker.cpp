@@ -15,9 +15,7 @@ std::vector<Problem> checkText(const std::string& text) {
     const PointList points = twoPoints();
     CheckOptions options;
     options.points = &points;
-    options.programExists = [](const std::string& name) {
-        return name == "GRIP";
-    };
+    options.programExists = [](const std::string& name) { return name == "GRIP"; };
     return TpChecker::check(TpParser::parse(text), options);
 }
 

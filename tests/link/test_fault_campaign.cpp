@@ -173,34 +173,13 @@ TEST(FaultCampaign, GuiReplayReachesEveryPointInOrderThroughEveryFault) {
     // The schedule: when a row's target is first seen on the wire, its fault is switched on.
     bool deltasimRestarted = true;
     const std::map<int, std::function<void()>> schedule = {
-        {2,
-         [&] {
-             proxy.armFault(Fault::Exception, 1, true, 6);
-         }}, // busy, this target
-        {4,
-         [&] {
-             proxy.armFault(Fault::Exception, 2, true, 4);
-         }}, // failure, and the retry
-        {6,
-         [&] {
-             proxy.armFault(Fault::Exception, 3, false, 4);
-         }}, // failure, reads too
-        {8,
-         [&] {
-             proxy.armFault(Fault::Truncate, 1, true);
-         }}, // half, then silence
-        {10,
-         [&] {
-             proxy.armFault(Fault::TruncateAndClose, 1, true);
-         }},
-        {12,
-         [&] {
-             proxy.armFault(Fault::Oversized, 1, true);
-         }},
-        {14,
-         [&] {
-             proxy.armFault(Fault::TrailingGarbage, 1, true);
-         }},
+        {2, [&] { proxy.armFault(Fault::Exception, 1, true, 6); }},  // busy, this target
+        {4, [&] { proxy.armFault(Fault::Exception, 2, true, 4); }},  // failure, and the retry
+        {6, [&] { proxy.armFault(Fault::Exception, 3, false, 4); }}, // failure, reads too
+        {8, [&] { proxy.armFault(Fault::Truncate, 1, true); }},      // half, then silence
+        {10, [&] { proxy.armFault(Fault::TruncateAndClose, 1, true); }},
+        {12, [&] { proxy.armFault(Fault::Oversized, 1, true); }},
+        {14, [&] { proxy.armFault(Fault::TrailingGarbage, 1, true); }},
         {15,
          [&] { // the next request after this target (a poll read): half a reply, then silence
              QTimer::singleShot(0, &proxy, [&] { proxy.armFault(Fault::Truncate, 1, false); });

@@ -135,12 +135,8 @@ std::vector<std::uint8_t> rawReceive(int fd, std::size_t size, int timeoutMs) {
 
 std::vector<std::uint8_t> readInputsFrame(std::uint16_t transaction, std::uint16_t address,
                                           std::uint16_t count) {
-    auto hi = [](unsigned v) {
-        return static_cast<std::uint8_t>((v >> 8) & 0xFFu);
-    };
-    auto lo = [](unsigned v) {
-        return static_cast<std::uint8_t>(v & 0xFFu);
-    };
+    auto hi = [](unsigned v) { return static_cast<std::uint8_t>((v >> 8) & 0xFFu); };
+    auto lo = [](unsigned v) { return static_cast<std::uint8_t>(v & 0xFFu); };
     return {hi(transaction), lo(transaction), 0,         0,        0, 6, 1, 0x04,
             hi(address),     lo(address),     hi(count), lo(count)};
 }

@@ -230,9 +230,7 @@ TEST(RobotRegisters, InputRegistersShowForwardKinematicsOfTheActualAngles) {
 TEST(RobotRegisters, ParameterBlockReadsDefaultsAndTakesNewGains) {
     RobotRegisters robot;
     const auto p = readRegs(robot, 0x03, regs::kHoldParameters, 102);
-    auto at = [&](std::uint16_t a) {
-        return floatAt(p, a - regs::kHoldParameters);
-    };
+    auto at = [&](std::uint16_t a) { return floatAt(p, a - regs::kHoldParameters); };
     EXPECT_FLOAT_EQ(at(regs::kParMotorKm), 0.115f);
     EXPECT_FLOAT_EQ(at(regs::kParMotorR), 2.3f);
     EXPECT_FLOAT_EQ(at(regs::kParGearRatio), 100.f);

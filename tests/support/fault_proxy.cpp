@@ -36,18 +36,12 @@ int frameLength(const QByteArray& buffer) {
 
 const char* toString(FaultProxy::Fault fault) {
     switch (fault) {
-    case FaultProxy::Fault::None:
-        return "none";
-    case FaultProxy::Fault::Exception:
-        return "exception";
-    case FaultProxy::Fault::Truncate:
-        return "truncate";
-    case FaultProxy::Fault::TruncateAndClose:
-        return "truncate and close";
-    case FaultProxy::Fault::Oversized:
-        return "oversized";
-    case FaultProxy::Fault::TrailingGarbage:
-        return "trailing garbage";
+    case FaultProxy::Fault::None: return "none";
+    case FaultProxy::Fault::Exception: return "exception";
+    case FaultProxy::Fault::Truncate: return "truncate";
+    case FaultProxy::Fault::TruncateAndClose: return "truncate and close";
+    case FaultProxy::Fault::Oversized: return "oversized";
+    case FaultProxy::Fault::TrailingGarbage: return "trailing garbage";
     }
     return "?";
 }
@@ -251,8 +245,7 @@ void FaultProxy::handleRequest(const std::shared_ptr<Pair>& pair, const QByteArr
             }
         }
         break;
-    default:
-        break;
+    default: break;
     }
     m_requests.push_back(r);
     const std::size_t index = m_requests.size() - 1;
@@ -350,9 +343,7 @@ void FaultProxy::onServerData(const std::shared_ptr<Pair>& pair) {
         case Fault::TrailingGarbage:
             sendToClient(pair, frame + QByteArray("\xde\xad\xbe\xef\x00\x01\x02", 7));
             break;
-        default:
-            sendToClient(pair, frame, false, requestIndex);
-            break;
+        default: sendToClient(pair, frame, false, requestIndex); break;
         }
     }
 }

@@ -1,7 +1,7 @@
 #pragma once
 
-/// QSettings keys and their defaults, in one place (docs/design.md §2.2 rule 8). Values are read where they
-/// are used, with the default from here; nothing is cached globally.
+/// QSettings keys and their defaults, in one place (docs/design.md §2.2 rule 8). Values are read
+/// where they are used, with the default from here; nothing is cached globally.
 
 #include <QString>
 

@@ -60,12 +60,9 @@ inline bool resolveUnsavedChanges(bool modified, const UnsavedChangesQuestion& a
         return true;
     }
     switch (ask(parent)) {
-    case QMessageBox::Save:
-        return save();
-    case QMessageBox::Discard:
-        return true;
-    default:
-        return false;
+    case QMessageBox::Save: return save();
+    case QMessageBox::Discard: return true;
+    default: return false;
     }
 }
 

@@ -23,7 +23,8 @@
 /// time [s] since the first sample after construction or Clear; actual and speed fields are
 /// empty for a robot that does not report actuals (original register block). Both exports go
 /// through a temporary file renamed into place (QSaveFile), so a failed export never leaves a
-/// half-written file. File choosers are injectable (a modal dialog blocks a test, docs/design.md §9).
+/// half-written file. File choosers are injectable (a modal dialog blocks a test, docs/design.md
+/// §9).
 ///
 /// Threading: GUI thread only; reacts to the link's queued signals and a timer, never waits.
 

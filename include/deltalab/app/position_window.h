@@ -1,11 +1,11 @@
 #pragma once
 
 /// PositionWindow: the pendant's Position subwindow (docs/design.md §1) — the taught-point
-/// table of the session (RobotSession::points()) with Open / Save / Save As (CSV of docs/design.md §6
-/// through core::PointCsv; Save As also offers the original tool's headerless format), Add / Delete
-/// / Move up / Move down / Touch up / Go to, and "Send": a non-blocking replay of the list through
-/// RobotSession::replay() with the current row highlighted, a progress bar, a "row k of n reached"
-/// status line, Pause / Resume / Stop and a loop count.
+/// table of the session (RobotSession::points()) with Open / Save / Save As (CSV of docs/design.md
+/// §6 through core::PointCsv; Save As also offers the original tool's headerless format), Add /
+/// Delete / Move up / Move down / Touch up / Go to, and "Send": a non-blocking replay of the list
+/// through RobotSession::replay() with the current row highlighted, a progress bar, a "row k of n
+/// reached" status line, Pause / Resume / Stop and a loop count.
 ///
 /// Threading: GUI thread only. Nothing here waits: the replay is core's state machine driven by
 /// the link's queued signals (link::ReplayDriver), and this window only reacts to its events.

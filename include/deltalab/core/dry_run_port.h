@@ -1,10 +1,10 @@
 #pragma once
 
-/// A ProgramRobotPort with no robot (docs/design.md §7; `deltactl run --dry-run`, the runner tests):
-/// every joint target is accepted at once and reached after the time its slowest joint needs at
-/// the commanded speed (or at once with Options::instant); outputs are acknowledged at once,
-/// stored and read back;
-/// inputs are set by the owner, now or at a scheduled time. Everything sent is logged.
+/// A ProgramRobotPort with no robot (docs/design.md §7; `deltactl run --dry-run`, the runner
+/// tests): every joint target is accepted at once and reached after the time its slowest joint
+/// needs at the commanded speed (or at once with Options::instant); outputs are acknowledged at
+/// once, stored and read back; inputs are set by the owner, now or at a scheduled time. Everything
+/// sent is logged.
 ///
 /// Drive it with the runner from one clock: `port.advance(t); runner.tick(t);` or use
 /// DryRunPort::run(). Events go to the attached runner, from inside the port calls when due at

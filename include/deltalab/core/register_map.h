@@ -153,32 +153,23 @@ inline std::array<std::uint16_t, 2> encodeFloat(float value, WordOrder order = W
     std::memcpy(&bits, &value, sizeof bits);
     const auto hi = static_cast<std::uint16_t>(bits >> 16);     // A B
     const auto lo = static_cast<std::uint16_t>(bits & 0xFFFFu); // C D
-    auto swap = [](std::uint16_t w) {
-        return static_cast<std::uint16_t>((w << 8) | (w >> 8));
-    };
+    auto swap = [](std::uint16_t w) { return static_cast<std::uint16_t>((w << 8) | (w >> 8)); };
     switch (order) {
-    case WordOrder::ABCD:
-        return {hi, lo};
-    case WordOrder::CDAB:
-        return {lo, hi};
-    case WordOrder::BADC:
-        return {swap(hi), swap(lo)};
-    case WordOrder::DCBA:
-        return {swap(lo), swap(hi)};
+    case WordOrder::ABCD: return {hi, lo};
+    case WordOrder::CDAB: return {lo, hi};
+    case WordOrder::BADC: return {swap(hi), swap(lo)};
+    case WordOrder::DCBA: return {swap(lo), swap(hi)};
     }
     return {hi, lo};
 }
 
 /// The float held by registers r0 (lower address) and r1 in `order`.
 inline float decodeFloat(std::uint16_t r0, std::uint16_t r1, WordOrder order = WordOrder::ABCD) {
-    auto swap = [](std::uint16_t w) {
-        return static_cast<std::uint16_t>((w << 8) | (w >> 8));
-    };
+    auto swap = [](std::uint16_t w) { return static_cast<std::uint16_t>((w << 8) | (w >> 8)); };
     std::uint16_t hi = r0;
     std::uint16_t lo = r1;
     switch (order) {
-    case WordOrder::ABCD:
-        break;
+    case WordOrder::ABCD: break;
     case WordOrder::CDAB:
         hi = r1;
         lo = r0;

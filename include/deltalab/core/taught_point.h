@@ -1,9 +1,9 @@
 #pragma once
 
-/// One taught point of the Position table (docs/design.md §6): a label, three motor angles and three
-/// joint speed limits. The angles are the truth; x, y, z are derived from them through forward
-/// kinematics whenever they are shown (PointList::check) and are never stored, so a change of
-/// geometry cannot leave a stale position behind.
+/// One taught point of the Position table (docs/design.md §6): a label, three motor angles and
+/// three joint speed limits. The angles are the truth; x, y, z are derived from them through
+/// forward kinematics whenever they are shown (PointList::check) and are never stored, so a change
+/// of geometry cannot leave a stale position behind.
 
 #include <string>
 

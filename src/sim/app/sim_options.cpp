@@ -87,15 +87,12 @@ namespace {
 QString describe(const core::CommandLine& line) {
     const QString what = QString::fromStdString(line.offender());
     switch (line.problem()) {
-    case core::CommandLineProblem::None:
-        return {};
+    case core::CommandLineProblem::None: return {};
     case core::CommandLineProblem::UnknownOption:
     case core::CommandLineProblem::UnexpectedArgument:
         return "unknown argument '" + what + "' (see --help)";
-    case core::CommandLineProblem::FlagWithValue:
-        return what + " takes no value";
-    case core::CommandLineProblem::MissingValue:
-        return what + " needs a value";
+    case core::CommandLineProblem::FlagWithValue: return what + " takes no value";
+    case core::CommandLineProblem::MissingValue: return what + " needs a value";
     }
     return {};
 }
@@ -170,9 +167,7 @@ SimOptions parseSimOptions(const QStringList& arguments) {
         // Plain references, not a structured binding: C++17 lambdas cannot capture those.
         const QString& name = option.first;
         const QString& value = option.second;
-        auto bad = [&](const QString& what) {
-            o.error = name + " " + value + ": " + what;
-        };
+        auto bad = [&](const QString& what) { o.error = name + " " + value + ": " + what; };
         long long n = 0;
         double x = 0;
         if (name == "--bind") {
