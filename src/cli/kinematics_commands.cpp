@@ -80,36 +80,43 @@ std::string formatValue(double v) {
     return s;
 }
 
-int runFk(const Tokens& tokens, std::ostream& out, std::ostream& err) {
-    const TripleCommand c = parseTriple(tokens, kFkUsage, err);
+namespace {
+
+/// fk and ik: three numbers in, `solve` them, three numbers (`names`) out.
+template <typename Solve, typename Values>
+int runTriple(const Tokens& tokens, const char* usage, const char* const (&names)[3],
+              std::ostream& out, std::ostream& err, Solve solve, Values values) {
+    const TripleCommand c = parseTriple(tokens, usage, err);
     if (!c.ok) {
         return kExitBadInput;
     }
-    const core::FkResult r = c.kinematics->forward({c.v[0], c.v[1], c.v[2]});
+    const auto r = solve(*c.kinematics, Eigen::Vector3d(c.v[0], c.v[1], c.v[2]));
     if (!r.ok()) {
         err << "error: " << c.kinematics->describe(r) << "\n";
         return kExitBadInput;
     }
-    static const char* const kNames[3] = {"x", "y", "z"};
-    const double p[3] = {r.position.x(), r.position.y(), r.position.z()};
-    printTriple(out, c.json, kNames, p);
+    const Eigen::Vector3d v = values(r);
+    const double triple[3] = {v[0], v[1], v[2]};
+    printTriple(out, c.json, names, triple);
     return kExitOk;
 }
 
+} // namespace
+
+int runFk(const Tokens& tokens, std::ostream& out, std::ostream& err) {
+    static const char* const kNames[3] = {"x", "y", "z"};
+    return runTriple(
+        tokens, kFkUsage, kNames, out, err,
+        [](const core::DeltaKinematics& k, const core::JointAngles& a) { return k.forward(a); },
+        [](const core::FkResult& r) { return r.position; });
+}
+
 int runIk(const Tokens& tokens, std::ostream& out, std::ostream& err) {
-    const TripleCommand c = parseTriple(tokens, kIkUsage, err);
-    if (!c.ok) {
-        return kExitBadInput;
-    }
-    const core::IkResult r = c.kinematics->inverse({c.v[0], c.v[1], c.v[2]});
-    if (!r.ok()) {
-        err << "error: " << c.kinematics->describe(r) << "\n";
-        return kExitBadInput;
-    }
     static const char* const kNames[3] = {"a1", "a2", "a3"};
-    const double a[3] = {r.angles[0], r.angles[1], r.angles[2]};
-    printTriple(out, c.json, kNames, a);
-    return kExitOk;
+    return runTriple(
+        tokens, kIkUsage, kNames, out, err,
+        [](const core::DeltaKinematics& k, const core::Position& p) { return k.inverse(p); },
+        [](const core::IkResult& r) { return r.angles; });
 }
 
 int runWorkspace(const Tokens& tokens, std::ostream& out, std::ostream& err) {

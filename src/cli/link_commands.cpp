@@ -161,9 +161,8 @@ std::optional<LinkOptions> linkOnlyOptions(const CliArgs& args, const char* comm
 
 int runMove(const Tokens& tokens, std::ostream& out, std::ostream& err) {
     const CliArgs args(tokens, robotCommandValueOptions({}), {});
-    if (!args.error().empty() || args.positionals().size() != 3) {
-        err << "error: " << (args.error().empty() ? "expected 3 angles" : args.error())
-            << "\nusage: " << kMoveUsage << "\n";
+    const auto options = robotCommandOptions(args, 3, "expected 3 angles", kMoveUsage, err);
+    if (!options) {
         return kExitBadInput;
     }
     core::JointAngles target;
@@ -173,13 +172,8 @@ int runMove(const Tokens& tokens, std::ostream& out, std::ostream& err) {
             return kExitBadInput;
         }
     }
-    const auto options = robotCommandOptions(args, err);
-    if (!options) {
-        return kExitBadInput;
-    }
-    const core::DeltaGeometry* geometry = &options->geometry;
     const LinkOptions* link = &options->link;
-    const core::DeltaKinematics kin(*geometry);
+    const core::DeltaKinematics kin(options->geometry);
     const core::FkResult fk = kin.forward(target);
     if (!fk.ok()) {
         err << "error: " << kin.describe(fk) << " (nothing sent)\n";
@@ -239,16 +233,10 @@ int runMove(const Tokens& tokens, std::ostream& out, std::ostream& err) {
 
 int runReplay(const Tokens& tokens, std::ostream& out, std::ostream& err) {
     const CliArgs args(tokens, robotCommandValueOptions({"loops"}), {});
-    if (!args.error().empty() || args.positionals().size() != 1) {
-        err << "error: " << (args.error().empty() ? "expected one CSV file" : args.error())
-            << "\nusage: " << kReplayUsage << "\n";
-        return kExitBadInput;
-    }
-    const auto options = robotCommandOptions(args, err);
+    const auto options = robotCommandOptions(args, 1, "expected one CSV file", kReplayUsage, err);
     if (!options) {
         return kExitBadInput;
     }
-    const core::DeltaGeometry* geometry = &options->geometry;
     const LinkOptions* link = &options->link;
     core::ReplayOptions replayOptions;
     replayOptions.autoResume = true; // a dropped link pauses; the replay goes on when it is back
@@ -261,7 +249,7 @@ int runReplay(const Tokens& tokens, std::ostream& out, std::ostream& err) {
         replayOptions.loops = static_cast<unsigned>(v);
     }
     // The whole file, and every point's reachability, before anything is sent.
-    const core::DeltaKinematics kin(*geometry);
+    const core::DeltaKinematics kin(options->geometry);
     const std::optional<core::PointList> points =
         readPointFile(args.positionals()[0], kin, out, err);
     if (!points) {

@@ -128,4 +128,15 @@ std::optional<RobotCommandOptions> robotCommandOptions(const CliArgs& args, std:
     return RobotCommandOptions{*geometry, *link};
 }
 
+std::optional<RobotCommandOptions> robotCommandOptions(const CliArgs& args, std::size_t positionals,
+                                                       const char* expected, const char* usage,
+                                                       std::ostream& err) {
+    if (!args.error().empty() || args.positionals().size() != positionals) {
+        err << "error: " << (args.error().empty() ? expected : args.error()) << "\nusage: " << usage
+            << "\n";
+        return std::nullopt;
+    }
+    return robotCommandOptions(args, err);
+}
+
 } // namespace deltalab::cli

@@ -3,6 +3,7 @@
 /// The connection options shared by deltactl's robot commands: --host, --port, --unit,
 /// --timeout, --word-order (docs/design.md §8).
 
+#include <cstddef>
 #include <cstdint>
 #include <initializer_list>
 #include <optional>
@@ -55,5 +56,11 @@ struct RobotCommandOptions {
 /// Both of the above, with a 30 s default timeout: nullopt after writing "error: …" to `err`
 /// at the first bad option (the command then exits 2).
 std::optional<RobotCommandOptions> robotCommandOptions(const CliArgs& args, std::ostream& err);
+
+/// The same, after checking that `args` parsed and holds `positionals` positional arguments:
+/// nullopt after writing "error: …" (`expected` when only the count is wrong) and the usage.
+std::optional<RobotCommandOptions> robotCommandOptions(const CliArgs& args, std::size_t positionals,
+                                                       const char* expected, const char* usage,
+                                                       std::ostream& err);
 
 } // namespace deltalab::cli

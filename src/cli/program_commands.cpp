@@ -283,16 +283,10 @@ int runCheck(const Tokens& tokens, std::ostream& out, std::ostream& err) {
 
 int runRun(const Tokens& tokens, std::ostream& out, std::ostream& err) {
     const CliArgs args(tokens, robotCommandValueOptions({"points", "time-limit"}), {});
-    if (!args.error().empty() || args.positionals().size() != 1) {
-        err << "error: " << (args.error().empty() ? "expected one program file" : args.error())
-            << "\nusage: " << kRunUsage << "\n";
-        return kExitBadInput;
-    }
-    const auto options = robotCommandOptions(args, err);
+    const auto options = robotCommandOptions(args, 1, "expected one program file", kRunUsage, err);
     if (!options) {
         return kExitBadInput;
     }
-    const core::DeltaGeometry* geometry = &options->geometry;
     const LinkOptions* link = &options->link;
     // --time-limit: the longest the program may run, from its start [s]; 0 = no limit.
     std::string error;
@@ -301,7 +295,7 @@ int runRun(const Tokens& tokens, std::ostream& out, std::ostream& err) {
         err << "error: " << error << "\n";
         return kExitBadInput;
     }
-    const core::DeltaKinematics kinematics(*geometry);
+    const core::DeltaKinematics kinematics(options->geometry);
     CheckedProgram checked;
     int code = kExitOk;
     if (!loadAndCheck(args, out, err, kinematics, &checked, &code)) {
