@@ -281,17 +281,15 @@ core::JointAngles ProgramDriver::currentAngles() const {
 }
 
 void ProgramDriver::onLinkStateChanged(LinkState state) {
-    const bool up = state == LinkState::Connected;
-    if (up == m_linkUp) {
+    if (!linkUpChanged(state, m_linkUp)) {
         return;
     }
-    m_linkUp = up;
-    if (up) {
-        m_runner->onLinkRestored();
-    } else {
+    if (!m_linkUp) {
         m_moving = false;
         m_motionTimer.stop();
         m_runner->onLinkLost(); // an active program fails at its line
+    } else {
+        m_runner->onLinkRestored();
     }
 }
 

@@ -93,15 +93,8 @@ void ReplayDriver::sendJointTarget(const core::JointAngles& targetDeg,
 }
 
 void ReplayDriver::onLinkStateChanged(LinkState state) {
-    const bool up = state == LinkState::Connected;
-    if (up == m_linkUp) {
-        return;
-    }
-    m_linkUp = up;
-    if (up) {
-        m_engine.onLinkRestored();
-    } else {
-        m_engine.onLinkLost();
+    if (linkUpChanged(state, m_linkUp)) {
+        m_linkUp ? m_engine.onLinkRestored() : m_engine.onLinkLost();
     }
 }
 

@@ -117,29 +117,24 @@ void RobotLinkWorker::start(const LinkSettings& settings) {
         connect(m_client, &QModbusDevice::stateChanged, this,
                 &RobotLinkWorker::onDeviceStateChanged);
         connect(m_client, &QModbusDevice::errorOccurred, this, &RobotLinkWorker::onDeviceError);
-        m_pollTimer = new QTimer(this);
-        connect(m_pollTimer, &QTimer::timeout, this, &RobotLinkWorker::onPollTimer);
-        m_watchdog = new QTimer(this);
-        m_watchdog->setSingleShot(true);
-        connect(m_watchdog, &QTimer::timeout, this, &RobotLinkWorker::onWatchdog);
-        m_reconnectTimer = new QTimer(this);
-        m_reconnectTimer->setSingleShot(true);
-        connect(m_reconnectTimer, &QTimer::timeout, this, &RobotLinkWorker::openConnection);
-        m_holdTimer = new QTimer(this);
-        m_holdTimer->setSingleShot(true);
-        connect(m_holdTimer, &QTimer::timeout, this, &RobotLinkWorker::pump);
-        m_settleTimer = new QTimer(this);
-        m_settleTimer->setSingleShot(true);
-        m_settleTimer->setTimerType(Qt::PreciseTimer); // never early: see readStatusAfterAck()
-        connect(m_settleTimer, &QTimer::timeout, this, [this] {
+        const auto timer = [this](bool singleShot, auto onTimeout) {
+            auto* t = new QTimer(this);
+            t->setSingleShot(singleShot);
+            connect(t, &QTimer::timeout, this, onTimeout);
+            return t;
+        };
+        m_pollTimer = timer(false, &RobotLinkWorker::onPollTimer);
+        m_watchdog = timer(true, &RobotLinkWorker::onWatchdog);
+        m_reconnectTimer = timer(true, &RobotLinkWorker::openConnection);
+        m_holdTimer = timer(true, &RobotLinkWorker::pump);
+        m_settleTimer = timer(true, [this] {
             if (m_await) {
                 m_urgentReads.push_back(RequestKind::ReadCoils);
                 pump();
             }
         });
-        m_connectTimer = new QTimer(this);
-        m_connectTimer->setSingleShot(true);
-        connect(m_connectTimer, &QTimer::timeout, this, [this] {
+        m_settleTimer->setTimerType(Qt::PreciseTimer); // never early: see readStatusAfterAck()
+        m_connectTimer = timer(true, [this] {
             if (m_client->state() != QModbusDevice::ConnectedState) {
                 connectionLost(QStringLiteral("connection attempt timed out"));
             }
@@ -894,23 +889,16 @@ void RobotLinkWorker::handleRequestFailure(const InFlight& f, QModbusReply* repl
         });
         return;
     case RequestKind::WriteTarget:
-        if (exception && (code == kExceptionServerFailure || code == kExceptionServerBusy)) {
-            // Not a verdict on the target: the server did not take it (docs/design.md §4 refuses a
-            // bad target with 03). Sent again a poll later, unless a newer target replaces it.
-            retryFirst(*f.command, nowMs() + m_settings.pollIntervalMs);
-            return;
-        }
-        if (exception) {
-            emit targetRefused(f.command->target.sequence, code, exceptionText(code));
-            return;
-        }
-        // Unknown whether it landed: send it again unless a newer target replaced it.
-        retryFirst(*f.command, 0);
-        break;
     case RequestKind::WriteCoil:
         if (exception && (code == kExceptionServerFailure || code == kExceptionServerBusy)) {
-            // As for a target: not taken, and nothing issued after it may go first.
+            // Not a verdict on the write: the server did not take it (docs/design.md §4 refuses
+            // a bad target with 03). Sent again a poll later, unless a newer target replaces it;
+            // nothing issued after it may go first.
             retryFirst(*f.command, nowMs() + m_settings.pollIntervalMs);
+            return;
+        }
+        if (exception && f.kind == RequestKind::WriteTarget) {
+            emit targetRefused(f.command->target.sequence, code, exceptionText(code));
             return;
         }
         if (exception) {
@@ -918,30 +906,28 @@ void RobotLinkWorker::handleRequestFailure(const InFlight& f, QModbusReply* repl
                              f.command->id);
             return;
         }
-        retryFirst(*f.command, 0); // before anything issued after it
+        // Unknown whether it landed: sent again before anything issued after it, unless a newer
+        // target replaced it.
+        retryFirst(*f.command, 0);
         break;
     case RequestKind::ReadHolding:
-        // Not retried: the caller asked once and decides whether to ask again.
-        emit holdingRegistersRead(
-            f.command->id, {}, false,
+    case RequestKind::WriteHolding: {
+        // Not retried: the caller asked once and decides whether to ask again (after a timeout
+        // a write may or may not have landed; the caller reads).
+        const QString reason =
             exception  ? exceptionText(code)
             : timedOut ? QStringLiteral("no reply")
-                       : (reply ? reply->errorString() : QStringLiteral("request not sent")));
+                       : (reply ? reply->errorString() : QStringLiteral("request not sent"));
+        if (f.kind == RequestKind::ReadHolding) {
+            emit holdingRegistersRead(f.command->id, {}, false, reason);
+        } else {
+            emit holdingRegistersWritten(f.command->id, false, code, reason);
+        }
         if (exception) {
             return;
         }
         break;
-    case RequestKind::WriteHolding:
-        // Not retried either: after a timeout it may or may not have landed; the caller reads.
-        emit holdingRegistersWritten(
-            f.command->id, false, code,
-            exception  ? exceptionText(code)
-            : timedOut ? QStringLiteral("no reply")
-                       : (reply ? reply->errorString() : QStringLiteral("request not sent")));
-        if (exception) {
-            return;
-        }
-        break;
+    }
     default:
         m_pollStages.clear(); // drop the rest of this poll cycle; the next tick starts afresh
         if (exception) {

@@ -124,6 +124,17 @@ private:
     bool m_holding = false;    ///< inside hold(), while holdRequested() is delivered
 };
 
+/// Records in `linkUp` whether `state` is connected; true when that changed it (a link that
+/// came up or went down, not one that only moved between the states of being down).
+inline bool linkUpChanged(LinkState state, bool& linkUp) {
+    const bool up = state == LinkState::Connected;
+    if (up == linkUp) {
+        return false;
+    }
+    linkUp = up;
+    return true;
+}
+
 /// A replay's or a program's target: sent through `motion` as `source`'s, and remembered in
 /// `sequences` under the source's own number `own`. The link's sequence, 0 when `source` does
 /// not own the robot (nothing was sent).
