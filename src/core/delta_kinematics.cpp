@@ -7,6 +7,7 @@
 #include <Eigen/LU>
 
 #include <deltalab/core/delta_kinematics.h>
+#include <deltalab/core/enum_names.h>
 
 #include "closed_form.h"
 
@@ -59,16 +60,15 @@ void forChunks(std::size_t count, Body body) {
 } // namespace
 
 const char* toString(KinematicsStatus status) {
-    switch (status) {
-    case KinematicsStatus::Ok: return "ok";
-    case KinematicsStatus::InvalidInput: return "invalid input";
-    case KinematicsStatus::InvalidGeometry: return "invalid geometry";
-    case KinematicsStatus::Unreachable: return "unreachable";
-    case KinematicsStatus::JointLimit: return "joint limit";
-    case KinematicsStatus::Singular: return "singular";
-    case KinematicsStatus::AboveBase: return "above base";
-    }
-    return "unknown";
+    static constexpr EnumName<KinematicsStatus> kNames[] = {
+        {KinematicsStatus::Ok, "ok"},
+        {KinematicsStatus::InvalidInput, "invalid input"},
+        {KinematicsStatus::InvalidGeometry, "invalid geometry"},
+        {KinematicsStatus::Unreachable, "unreachable"},
+        {KinematicsStatus::JointLimit, "joint limit"},
+        {KinematicsStatus::Singular, "singular"},
+        {KinematicsStatus::AboveBase, "above base"}};
+    return nameOf(status, kNames, "unknown");
 }
 
 DeltaKinematics::DeltaKinematics(const DeltaGeometry& geometry)
@@ -251,14 +251,20 @@ JacobianResult DeltaKinematics::jacobian(const JointAngles& anglesDeg) const {
     return r;
 }
 
+JacobianResult DeltaKinematics::jacobianFor(const JointAngles& anglesDeg,
+                                            const Eigen::Vector3d& rates) const {
+    if (!allFinite(rates)) {
+        JacobianResult r;
+        r.status = KinematicsStatus::InvalidInput;
+        return r;
+    }
+    return jacobian(anglesDeg);
+}
+
 VelocityResult DeltaKinematics::cartesianVelocity(const JointAngles& anglesDeg,
                                                   const Eigen::Vector3d& jointRatesDegPerS) const {
     VelocityResult v;
-    if (!allFinite(jointRatesDegPerS)) {
-        v.status = KinematicsStatus::InvalidInput;
-        return v;
-    }
-    const JacobianResult j = jacobian(anglesDeg);
+    const JacobianResult j = jacobianFor(anglesDeg, jointRatesDegPerS);
     v.status = j.status;
     if (j.ok()) {
         v.velocity = j.jacobian * jointRatesDegPerS;
@@ -269,11 +275,7 @@ VelocityResult DeltaKinematics::cartesianVelocity(const JointAngles& anglesDeg,
 VelocityResult DeltaKinematics::jointVelocity(const JointAngles& anglesDeg,
                                               const Eigen::Vector3d& velocityMmPerS) const {
     VelocityResult v;
-    if (!allFinite(velocityMmPerS)) {
-        v.status = KinematicsStatus::InvalidInput;
-        return v;
-    }
-    const JacobianResult j = jacobian(anglesDeg);
+    const JacobianResult j = jacobianFor(anglesDeg, velocityMmPerS);
     if (j.status != KinematicsStatus::Ok && j.status != KinematicsStatus::Singular) {
         v.status = j.status;
         return v;

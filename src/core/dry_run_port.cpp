@@ -46,13 +46,10 @@ void DryRunPort::scheduleInput(double atS, IoSignal signal, int index, bool on) 
 
 void DryRunPort::sendJointTarget(const JointAngles& targetDeg, const Eigen::Vector3d& speedsDegPerS,
                                  std::uint16_t sequence) {
-    DryRunRecord r;
-    r.kind = DryRunRecord::Kind::Target;
-    r.timeS = m_now;
+    DryRunRecord& r = logRecord(DryRunRecord::Kind::Target);
     r.sequence = sequence;
     r.anglesDeg = targetDeg;
     r.speedsDegPerS = speedsDegPerS;
-    m_log.push_back(r);
     m_from = currentAngles();
     m_to = targetDeg;
     double duration = 0;
@@ -72,15 +69,19 @@ void DryRunPort::sendJointTarget(const JointAngles& targetDeg, const Eigen::Vect
     }
 }
 
+DryRunRecord& DryRunPort::logRecord(DryRunRecord::Kind kind) {
+    DryRunRecord& r = m_log.emplace_back();
+    r.kind = kind;
+    r.timeS = m_now;
+    return r;
+}
+
 void DryRunPort::setOutput(IoSignal signal, int index, bool on, std::uint32_t write) {
     m_signals[{signal, index}] = on;
-    DryRunRecord r;
-    r.kind = DryRunRecord::Kind::Output;
-    r.timeS = m_now;
+    DryRunRecord& r = logRecord(DryRunRecord::Kind::Output);
     r.signal = signal;
     r.index = index;
     r.on = on;
-    m_log.push_back(r);
     if (m_runner) {
         m_runner->onOutputWritten(write, true, {}); // no robot: acknowledged at once
     }

@@ -1,16 +1,13 @@
+#include <deltalab/core/enum_names.h>
 #include <deltalab/core/program_robot_port.h>
 #include <deltalab/core/register_map.h>
 
 namespace deltalab::core {
 
 const char* toString(IoSignal signal) {
-    switch (signal) {
-    case IoSignal::RI: return "RI";
-    case IoSignal::DI: return "DI";
-    case IoSignal::RO: return "RO";
-    case IoSignal::DO: return "DO";
-    }
-    return "?";
+    static constexpr EnumName<IoSignal> kNames[] = {
+        {IoSignal::RI, "RI"}, {IoSignal::DI, "DI"}, {IoSignal::RO, "RO"}, {IoSignal::DO, "DO"}};
+    return nameOf(signal, kNames);
 }
 
 int signalCountInMap(IoSignal signal) {

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include <deltalab/core/cartesian_path.h>
+#include <deltalab/core/enum_names.h>
 #include <deltalab/core/joint_move.h>
 #include <deltalab/core/program_runner.h>
 #include <deltalab/core/tp_printer.h>
@@ -100,15 +101,11 @@ std::string mm3(const Position& p) {
 } // namespace
 
 const char* toString(RunState state) {
-    switch (state) {
-    case RunState::Idle: return "idle";
-    case RunState::Running: return "running";
-    case RunState::Paused: return "paused";
-    case RunState::Finished: return "finished";
-    case RunState::Aborted: return "aborted";
-    case RunState::Failed: return "failed";
-    }
-    return "?";
+    static constexpr EnumName<RunState> kNames[] = {
+        {RunState::Idle, "idle"},       {RunState::Running, "running"},
+        {RunState::Paused, "paused"},   {RunState::Finished, "finished"},
+        {RunState::Aborted, "aborted"}, {RunState::Failed, "failed"}};
+    return nameOf(state, kNames);
 }
 
 std::string RunError::toString() const {

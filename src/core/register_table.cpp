@@ -3,6 +3,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include <deltalab/core/enum_names.h>
 #include <deltalab/core/register_table.h>
 
 namespace deltalab::core::regs {
@@ -37,21 +38,30 @@ void assign(ModelFaults::StuckSensor& field, double v) {
 using Getter = double (*)(const RobotParameters&);
 using Setter = void (*)(RobotParameters&, double);
 
-/// A register that is part of a command (the move block): written by the student, served by
-/// the server's own code.
-RegisterInfo command(std::uint16_t address, Type type, int joint, const char* name,
-                     const char* unit, Limits limits, double defaultValue, const char* meaning) {
+/// The fields every row has; the helpers below fill in the rest.
+RegisterInfo row(Table table, std::uint16_t address, Type type, int joint, const char* name,
+                 const char* unit, Writer writer, const char* meaning) {
     RegisterInfo r;
-    r.table = Table::HoldingRegisters;
+    r.table = table;
     r.address = address;
     r.type = type;
     r.joint = joint;
     r.name = name;
     r.unit = unit;
-    r.writer = Writer::Student;
+    r.writer = writer;
+    r.defaultValue = kNoDefault;
+    r.meaning = meaning;
+    return r;
+}
+
+/// A register that is part of a command (the move block): written by the student, served by
+/// the server's own code.
+RegisterInfo command(std::uint16_t address, Type type, int joint, const char* name,
+                     const char* unit, Limits limits, double defaultValue, const char* meaning) {
+    RegisterInfo r =
+        row(Table::HoldingRegisters, address, type, joint, name, unit, Writer::Student, meaning);
     r.limits = limits;
     r.defaultValue = defaultValue;
-    r.meaning = meaning;
     return r;
 }
 
@@ -59,17 +69,9 @@ RegisterInfo command(std::uint16_t address, Type type, int joint, const char* na
 RegisterInfo parameter(std::uint16_t address, Type type, int joint, const char* name,
                        const char* unit, Writer writer, Limits limits, Page page, int decimals,
                        const char* meaning, Getter get, Setter set) {
-    RegisterInfo r;
-    r.table = Table::HoldingRegisters;
-    r.address = address;
-    r.type = type;
-    r.joint = joint;
-    r.name = name;
-    r.unit = unit;
-    r.writer = writer;
+    RegisterInfo r =
+        row(Table::HoldingRegisters, address, type, joint, name, unit, writer, meaning);
     r.limits = limits;
-    r.defaultValue = kNoDefault;
-    r.meaning = meaning;
     r.page = page;
     r.decimals = decimals;
     r.get = get;
@@ -88,17 +90,8 @@ RegisterInfo tunable(std::uint16_t address, int joint, const char* name, const c
 /// A value the server reports and nobody writes (a reading, a coil, an input).
 RegisterInfo reading(Table table, std::uint16_t address, Type type, std::uint16_t count, int joint,
                      const char* name, const char* unit, const char* meaning) {
-    RegisterInfo r;
-    r.table = table;
-    r.address = address;
-    r.type = type;
+    RegisterInfo r = row(table, address, type, joint, name, unit, Writer::Nobody, meaning);
     r.count = count;
-    r.joint = joint;
-    r.name = name;
-    r.unit = unit;
-    r.writer = Writer::Nobody;
-    r.defaultValue = kNoDefault;
-    r.meaning = meaning;
     return r;
 }
 
@@ -372,13 +365,11 @@ std::vector<RegisterInfo> buildTable() {
 #undef DELTALAB_VALUE
 
 const char* tableKey(Table table) {
-    switch (table) {
-    case Table::Coils: return "coils";
-    case Table::DiscreteInputs: return "discrete";
-    case Table::HoldingRegisters: return "holding";
-    case Table::InputRegisters: return "input";
-    }
-    return "";
+    static constexpr EnumName<Table> kNames[] = {{Table::Coils, "coils"},
+                                                 {Table::DiscreteInputs, "discrete"},
+                                                 {Table::HoldingRegisters, "holding"},
+                                                 {Table::InputRegisters, "input"}};
+    return nameOf(table, kNames, "");
 }
 
 std::string number(double v) {
@@ -388,22 +379,15 @@ std::string number(double v) {
 }
 
 std::string typeText(const RegisterInfo& r) {
-    switch (r.type) {
-    case Type::Bit: return "bit";
-    case Type::Float: return "float";
-    case Type::UInt16: return "uint16";
-    case Type::Bits: return "bits";
-    }
-    return "";
+    static constexpr EnumName<Type> kNames[] = {
+        {Type::Bit, "bit"}, {Type::Float, "float"}, {Type::UInt16, "uint16"}, {Type::Bits, "bits"}};
+    return nameOf(r.type, kNames, "");
 }
 
 std::string accessText(Writer writer) {
-    switch (writer) {
-    case Writer::Nobody: return "R";
-    case Writer::Student: return "RW";
-    case Writer::Instructor: return "R (instructor)";
-    }
-    return "";
+    static constexpr EnumName<Writer> kNames[] = {
+        {Writer::Nobody, "R"}, {Writer::Student, "RW"}, {Writer::Instructor, "R (instructor)"}};
+    return nameOf(writer, kNames, "");
 }
 
 std::string addressText(const RegisterInfo& r) {
@@ -494,13 +478,25 @@ const std::vector<RegisterInfo>& registerTable() {
     return table;
 }
 
-std::vector<const RegisterInfo*> rowsOf(Table table) {
+namespace {
+
+/// The rows `keep` says yes to, in the table's order.
+template <typename Keep>
+std::vector<const RegisterInfo*> rowsWhere(Keep keep) {
     std::vector<const RegisterInfo*> rows;
     for (const RegisterInfo& r : registerTable()) {
-        if (r.table == table) {
+        if (keep(r)) {
             rows.push_back(&r);
         }
     }
+    return rows;
+}
+
+} // namespace
+
+std::vector<const RegisterInfo*> rowsOf(Table table) {
+    std::vector<const RegisterInfo*> rows =
+        rowsWhere([table](const RegisterInfo& r) { return r.table == table; });
     std::stable_sort(rows.begin(), rows.end(), [](const RegisterInfo* a, const RegisterInfo* b) {
         return a->address < b->address;
     });
@@ -508,13 +504,7 @@ std::vector<const RegisterInfo*> rowsOf(Table table) {
 }
 
 std::vector<const RegisterInfo*> rowsOf(Page page) {
-    std::vector<const RegisterInfo*> rows;
-    for (const RegisterInfo& r : registerTable()) {
-        if (r.page == page) {
-            rows.push_back(&r);
-        }
-    }
-    return rows;
+    return rowsWhere([page](const RegisterInfo& r) { return r.page == page; });
 }
 
 const RegisterInfo* find(Table table, std::uint16_t address) {

@@ -1,33 +1,28 @@
 #include <utility>
 
+#include <deltalab/core/enum_names.h>
 #include <deltalab/core/replay_engine.h>
 
 namespace deltalab::core {
 
 const char* toString(ReplayState state) {
-    switch (state) {
-    case ReplayState::Idle: return "idle";
-    case ReplayState::Running: return "running";
-    case ReplayState::Pausing: return "pausing";
-    case ReplayState::Paused: return "paused";
-    case ReplayState::LinkLost: return "link lost";
-    case ReplayState::Finished: return "finished";
-    case ReplayState::Stopped: return "stopped";
-    case ReplayState::Failed: return "failed";
-    }
-    return "?";
+    static constexpr EnumName<ReplayState> kNames[] = {
+        {ReplayState::Idle, "idle"},          {ReplayState::Running, "running"},
+        {ReplayState::Pausing, "pausing"},    {ReplayState::Paused, "paused"},
+        {ReplayState::LinkLost, "link lost"}, {ReplayState::Finished, "finished"},
+        {ReplayState::Stopped, "stopped"},    {ReplayState::Failed, "failed"}};
+    return nameOf(state, kNames);
 }
 
 const char* toString(ReplayResult result) {
-    switch (result) {
-    case ReplayResult::Ok: return "ok";
-    case ReplayResult::InvalidState: return "not possible in this state";
-    case ReplayResult::LinkDown: return "the link is down";
-    case ReplayResult::EmptyList: return "the point list is empty";
-    case ReplayResult::InvalidPoint: return "a point is not usable";
-    case ReplayResult::Busy: return "another source moves the robot";
-    }
-    return "?";
+    static constexpr EnumName<ReplayResult> kNames[] = {
+        {ReplayResult::Ok, "ok"},
+        {ReplayResult::InvalidState, "not possible in this state"},
+        {ReplayResult::LinkDown, "the link is down"},
+        {ReplayResult::EmptyList, "the point list is empty"},
+        {ReplayResult::InvalidPoint, "a point is not usable"},
+        {ReplayResult::Busy, "another source moves the robot"}};
+    return nameOf(result, kNames);
 }
 
 std::string ReplayEvent::describe() const {
@@ -60,13 +55,19 @@ bool ReplayEngine::active() const {
            m_state == ReplayState::Paused || m_state == ReplayState::LinkLost;
 }
 
-ReplayProgress ReplayEngine::progress() const {
-    ReplayProgress p;
-    p.state = m_state;
+ReplayPlace ReplayEngine::place() const {
+    ReplayPlace p;
     p.row = m_row;
     p.rowCount = m_points.size();
     p.loop = m_loop;
     p.loops = m_options.loops;
+    return p;
+}
+
+ReplayProgress ReplayEngine::progress() const {
+    ReplayProgress p;
+    static_cast<ReplayPlace&>(p) = place();
+    p.state = m_state;
     p.pointsReached = m_pointsReached;
     return p;
 }
@@ -270,11 +271,8 @@ void ReplayEngine::fail(ReplayErrorKind kind, const std::string& why) {
 
 void ReplayEngine::notify(ReplayEventType type, std::uint16_t sequence, std::string message) {
     ReplayEvent event;
+    static_cast<ReplayPlace&>(event) = place();
     event.type = type;
-    event.row = m_row;
-    event.rowCount = m_points.size();
-    event.loop = m_loop;
-    event.loops = m_options.loops;
     event.sequence = sequence;
     event.label = m_row < m_points.size() ? m_points[m_row].label : std::string();
     event.message = std::move(message);

@@ -1,3 +1,4 @@
+#include <deltalab/core/enum_names.h>
 #include <deltalab/core/tp_syntax.h>
 
 namespace deltalab::core::tp {
@@ -8,49 +9,28 @@ std::string Problem::toString() const {
 }
 
 const char* toString(RefKind kind) {
-    switch (kind) {
-    case RefKind::R: return "R";
-    case RefKind::PR: return "PR";
-    case RefKind::RI: return "RI";
-    case RefKind::DI: return "DI";
-    case RefKind::RO: return "RO";
-    case RefKind::DO: return "DO";
-    case RefKind::F: return "F";
-    case RefKind::GI: return "GI";
-    case RefKind::GO: return "GO";
-    case RefKind::AR: return "AR";
-    case RefKind::TIMER: return "TIMER";
-    }
-    return "?";
+    static constexpr EnumName<RefKind> kNames[] = {
+        {RefKind::R, "R"},   {RefKind::PR, "PR"}, {RefKind::RI, "RI"},      {RefKind::DI, "DI"},
+        {RefKind::RO, "RO"}, {RefKind::DO, "DO"}, {RefKind::F, "F"},        {RefKind::GI, "GI"},
+        {RefKind::GO, "GO"}, {RefKind::AR, "AR"}, {RefKind::TIMER, "TIMER"}};
+    return nameOf(kind, kNames);
 }
 
 const char* toString(BinaryOp op) {
-    switch (op) {
-    case BinaryOp::Add: return "+";
-    case BinaryOp::Sub: return "-";
-    case BinaryOp::Mul: return "*";
-    case BinaryOp::Div: return "/";
-    case BinaryOp::IntDiv: return "DIV";
-    case BinaryOp::Mod: return "MOD";
-    case BinaryOp::Eq: return "=";
-    case BinaryOp::Ne: return "<>";
-    case BinaryOp::Lt: return "<";
-    case BinaryOp::Le: return "<=";
-    case BinaryOp::Gt: return ">";
-    case BinaryOp::Ge: return ">=";
-    case BinaryOp::And: return "AND";
-    case BinaryOp::Or: return "OR";
-    }
-    return "?";
+    static constexpr EnumName<BinaryOp> kNames[] = {
+        {BinaryOp::Add, "+"},   {BinaryOp::Sub, "-"},      {BinaryOp::Mul, "*"},
+        {BinaryOp::Div, "/"},   {BinaryOp::IntDiv, "DIV"}, {BinaryOp::Mod, "MOD"},
+        {BinaryOp::Eq, "="},    {BinaryOp::Ne, "<>"},      {BinaryOp::Lt, "<"},
+        {BinaryOp::Le, "<="},   {BinaryOp::Gt, ">"},       {BinaryOp::Ge, ">="},
+        {BinaryOp::And, "AND"}, {BinaryOp::Or, "OR"}};
+    return nameOf(op, kNames);
 }
 
 const char* toString(SpeedUnit unit) {
-    switch (unit) {
-    case SpeedUnit::Percent: return "%";
-    case SpeedUnit::MmPerSec: return "mm/sec";
-    case SpeedUnit::CmPerMin: return "cm/min";
-    }
-    return "?";
+    static constexpr EnumName<SpeedUnit> kNames[] = {{SpeedUnit::Percent, "%"},
+                                                     {SpeedUnit::MmPerSec, "mm/sec"},
+                                                     {SpeedUnit::CmPerMin, "cm/min"}};
+    return nameOf(unit, kNames);
 }
 
 const PositionEntry* Program::position(int index) const {

@@ -1,5 +1,6 @@
 #include <algorithm>
 
+#include <deltalab/core/enum_names.h>
 #include <deltalab/sim/modbus_protocol.h>
 
 namespace deltalab::sim::modbus {
@@ -245,12 +246,11 @@ std::vector<std::uint8_t> wrapAdu(const std::uint8_t* frame, const std::vector<s
 } // namespace
 
 const char* toString(FrameError error) {
-    switch (error) {
-    case FrameError::None: return "none";
-    case FrameError::BadProtocolId: return "MBAP protocol id is not 0";
-    case FrameError::BadLength: return "MBAP length outside 2…254";
-    }
-    return "unknown";
+    static constexpr core::EnumName<FrameError> kNames[] = {
+        {FrameError::None, "none"},
+        {FrameError::BadProtocolId, "MBAP protocol id is not 0"},
+        {FrameError::BadLength, "MBAP length outside 2…254"}};
+    return core::nameOf(error, kNames, "unknown");
 }
 
 FrameScan scanFrame(const std::uint8_t* data, std::size_t size) {

@@ -2,6 +2,7 @@
 add_executable(deltalab_core_tests
     test_cartesian_path.cpp
     test_command_line.cpp
+    test_enum_names.cpp
     test_examples.cpp
     test_geometry.cpp
     test_joint_move.cpp

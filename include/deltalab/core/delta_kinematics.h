@@ -104,6 +104,8 @@ public:
 private:
     /// The kernels' view of this geometry (src/core/closed_form.h).
     detail::Dims dims() const;
+    /// jacobian(anglesDeg), or an InvalidInput result when `rates` are not all finite.
+    JacobianResult jacobianFor(const JointAngles& anglesDeg, const Eigen::Vector3d& rates) const;
 
     DeltaGeometry m_geometry;
     bool m_valid = false;

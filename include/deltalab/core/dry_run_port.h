@@ -75,6 +75,8 @@ public:
                       double startS = 0);
 
 private:
+    /// Appends a record of `kind` at the current time; the caller fills in the rest.
+    DryRunRecord& logRecord(DryRunRecord::Kind kind);
     struct Scheduled {
         double atS;
         IoSignal signal;

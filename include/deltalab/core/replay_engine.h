@@ -101,12 +101,16 @@ enum class ReplayEventType {
     Failed, ///< `message` says why (as error().message)
 };
 
-struct ReplayEvent {
+/// Where a replay is: the row and the loop, shared by its events and its progress.
+struct ReplayPlace {
+    std::size_t row = 0;      ///< 0-based row concerned (in flight or next to send)
+    std::size_t rowCount = 0; ///< rows in the list
+    unsigned loop = 1;        ///< 1-based loop
+    unsigned loops = 1;       ///< ReplayOptions::loops (0 = forever)
+};
+
+struct ReplayEvent : ReplayPlace {
     ReplayEventType type = ReplayEventType::PointSent;
-    std::size_t row = 0;        ///< 0-based row concerned (the current row for state events)
-    std::size_t rowCount = 0;   ///< rows in the list
-    unsigned loop = 1;          ///< 1-based loop
-    unsigned loops = 1;         ///< ReplayOptions::loops (0 = forever)
     std::uint16_t sequence = 0; ///< for PointSent / PointAccepted / PointReached, else 0
     std::string label;          ///< the row's label
     std::string message;        ///< for Failed
@@ -131,12 +135,8 @@ struct ReplayError {
 };
 
 /// A snapshot for a progress bar or a status line.
-struct ReplayProgress {
+struct ReplayProgress : ReplayPlace {
     ReplayState state = ReplayState::Idle;
-    std::size_t row = 0; ///< 0-based row in flight or next to send
-    std::size_t rowCount = 0;
-    unsigned loop = 1;             ///< 1-based
-    unsigned loops = 1;            ///< 0 = forever
     std::size_t pointsReached = 0; ///< reached rows over all loops so far
 };
 
@@ -187,6 +187,7 @@ public:
     const ReplayOptions& options() const { return m_options; }
 
 private:
+    ReplayPlace place() const;
     /// The one move the engine waits for.
     struct Flight {
         bool pending = false; ///< the current row must be sent
