@@ -30,6 +30,67 @@ bool toInteger(const QString& text, long long lo, long long hi, long long* out) 
     return true;
 }
 
+/// A value option that is a whole number from `min` to `max`; `expected` is the error's sentence.
+struct IntegerOption {
+    const char* name;
+    long long min;
+    long long max;
+    const char* expected; ///< "%1" stands for `max`
+    void (*set)(SimOptions&, long long);
+};
+
+const IntegerOption* findIntegerOption(const QString& name) {
+    static const IntegerOption kOptions[] = {
+        {"--port", 0, 65535, "expected a port from 0 to 65535",
+         [](SimOptions& o, long long n) { o.config.port = static_cast<std::uint16_t>(n); }},
+        {"--observer-port", 0, 65535, "expected a port from 0 to 65535",
+         [](SimOptions& o, long long n) { o.config.observerPort = static_cast<std::uint16_t>(n); }},
+        {"--unit", 1, 247, "expected a unit id from 1 to 247",
+         [](SimOptions& o, long long n) { o.config.unitId = static_cast<std::uint8_t>(n); }},
+        {"--robots", 1, kMaxRobots, "expected 1 to %1 robots",
+         [](SimOptions& o, long long n) { o.robots = static_cast<int>(n); }},
+        {"--threads", 1, kMaxThreads, "expected 1 to %1 threads",
+         [](SimOptions& o, long long n) { o.threads = static_cast<int>(n); }},
+        {"--max-connections", 1, 1024, "expected 1 to 1024",
+         [](SimOptions& o, long long n) { o.config.maxConnections = static_cast<int>(n); }},
+        {"--frame-timeout-ms", 1, kMaxStreamTimeoutMs, "expected 1 to %1 ms",
+         [](SimOptions& o, long long n) { o.config.frameTimeoutMs = static_cast<int>(n); }},
+        {"--first-request-timeout-ms", 0, kMaxStreamTimeoutMs, "expected 0 (never) to %1 ms",
+         [](SimOptions& o, long long n) { o.config.firstRequestTimeoutMs = static_cast<int>(n); }},
+        {"--unread-timeout-ms", 1, kMaxStreamTimeoutMs, "expected 1 to %1 ms",
+         [](SimOptions& o, long long n) { o.config.unreadTimeoutMs = static_cast<int>(n); }},
+        {"--idle-timeout-ms", 0, kMaxIdleTimeoutMs, "expected 0 (never) to %1 ms",
+         [](SimOptions& o, long long n) { o.config.idleTimeoutMs = static_cast<int>(n); }},
+        {"--drop-after", 0, 65535, "expected a request count from 0 to 65535",
+         [](SimOptions& o, long long n) {
+             o.config.transport.dropAfterRequests = static_cast<std::uint16_t>(n);
+         }},
+        {"--delay-ms", 0, 60000, "expected 0 to 60000 ms",
+         [](SimOptions& o, long long n) {
+             o.config.transport.replyDelayMs = static_cast<std::uint16_t>(n);
+         }},
+        {"--exception-code", 1, 255, "expected an exception code from 1 to 255",
+         [](SimOptions& o, long long n) {
+             o.config.transport.exceptionCode = static_cast<std::uint8_t>(n);
+         }},
+        {"--stall-motor", 0, 3, "expected a joint 1 to 3 (0 = none)",
+         [](SimOptions& o, long long n) {
+             o.config.robot.faults.stalledJoint = static_cast<int>(n);
+         }},
+        {"--seed", 0, 4294967295LL, "expected a seed from 0 to 4294967295",
+         [](SimOptions& o, long long n) {
+             o.config.robot.faults.seed = static_cast<std::uint64_t>(n);
+             o.config.transport.seed = static_cast<std::uint64_t>(n);
+         }},
+    };
+    for (const IntegerOption& option : kOptions) {
+        if (name == QLatin1String(option.name)) {
+            return &option;
+        }
+    }
+    return nullptr;
+}
+
 } // namespace
 
 QString simUsage() {
@@ -168,7 +229,16 @@ SimOptions parseSimOptions(const QStringList& arguments) {
         const QString& name = option.first;
         const QString& value = option.second;
         auto bad = [&](const QString& what) { o.error = name + " " + value + ": " + what; };
-        long long n = 0;
+        if (const IntegerOption* integer = findIntegerOption(name)) {
+            long long n = 0;
+            if (!toInteger(value, integer->min, integer->max, &n)) {
+                const QString expected = QString::fromLatin1(integer->expected);
+                bad(expected.contains("%1") ? expected.arg(integer->max) : expected);
+                return o;
+            }
+            integer->set(o, n);
+            continue;
+        }
         double x = 0;
         if (name == "--bind") {
             const QHostAddress a(value);
@@ -177,24 +247,6 @@ SimOptions parseSimOptions(const QStringList& arguments) {
                 return o;
             }
             c.bind = a;
-        } else if (name == "--port") {
-            if (!toInteger(value, 0, 65535, &n)) {
-                bad("expected a port from 0 to 65535");
-                return o;
-            }
-            c.port = static_cast<std::uint16_t>(n);
-        } else if (name == "--observer-port") {
-            if (!toInteger(value, 0, 65535, &n)) {
-                bad("expected a port from 0 to 65535");
-                return o;
-            }
-            c.observerPort = static_cast<std::uint16_t>(n);
-        } else if (name == "--unit") {
-            if (!toInteger(value, 1, 247, &n)) {
-                bad("expected a unit id from 1 to 247");
-                return o;
-            }
-            c.unitId = static_cast<std::uint8_t>(n);
         } else if (name == "--speed") {
             if (!toNumber(value, &x) || x <= 0 || x > 1000) {
                 bad("expected a time factor above 0 and at most 1000");
@@ -203,48 +255,6 @@ SimOptions parseSimOptions(const QStringList& arguments) {
             c.timeFactor = x;
         } else if (name == "--instant") {
             c.timeFactor = 0;
-        } else if (name == "--robots") {
-            if (!toInteger(value, 1, kMaxRobots, &n)) {
-                bad(QString("expected 1 to %1 robots").arg(kMaxRobots));
-                return o;
-            }
-            o.robots = static_cast<int>(n);
-        } else if (name == "--threads") {
-            if (!toInteger(value, 1, kMaxThreads, &n)) {
-                bad(QString("expected 1 to %1 threads").arg(kMaxThreads));
-                return o;
-            }
-            o.threads = static_cast<int>(n);
-        } else if (name == "--max-connections") {
-            if (!toInteger(value, 1, 1024, &n)) {
-                bad("expected 1 to 1024");
-                return o;
-            }
-            c.maxConnections = static_cast<int>(n);
-        } else if (name == "--frame-timeout-ms") {
-            if (!toInteger(value, 1, kMaxStreamTimeoutMs, &n)) {
-                bad(QString("expected 1 to %1 ms").arg(kMaxStreamTimeoutMs));
-                return o;
-            }
-            c.frameTimeoutMs = static_cast<int>(n);
-        } else if (name == "--first-request-timeout-ms") {
-            if (!toInteger(value, 0, kMaxStreamTimeoutMs, &n)) {
-                bad(QString("expected 0 (never) to %1 ms").arg(kMaxStreamTimeoutMs));
-                return o;
-            }
-            c.firstRequestTimeoutMs = static_cast<int>(n);
-        } else if (name == "--unread-timeout-ms") {
-            if (!toInteger(value, 1, kMaxStreamTimeoutMs, &n)) {
-                bad(QString("expected 1 to %1 ms").arg(kMaxStreamTimeoutMs));
-                return o;
-            }
-            c.unreadTimeoutMs = static_cast<int>(n);
-        } else if (name == "--idle-timeout-ms") {
-            if (!toInteger(value, 0, kMaxIdleTimeoutMs, &n)) {
-                bad(QString("expected 0 (never) to %1 ms").arg(kMaxIdleTimeoutMs));
-                return o;
-            }
-            c.idleTimeoutMs = static_cast<int>(n);
         } else if (name == "--word-order") {
             const std::map<QString, core::regs::WordOrder> orders = {
                 {"ABCD", core::regs::WordOrder::ABCD},
@@ -259,36 +269,12 @@ SimOptions parseSimOptions(const QStringList& arguments) {
             c.wordOrder = it->second;
         } else if (name == "--verbose") {
             o.verbose = true;
-        } else if (name == "--drop-after") {
-            if (!toInteger(value, 0, 65535, &n)) {
-                bad("expected a request count from 0 to 65535");
-                return o;
-            }
-            c.transport.dropAfterRequests = static_cast<std::uint16_t>(n);
-        } else if (name == "--delay-ms") {
-            if (!toInteger(value, 0, 60000, &n)) {
-                bad("expected 0 to 60000 ms");
-                return o;
-            }
-            c.transport.replyDelayMs = static_cast<std::uint16_t>(n);
         } else if (name == "--exception-rate") {
             if (!toNumber(value, &x) || x < 0 || x > 1) {
                 bad("expected a fraction from 0 to 1");
                 return o;
             }
             c.transport.exceptionFraction = x;
-        } else if (name == "--exception-code") {
-            if (!toInteger(value, 1, 255, &n)) {
-                bad("expected an exception code from 1 to 255");
-                return o;
-            }
-            c.transport.exceptionCode = static_cast<std::uint8_t>(n);
-        } else if (name == "--stall-motor") {
-            if (!toInteger(value, 0, 3, &n)) {
-                bad("expected a joint 1 to 3 (0 = none)");
-                return o;
-            }
-            c.robot.faults.stalledJoint = static_cast<int>(n);
         } else if (name == "--encoder-noise") {
             if (!toNumber(value, &x) || x < 0) {
                 bad("expected a noise amplitude >= 0 [deg]");
@@ -306,13 +292,6 @@ SimOptions parseSimOptions(const QStringList& arguments) {
                 bad("expected on, off or none");
                 return o;
             }
-        } else if (name == "--seed") {
-            if (!toInteger(value, 0, 4294967295LL, &n)) {
-                bad("expected a seed from 0 to 4294967295");
-                return o;
-            }
-            c.robot.faults.seed = static_cast<std::uint64_t>(n);
-            c.transport.seed = static_cast<std::uint64_t>(n);
         }
     }
     if (o.robots > 1 && c.port != 0 && c.port + o.robots - 1 > 65535) {
