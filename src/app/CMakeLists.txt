@@ -35,6 +35,7 @@ set(DELTALAB_APP_SOURCES
     virtual_robot_window.cpp
     window_registry.cpp
     background_task.h
+    register_link.h
     ${PROJECT_SOURCE_DIR}/include/deltalab/app/app_settings.h
     ${PROJECT_SOURCE_DIR}/include/deltalab/app/code_editor.h
     ${PROJECT_SOURCE_DIR}/include/deltalab/app/communication_window.h

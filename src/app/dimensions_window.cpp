@@ -14,6 +14,7 @@
 #include <deltalab/core/register_table.h>
 
 #include "background_task.h"
+#include "register_link.h"
 #include "ui_dimensions_window.h"
 
 // The resources live in the static deltalab_app library: register them before first use
@@ -126,12 +127,9 @@ DimensionsWindow::DimensionsWindow(RobotSession& session, QWidget* parent)
     connect(&m_session, &RobotSession::geometryChanged, this,
             &DimensionsWindow::onSessionGeometryChanged);
     link::RobotLink& robotLink = m_session.link();
-    connect(&robotLink, &link::RobotLink::stateChanged, this,
-            [this](link::LinkState state, const QString&) { onLinkStateChanged(state); });
-    connect(&robotLink, &link::RobotLink::holdingRegistersRead, this,
-            &DimensionsWindow::onHoldingRegistersRead);
-    connect(&robotLink, &link::RobotLink::holdingRegistersWritten, this,
-            &DimensionsWindow::onHoldingRegistersWritten);
+    connectRegisterReplies(robotLink, this, &DimensionsWindow::onLinkStateChanged,
+                           &DimensionsWindow::onHoldingRegistersRead,
+                           &DimensionsWindow::onHoldingRegistersWritten);
 
     // The saved geometry is the one the pendant computes with from the start.
     const core::DeltaGeometry saved = savedGeometry();

@@ -219,42 +219,46 @@ QString RobotSession::targetRefusal() const {
     return {};
 }
 
+namespace {
+
+/// Why `result` (not ok) cannot be sent, as a sentence.
+template <typename Result>
+std::optional<std::string> unreachable(const core::DeltaKinematics& kinematics,
+                                       const Result& result) {
+    return kinematics.describe(result);
+}
+
+} // namespace
+
 core::FkResult RobotSession::sendJointTarget(const core::JointAngles& anglesDeg,
                                              const Eigen::Vector3d& speedsDegPerS) {
     const core::FkResult fk = m_kinematics.forward(anglesDeg);
-    if (!fk.ok()) {
-        emit targetRejected(QString::fromStdString(m_kinematics.describe(fk)));
-        return fk;
-    }
-    const quint16 sequence =
-        m_motion.sendJointTarget(link::MotionSource::Jog, anglesDeg, speedsDegPerS);
-    if (sequence == 0) {
-        emit targetRejected(jogRefusal());
-        return fk;
-    }
-    m_lastTarget = anglesDeg;
-    m_lastTargetSequence = sequence;
-    emit targetSent(anglesDeg, sequence);
+    sendJog(anglesDeg, speedsDegPerS, fk.ok() ? std::nullopt : unreachable(m_kinematics, fk));
     return fk;
 }
 
 core::IkResult RobotSession::sendWorldTarget(const core::Position& positionMm,
                                              const Eigen::Vector3d& speedsDegPerS) {
     const core::IkResult ik = m_kinematics.inverse(positionMm);
-    if (!ik.ok()) {
-        emit targetRejected(QString::fromStdString(m_kinematics.describe(ik)));
-        return ik;
+    sendJog(ik.angles, speedsDegPerS, ik.ok() ? std::nullopt : unreachable(m_kinematics, ik));
+    return ik;
+}
+
+void RobotSession::sendJog(const core::JointAngles& anglesDeg, const Eigen::Vector3d& speedsDegPerS,
+                           const std::optional<std::string>& unreachable) {
+    if (unreachable) {
+        emit targetRejected(QString::fromStdString(*unreachable));
+        return;
     }
     const quint16 sequence =
-        m_motion.sendJointTarget(link::MotionSource::Jog, ik.angles, speedsDegPerS);
+        m_motion.sendJointTarget(link::MotionSource::Jog, anglesDeg, speedsDegPerS);
     if (sequence == 0) {
         emit targetRejected(jogRefusal());
-        return ik;
+        return;
     }
-    m_lastTarget = ik.angles;
+    m_lastTarget = anglesDeg;
     m_lastTargetSequence = sequence;
-    emit targetSent(ik.angles, sequence);
-    return ik;
+    emit targetSent(anglesDeg, sequence);
 }
 
 } // namespace deltalab::app

@@ -14,6 +14,7 @@
 #include <deltalab/app/virtual_robot_window.h>
 #include <deltalab/core/register_map.h>
 
+#include "register_link.h"
 #include "ui_virtual_robot_window.h"
 
 namespace deltalab::app {
@@ -133,12 +134,9 @@ VirtualRobotWindow::VirtualRobotWindow(RobotSession& session, QWidget* parent)
             &VirtualRobotWindow::onEmbeddedRequestFinished);
 
     link::RobotLink& robotLink = m_session.link();
-    connect(&robotLink, &link::RobotLink::stateChanged, this,
-            [this](link::LinkState state, const QString&) { onLinkStateChanged(state); });
-    connect(&robotLink, &link::RobotLink::holdingRegistersRead, this,
-            &VirtualRobotWindow::onHoldingRegistersRead);
-    connect(&robotLink, &link::RobotLink::holdingRegistersWritten, this,
-            &VirtualRobotWindow::onHoldingRegistersWritten);
+    connectRegisterReplies(robotLink, this, &VirtualRobotWindow::onLinkStateChanged,
+                           &VirtualRobotWindow::onHoldingRegistersRead,
+                           &VirtualRobotWindow::onHoldingRegistersWritten);
     onLinkStateChanged(robotLink.state());
 }
 

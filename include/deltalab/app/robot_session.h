@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -127,6 +128,10 @@ signals:
     void errorOccurred(const QString& message);
 
 private:
+    /// Sends a jog target, unless it is `unreachable` (then, as when the motion owner refuses
+    /// it, targetRejected says why).
+    void sendJog(const core::JointAngles& anglesDeg, const Eigen::Vector3d& speedsDegPerS,
+                 const std::optional<std::string>& unreachable);
     void startEmbeddedServer();
     void stopEmbeddedServer();
 
