@@ -7,8 +7,12 @@
 # "No such file or directory" in core or sim, which do not link deltalab::link.
 # tests/layering checks that a wrong-way include fails to build.
 
-# deltalab_public_headers(TARGET MODULE): TARGET publishes include/deltalab/MODULE.
+# deltalab_public_headers(TARGET MODULE [HEADER...]): TARGET publishes include/deltalab/MODULE;
+# the HEADERs named (file names in that folder) become its sources, so that AUTOMOC sees them.
 function(deltalab_public_headers target module)
+    foreach(header ${ARGN})
+        target_sources(${target} PRIVATE ${PROJECT_SOURCE_DIR}/include/deltalab/${module}/${header})
+    endforeach()
     set(root ${PROJECT_BINARY_DIR}/include-roots/${module})
     if(NOT EXISTS ${root}/deltalab/${module})
         file(MAKE_DIRECTORY ${root}/deltalab)

@@ -7,14 +7,10 @@ add_library(deltalab_link
     replay_driver.cpp
     robot_link.cpp
     robot_link_worker.cpp
-    robot_link_worker.h
-    ${PROJECT_SOURCE_DIR}/include/deltalab/link/link_types.h
-    ${PROJECT_SOURCE_DIR}/include/deltalab/link/motion_control.h
-    ${PROJECT_SOURCE_DIR}/include/deltalab/link/program_driver.h
-    ${PROJECT_SOURCE_DIR}/include/deltalab/link/replay_driver.h
-    ${PROJECT_SOURCE_DIR}/include/deltalab/link/robot_link.h)
+    robot_link_worker.h)
 add_library(deltalab::link ALIAS deltalab_link)
-deltalab_public_headers(deltalab_link link)
+deltalab_public_headers(deltalab_link link
+    link_types.h motion_control.h program_driver.h replay_driver.h robot_link.h)
 target_include_directories(deltalab_link
     PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(deltalab_link
