@@ -6,6 +6,7 @@
 #include <deltalab/app/robot_session.h>
 #include <deltalab/app/status_line.h>
 
+#include "form.h"
 #include "ui_communication_window.h"
 
 namespace deltalab::app {
@@ -13,14 +14,6 @@ namespace deltalab::app {
 namespace {
 
 using core::regs::WordOrder;
-
-constexpr struct {
-    const char* name;
-    WordOrder order;
-} kOrders[] = {{"ABCD (high word first)", WordOrder::ABCD},
-               {"CDAB (low word first)", WordOrder::CDAB},
-               {"BADC (bytes swapped)", WordOrder::BADC},
-               {"DCBA (little endian)", WordOrder::DCBA}};
 
 QString stateColor(link::LinkState state) {
     switch (state) {
@@ -38,12 +31,12 @@ QString stateColor(link::LinkState state) {
 CommunicationWindow::CommunicationWindow(RobotSession& session, QWidget* parent)
     : QWidget(parent)
     , m_session(session)
-    , m_ui(std::make_unique<::Ui::CommunicationWindow>()) {
-    m_ui->setupUi(this);
+    , m_ui(setUpForm<::Ui::CommunicationWindow>(this)) {
     // In a small subwindow the form scrolls instead of squeezing its rows together.
     m_ui->scrollContents->setMinimumSize(m_ui->scrollContents->sizeHint());
-    for (const auto& o : kOrders) {
-        m_ui->orderCombo->addItem(QString::fromLatin1(o.name), static_cast<int>(o.order));
+    for (const auto& o : core::regs::kWordOrderNames) {
+        m_ui->orderCombo->addItem(QStringLiteral("%1 (%2)").arg(o.name, o.meaning),
+                                  static_cast<int>(o.order));
     }
     // Each label explains its field too: a student points at the words first.
     for (QFormLayout* form : {m_ui->form, m_ui->timingForm}) {

@@ -88,25 +88,12 @@ std::optional<LinkOptions> linkOptionsFromArgs(const CliArgs& args, double defau
         o.settings.pollIntervalMs = static_cast<int>(v);
     }
     if (const auto order = args.value("word-order")) {
-        using core::regs::WordOrder;
-        const struct {
-            const char* name;
-            WordOrder order;
-        } orders[] = {{"ABCD", WordOrder::ABCD},
-                      {"CDAB", WordOrder::CDAB},
-                      {"BADC", WordOrder::BADC},
-                      {"DCBA", WordOrder::DCBA}};
-        bool found = false;
-        for (const auto& entry : orders) {
-            if (*order == entry.name) {
-                o.settings.wordOrder = entry.order;
-                found = true;
-            }
-        }
-        if (!found) {
-            *error = "--word-order '" + *order + "' must be ABCD, CDAB, BADC or DCBA";
+        const auto named = core::regs::wordOrderNamed(*order);
+        if (!named) {
+            *error = "--word-order '" + *order + "' must be " + core::regs::kWordOrderChoices;
             return std::nullopt;
         }
+        o.settings.wordOrder = *named;
     }
     return o;
 }

@@ -158,17 +158,13 @@ void readServer(Reader& r, const QJsonObject& o, SimConfig* c) {
               kMaxStreamTimeoutMs);
     r.integer(o, "server", "unreadTimeoutMs", &c->unreadTimeoutMs, 1, kMaxStreamTimeoutMs);
     if (o.contains("wordOrder")) {
-        const QString w = o.value("wordOrder").toString();
-        if (w == "ABCD") {
-            c->wordOrder = core::regs::WordOrder::ABCD;
-        } else if (w == "CDAB") {
-            c->wordOrder = core::regs::WordOrder::CDAB;
-        } else if (w == "BADC") {
-            c->wordOrder = core::regs::WordOrder::BADC;
-        } else if (w == "DCBA") {
-            c->wordOrder = core::regs::WordOrder::DCBA;
+        const auto order =
+            core::regs::wordOrderNamed(o.value("wordOrder").toString().toStdString());
+        if (order) {
+            c->wordOrder = *order;
         } else {
-            r.fail("server.wordOrder", "expected ABCD, CDAB, BADC or DCBA");
+            r.fail("server.wordOrder",
+                   QStringLiteral("expected %1").arg(core::regs::kWordOrderChoices));
         }
     }
 }

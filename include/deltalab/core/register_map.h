@@ -13,6 +13,8 @@
 #include <array>
 #include <cstdint>
 #include <cstring>
+#include <optional>
+#include <string_view>
 
 namespace deltalab::core::regs {
 
@@ -146,6 +148,29 @@ bool startsFloat(Table table, std::uint16_t address);
 /// How a 32-bit float is laid out in two 16-bit registers. Bytes of the IEEE-754 value in
 /// big-endian order are A B C D; ABCD (high word first) is the default.
 enum class WordOrder { ABCD, CDAB, BADC, DCBA };
+
+/// A word order's name on the command line and in files ("CDAB"), and what it means.
+struct WordOrderName {
+    WordOrder order;
+    const char* name;
+    const char* meaning;
+};
+inline constexpr WordOrderName kWordOrderNames[] = {{WordOrder::ABCD, "ABCD", "high word first"},
+                                                    {WordOrder::CDAB, "CDAB", "low word first"},
+                                                    {WordOrder::BADC, "BADC", "bytes swapped"},
+                                                    {WordOrder::DCBA, "DCBA", "little endian"}};
+/// What a word order that is not one of these gets told.
+inline constexpr const char* kWordOrderChoices = "ABCD, CDAB, BADC or DCBA";
+
+/// The order called exactly `name`, if any.
+inline std::optional<WordOrder> wordOrderNamed(std::string_view name) {
+    for (const WordOrderName& n : kWordOrderNames) {
+        if (name == n.name) {
+            return n.order;
+        }
+    }
+    return std::nullopt;
+}
 
 /// Two registers, in address order, holding `value` in `order`.
 inline std::array<std::uint16_t, 2> encodeFloat(float value, WordOrder order = WordOrder::ABCD) {

@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <functional>
-#include <map>
 
 #include <deltalab/core/command_line.h>
 
@@ -256,17 +255,12 @@ SimOptions parseSimOptions(const QStringList& arguments) {
         } else if (name == "--instant") {
             c.timeFactor = 0;
         } else if (name == "--word-order") {
-            const std::map<QString, core::regs::WordOrder> orders = {
-                {"ABCD", core::regs::WordOrder::ABCD},
-                {"CDAB", core::regs::WordOrder::CDAB},
-                {"BADC", core::regs::WordOrder::BADC},
-                {"DCBA", core::regs::WordOrder::DCBA}};
-            const auto it = orders.find(value.toUpper());
-            if (it == orders.end()) {
-                bad("expected ABCD, CDAB, BADC or DCBA");
+            const auto order = core::regs::wordOrderNamed(value.toUpper().toStdString());
+            if (!order) {
+                bad(QStringLiteral("expected %1").arg(core::regs::kWordOrderChoices));
                 return o;
             }
-            c.wordOrder = it->second;
+            c.wordOrder = *order;
         } else if (name == "--verbose") {
             o.verbose = true;
         } else if (name == "--exception-rate") {
