@@ -45,20 +45,19 @@ RobotLink::RobotLink(LinkThread thread, QObject* parent)
     // loop, never inside it.
     connect(m_worker, &RobotLinkWorker::stateChanged, this, &RobotLink::onWorkerStateChanged,
             Qt::QueuedConnection);
-    connect(
-        m_worker, &RobotLinkWorker::mapDetected, this,
-        [this](MapSupport s) {
-            m_support = s;
-            emit mapDetected(s);
-        },
-        Qt::QueuedConnection);
-    connect(
-        m_worker, &RobotLinkWorker::feedbackReceived, this,
-        [this](const RobotFeedback& f) {
-            m_feedback = f;
-            emit feedbackReceived(f);
-        },
-        Qt::QueuedConnection);
+    // A worker signal whose latest value this object keeps (for its getters) and passes on.
+    const auto keepAndPass = [this](auto workerSignal, auto& kept, auto ownSignal) {
+        connect(
+            m_worker, workerSignal, this,
+            [this, &kept, ownSignal](const auto& value) {
+                kept = value;
+                (this->*ownSignal)(value);
+            },
+            Qt::QueuedConnection);
+    };
+    keepAndPass(&RobotLinkWorker::mapDetected, m_support, &RobotLink::mapDetected);
+    keepAndPass(&RobotLinkWorker::feedbackReceived, m_feedback, &RobotLink::feedbackReceived);
+    keepAndPass(&RobotLinkWorker::errorOccurred, m_lastError, &RobotLink::errorOccurred);
     connect(
         m_worker, &RobotLinkWorker::targetAccepted, this,
         [this](quint16 sequence) {
@@ -97,13 +96,6 @@ RobotLink::RobotLink(LinkThread thread, QObject* parent)
             &RobotLink::holdingRegistersWritten, Qt::QueuedConnection);
     connect(m_worker, &RobotLinkWorker::trafficLogged, this, &RobotLink::trafficLogged,
             Qt::QueuedConnection);
-    connect(
-        m_worker, &RobotLinkWorker::errorOccurred, this,
-        [this](const QString& message) {
-            m_lastError = message;
-            emit errorOccurred(message);
-        },
-        Qt::QueuedConnection);
     if (m_ownThread) {
         m_thread.start();
     }
@@ -150,30 +142,36 @@ void RobotLink::setOverride(int percent) {
         m_worker, [w = m_worker, percent] { w->setOverride(percent); }, Qt::QueuedConnection);
 }
 
-quint64 RobotLink::writeCoil(int address, bool on) {
-    const quint64 id = m_nextReadId++;
+namespace {
+
+/// Queues `call(worker, id)` in the worker's thread under the next request id (taken from
+/// `nextId`); that id, which the worker's reply signal carries.
+template <typename Call>
+quint64 queueRequest(RobotLinkWorker* worker, quint64& nextId, Call call) {
+    const quint64 id = nextId++;
     QMetaObject::invokeMethod(
-        m_worker, [w = m_worker, address, on, id] { w->writeCoil(address, on, id); },
-        Qt::QueuedConnection);
+        worker, [worker, call, id] { call(*worker, id); }, Qt::QueuedConnection);
     return id;
+}
+
+} // namespace
+
+quint64 RobotLink::writeCoil(int address, bool on) {
+    return queueRequest(m_worker, m_nextReadId, [address, on](RobotLinkWorker& w, quint64 id) {
+        w.writeCoil(address, on, id);
+    });
 }
 
 quint64 RobotLink::readHoldingRegisters(int address, int count) {
-    const quint64 id = m_nextReadId++;
-    QMetaObject::invokeMethod(
-        m_worker,
-        [w = m_worker, address, count, id] { w->readHoldingRegisters(address, count, id); },
-        Qt::QueuedConnection);
-    return id;
+    return queueRequest(m_worker, m_nextReadId, [address, count](RobotLinkWorker& w, quint64 id) {
+        w.readHoldingRegisters(address, count, id);
+    });
 }
 
 quint64 RobotLink::writeHoldingRegisters(int address, const QVector<quint16>& values) {
-    const quint64 id = m_nextReadId++;
-    QMetaObject::invokeMethod(
-        m_worker,
-        [w = m_worker, address, values, id] { w->writeHoldingRegisters(address, values, id); },
-        Qt::QueuedConnection);
-    return id;
+    return queueRequest(m_worker, m_nextReadId, [address, values](RobotLinkWorker& w, quint64 id) {
+        w.writeHoldingRegisters(address, values, id);
+    });
 }
 
 void RobotLink::setPollInterval(int milliseconds) {

@@ -352,40 +352,39 @@ void RobotLinkWorker::setOverride(int percent) {
 }
 
 void RobotLinkWorker::writeCoil(int address, bool on, quint64 requestId) {
-    Command c;
-    c.kind = Command::Kind::Coil;
-    c.address = address;
+    Command c = Command::of(Command::Kind::Coil, address, requestId);
     c.on = on;
-    c.id = requestId;
     // Never merged with an earlier write of the same coil: a program's ON then OFF (a pulse)
     // must both reach the robot, in their place among the other commands.
     queue(c);
 }
 
+namespace {
+
+/// Why `count` registers at `address` cannot be one request of at most `max` ("bad read: …"),
+/// empty when they can.
+QString badSpan(const char* what, int address, int count, int max) {
+    const bool bad = address < 0 || count < 1 || count > max || address + count > 0x10000;
+    return bad ? QStringLiteral("bad %1: %2 registers at %3")
+                     .arg(QLatin1String(what))
+                     .arg(count)
+                     .arg(address)
+               : QString();
+}
+
+} // namespace
+
 void RobotLinkWorker::readHoldingRegisters(int address, int count, quint64 requestId) {
-    Command c;
-    c.kind = Command::Kind::ReadHolding;
-    c.address = address;
+    Command c = Command::of(Command::Kind::ReadHolding, address, requestId);
     c.count = count;
-    c.id = requestId;
-    const bool bad =
-        address < 0 || count < 1 || count > kMaxReadRegisters || address + count > 0x10000;
-    queue(c,
-          bad ? QStringLiteral("bad read: %1 registers at %2").arg(count).arg(address) : QString());
+    queue(c, badSpan("read", address, count, kMaxReadRegisters));
 }
 
 void RobotLinkWorker::writeHoldingRegisters(int address, const QVector<quint16>& values,
                                             quint64 requestId) {
-    Command c;
-    c.kind = Command::Kind::WriteHolding;
-    c.address = address;
+    Command c = Command::of(Command::Kind::WriteHolding, address, requestId);
     c.values = values;
-    c.id = requestId;
-    const auto count = static_cast<int>(values.size());
-    const bool bad =
-        address < 0 || count < 1 || count > kMaxWriteRegisters || address + count > 0x10000;
-    queue(c, bad ? QStringLiteral("bad write: %1 registers at %2").arg(count).arg(address)
-                 : QString());
+    queue(c, badSpan("write", address, static_cast<int>(values.size()), kMaxWriteRegisters));
 }
 
 void RobotLinkWorker::queue(const Command& c, const QString& problem) {

@@ -96,6 +96,15 @@ private:
         /// A target the server answered busy / failure waits until then before it goes
         /// again [ms], and so does everything issued after it.
         qint64 heldUntilMs = 0;
+
+        /// A caller's command of `kind` on `address`, with its request id.
+        static Command of(Kind kind, int address, quint64 id) {
+            Command c;
+            c.kind = kind;
+            c.address = address;
+            c.id = id;
+            return c;
+        }
     };
 
     struct InFlight {
