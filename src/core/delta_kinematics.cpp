@@ -98,14 +98,21 @@ detail::Dims DeltaKinematics::dims() const {
 
 namespace {
 
+/// A result that says only `status`.
+template <typename Result>
+Result onlyStatus(KinematicsStatus status) {
+    Result r;
+    r.status = status;
+    return r;
+}
+
 /// Shared body of the single and batch forward calls.
 inline FkResult forwardOne(const detail::Dims& dims, const DeltaGeometry& g, bool valid,
                            const JointAngles& deg) {
-    FkResult r;
     if (!valid) {
-        r.status = KinematicsStatus::InvalidGeometry;
-        return r;
+        return onlyStatus<FkResult>(KinematicsStatus::InvalidGeometry);
     }
+    FkResult r;
     // One range test per joint also rejects NaN and ±Inf (every comparison with NaN is false,
     // and the limits are finite): the finiteness check runs only on the failure path.
     for (int i = 0; i < 3; ++i) {
@@ -130,19 +137,16 @@ inline FkResult forwardOne(const detail::Dims& dims, const DeltaGeometry& g, boo
 
 inline IkResult inverseOne(const detail::Dims& dims, const DeltaGeometry& g, bool valid,
                            const Position& p) {
-    IkResult r;
     if (!valid) {
-        r.status = KinematicsStatus::InvalidGeometry;
-        return r;
+        return onlyStatus<IkResult>(KinematicsStatus::InvalidGeometry);
     }
     if (!p.allFinite()) {
-        r.status = KinematicsStatus::InvalidInput;
-        return r;
+        return onlyStatus<IkResult>(KinematicsStatus::InvalidInput);
     }
     if (p.z() >= 0.0) {
-        r.status = KinematicsStatus::AboveBase;
-        return r;
+        return onlyStatus<IkResult>(KinematicsStatus::AboveBase);
     }
+    IkResult r;
     double theta[3];
     int failed = -1;
     r.status = detail::inverseKernel(dims, p, theta, &failed);
@@ -254,9 +258,7 @@ JacobianResult DeltaKinematics::jacobian(const JointAngles& anglesDeg) const {
 JacobianResult DeltaKinematics::jacobianFor(const JointAngles& anglesDeg,
                                             const Eigen::Vector3d& rates) const {
     if (!allFinite(rates)) {
-        JacobianResult r;
-        r.status = KinematicsStatus::InvalidInput;
-        return r;
+        return onlyStatus<JacobianResult>(KinematicsStatus::InvalidInput);
     }
     return jacobian(anglesDeg);
 }

@@ -984,11 +984,45 @@ bool ProgramRunner::pollWait() {
     return true;
 }
 
+void ProgramRunner::enterFor(const ins::For& f, std::size_t forLine, std::size_t endForLine) {
+    const auto from = eval(f.start);
+    const auto to = from ? eval(f.end) : std::nullopt;
+    if (!to) {
+        return;
+    }
+    Frame& frame = m_stack.back();
+    m_registers[f.index] = *from;
+    m_forEnd[{frame.program, forLine}] = *to;
+    if (f.downTo ? *from < *to : *from > *to) {
+        frame.pc = endForLine + 1;
+    }
+}
+
+void ProgramRunner::repeatFor(const ins::For& f, std::size_t forLine) {
+    Frame& frame = m_stack.back();
+    const double end = m_forEnd[{frame.program, forLine}];
+    const double next = registerValue(f.index) + (f.downTo ? -1 : 1);
+    m_registers[f.index] = next;
+    if (f.downTo ? next >= end : next <= end) {
+        frame.pc = forLine + 1;
+    }
+}
+
 void ProgramRunner::execute(const Statement& s) {
     Frame& frame = m_stack.back();
     const std::size_t here = frame.pc;
     const Loaded& loaded = m_programs[frame.program];
     frame.pc = here + 1;
+    // The line this block statement pairs with in `pairs` (loaded.match or loaded.blockMatch);
+    // nullopt after failing with `unpaired` when it has none.
+    const auto pairedLine = [&](const std::vector<std::size_t>& pairs,
+                                const char* unpaired) -> std::optional<std::size_t> {
+        if (pairs[here] == kNone) {
+            fail(unpaired);
+            return std::nullopt;
+        }
+        return pairs[here];
+    };
     switch (s.kind()) {
     case StatementKind::Empty:
     case StatementKind::Comment:
@@ -1133,60 +1167,32 @@ void ProgramRunner::execute(const Statement& s) {
     case StatementKind::SelectCase:
     case StatementKind::SelectElse:
         break; // only reached by falling through a SELECT block: its cases were tried there
-    case StatementKind::For: {
-        const std::size_t endFor = loaded.match[here];
-        if (endFor == kNone) {
-            fail("FOR without ENDFOR");
-            return;
-        }
-        const ins::For& f = s.get<ins::For>();
-        const auto from = eval(f.start);
-        const auto to = from ? eval(f.end) : std::nullopt;
-        if (!to) {
-            return;
-        }
-        m_registers[f.index] = *from;
-        m_forEnd[{frame.program, here}] = *to;
-        if (f.downTo ? *from < *to : *from > *to) {
-            frame.pc = endFor + 1;
+    case StatementKind::For:
+        if (const auto endFor = pairedLine(loaded.match, "FOR without ENDFOR")) {
+            enterFor(s.get<ins::For>(), here, *endFor);
         }
         break;
-    }
-    case StatementKind::EndFor: {
-        const std::size_t forLine = loaded.match[here];
-        if (forLine == kNone) {
-            fail("ENDFOR without FOR");
-            return;
-        }
-        const ins::For& f = loaded.program.lines[forLine].statement.get<ins::For>();
-        const double end = m_forEnd[{frame.program, forLine}];
-        const double next = registerValue(f.index) + (f.downTo ? -1 : 1);
-        m_registers[f.index] = next;
-        if (f.downTo ? next >= end : next <= end) {
-            frame.pc = forLine + 1;
+    case StatementKind::EndFor:
+        if (const auto forLine = pairedLine(loaded.match, "ENDFOR without FOR")) {
+            repeatFor(loaded.program.lines[*forLine].statement.get<ins::For>(), *forLine);
         }
         break;
-    }
     case StatementKind::IfThen: {
-        const std::size_t other = loaded.blockMatch[here];
-        if (other == kNone) {
-            fail("IF … THEN without ENDIF");
+        const auto other = pairedLine(loaded.blockMatch, "IF … THEN without ENDIF");
+        if (!other) {
             return;
         }
         const auto v = eval(s.get<ins::IfThen>().condition);
         if (v && *v == 0) {
-            frame.pc = other + 1; // past the ELSE (its block runs) or the ENDIF
+            frame.pc = *other + 1; // past the ELSE (its block runs) or the ENDIF
         }
         break;
     }
     case StatementKind::Else: {
         // Reached at the end of the THEN block: skip the ELSE block.
-        const std::size_t endIf = loaded.blockMatch[here];
-        if (endIf == kNone) {
-            fail("ELSE without ENDIF");
-            return;
+        if (const auto endIf = pairedLine(loaded.blockMatch, "ELSE without ENDIF")) {
+            frame.pc = *endIf + 1;
         }
-        frame.pc = endIf + 1;
         break;
     }
     case StatementKind::EndIf: break;

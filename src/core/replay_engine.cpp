@@ -15,14 +15,16 @@ const char* toString(ReplayState state) {
 }
 
 const char* toString(ReplayResult result) {
-    static constexpr EnumName<ReplayResult> kNames[] = {
-        {ReplayResult::Ok, "ok"},
-        {ReplayResult::InvalidState, "not possible in this state"},
-        {ReplayResult::LinkDown, "the link is down"},
-        {ReplayResult::EmptyList, "the point list is empty"},
-        {ReplayResult::InvalidPoint, "a point is not usable"},
-        {ReplayResult::Busy, "another source moves the robot"}};
-    return nameOf(result, kNames);
+    // Sentences rather than names: a switch, so that the compiler names a result left out.
+    switch (result) {
+    case ReplayResult::Ok: return "ok";
+    case ReplayResult::InvalidState: return "not possible in this state";
+    case ReplayResult::LinkDown: return "the link is down";
+    case ReplayResult::EmptyList: return "the point list is empty";
+    case ReplayResult::InvalidPoint: return "a point is not usable";
+    case ReplayResult::Busy: return "another source moves the robot";
+    }
+    return "?";
 }
 
 std::string ReplayEvent::describe() const {

@@ -9,6 +9,22 @@
 
 namespace deltalab::core::tp {
 
+namespace {
+
+/// Two instructions of one number, PAYLOAD[n] / UALM[n] and UFRAME_NUM / UTOOL_NUM: `s` holds
+/// `First{index, pos}` when `first`, else `Second{index, pos}`. True, for the parser to return.
+template <typename First, typename Second>
+bool setIndexed(Statement* s, bool first, int index, const SourcePos& pos) {
+    if (first) {
+        s->instruction = First{index, pos};
+    } else {
+        s->instruction = Second{index, pos};
+    }
+    return true;
+}
+
+} // namespace
+
 bool LineParser::parseStatement(Statement* s) {
     const Token t = m_lx.peek();
     s->pos = t.pos;
@@ -149,12 +165,7 @@ bool LineParser::parseIndexStatement(Statement* s, Word which) {
     if (!parseBracketIndex(&index, &pos, &ignored)) {
         return false;
     }
-    if (which == Word::PAYLOAD) {
-        s->instruction = ins::Payload{index, pos};
-    } else {
-        s->instruction = ins::UserAlarm{index, pos};
-    }
-    return true;
+    return setIndexed<ins::Payload, ins::UserAlarm>(s, which == Word::PAYLOAD, index, pos);
 }
 
 /// SKIP CONDITION condition
@@ -367,13 +378,12 @@ bool LineParser::parseIgnoredOption(MotionStatement* m, const Token& t) {
 
 /// FINE, CNTn or CNT n.
 bool LineParser::parseTermination(MotionStatement* m) {
-    const Token term = m_lx.peek();
-    m->terminationPos = term.pos;
-    if (term.word == Word::FINE) {
-        m_lx.next();
+    m->terminationPos = m_lx.peek().pos;
+    if (acceptWord(Word::FINE)) {
         m->fine = true;
         return true;
     }
+    const Token term = m_lx.peek();
     const std::string word = term.kind == TokenKind::Identifier ? upper(term.text) : "";
     if (word.rfind(spelling(Word::CNT).data(), 0) != 0) {
         return failAtNext("FINE or CNTn");
@@ -429,12 +439,7 @@ bool LineParser::parseFrame(Statement* s, Word which) {
     if (!parseInt(&index, &pos, "a frame number")) {
         return false;
     }
-    if (which == Word::UFRAME_NUM) {
-        s->instruction = ins::UFrame{index, pos};
-    } else {
-        s->instruction = ins::UTool{index, pos};
-    }
-    return true;
+    return setIndexed<ins::UFrame, ins::UTool>(s, which == Word::UFRAME_NUM, index, pos);
 }
 
 bool LineParser::parseOverride(Statement* s) {

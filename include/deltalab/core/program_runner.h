@@ -271,6 +271,10 @@ private:
     std::optional<std::string> refProblem(RefKind kind, int index) const;
     void setOutputs(const ins::Output& o);
     void executeTimer(const ins::Timer& t);
+    /// FOR at `forLine`: sets its register, or skips past `endForLine` when it would not run.
+    void enterFor(const ins::For& f, std::size_t forLine, std::size_t endForLine);
+    /// ENDFOR of the FOR at `forLine`: steps the register and loops back while within the end.
+    void repeatFor(const ins::For& f, std::size_t forLine);
     bool resolveTarget(const MotionStatement& m, JointAngles* angles);
     bool resolveP(int index, JointAngles* angles);
     /// The joint angles of pose `name`: `values` themselves when `joint` [deg], else x, y, z
