@@ -1,7 +1,9 @@
 /// deltactl fk / ik / workspace / demo: the kinematics core from the command line.
 
 #include <cstdio>
+#include <optional>
 #include <ostream>
+#include <string>
 
 #include <deltalab/core/delta_kinematics.h>
 #include <deltalab/core/workspace.h>
@@ -82,41 +84,43 @@ std::string formatValue(double v) {
 
 namespace {
 
-/// fk and ik: three numbers in, `solve` them, three numbers (`names`) out.
-template <typename Solve, typename Values>
-int runTriple(const Tokens& tokens, const char* usage, const char* const (&names)[3],
-              std::ostream& out, std::ostream& err, Solve solve, Values values) {
-    const TripleCommand c = parseTriple(tokens, usage, err);
+/// fk (`forward`) or ik: three numbers in, three out.
+int runTriple(const Tokens& tokens, bool forward, std::ostream& out, std::ostream& err) {
+    const TripleCommand c = parseTriple(tokens, forward ? kFkUsage : kIkUsage, err);
     if (!c.ok) {
         return kExitBadInput;
     }
-    const auto r = solve(*c.kinematics, Eigen::Vector3d(c.v[0], c.v[1], c.v[2]));
-    if (!r.ok()) {
-        err << "error: " << c.kinematics->describe(r) << "\n";
+    const Eigen::Vector3d in(c.v[0], c.v[1], c.v[2]);
+    std::optional<std::string> problem; // why it has no answer
+    Eigen::Vector3d v;
+    if (forward) {
+        const core::FkResult r = c.kinematics->forward(in);
+        problem = r.ok() ? std::nullopt : std::optional(c.kinematics->describe(r));
+        v = r.position;
+    } else {
+        const core::IkResult r = c.kinematics->inverse(in);
+        problem = r.ok() ? std::nullopt : std::optional(c.kinematics->describe(r));
+        v = r.angles;
+    }
+    if (problem) {
+        err << "error: " << *problem << "\n";
         return kExitBadInput;
     }
-    const Eigen::Vector3d v = values(r);
+    static const char* const kPositionNames[3] = {"x", "y", "z"};
+    static const char* const kAngleNames[3] = {"a1", "a2", "a3"};
     const double triple[3] = {v[0], v[1], v[2]};
-    printTriple(out, c.json, names, triple);
+    printTriple(out, c.json, forward ? kPositionNames : kAngleNames, triple);
     return kExitOk;
 }
 
 } // namespace
 
 int runFk(const Tokens& tokens, std::ostream& out, std::ostream& err) {
-    static const char* const kNames[3] = {"x", "y", "z"};
-    return runTriple(
-        tokens, kFkUsage, kNames, out, err,
-        [](const core::DeltaKinematics& k, const core::JointAngles& a) { return k.forward(a); },
-        [](const core::FkResult& r) { return r.position; });
+    return runTriple(tokens, true, out, err);
 }
 
 int runIk(const Tokens& tokens, std::ostream& out, std::ostream& err) {
-    static const char* const kNames[3] = {"a1", "a2", "a3"};
-    return runTriple(
-        tokens, kIkUsage, kNames, out, err,
-        [](const core::DeltaKinematics& k, const core::Position& p) { return k.inverse(p); },
-        [](const core::IkResult& r) { return r.angles; });
+    return runTriple(tokens, false, out, err);
 }
 
 int runWorkspace(const Tokens& tokens, std::ostream& out, std::ostream& err) {
