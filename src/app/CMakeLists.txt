@@ -35,40 +35,20 @@ set(DELTALAB_APP_SOURCES
     virtual_robot_window.cpp
     window_registry.cpp
     background_task.h
-    register_link.h
-    ${PROJECT_SOURCE_DIR}/include/deltalab/app/app_settings.h
-    ${PROJECT_SOURCE_DIR}/include/deltalab/app/code_editor.h
-    ${PROJECT_SOURCE_DIR}/include/deltalab/app/communication_window.h
-    ${PROJECT_SOURCE_DIR}/include/deltalab/app/control_window.h
-    ${PROJECT_SOURCE_DIR}/include/deltalab/app/data_locations.h
-    ${PROJECT_SOURCE_DIR}/include/deltalab/app/dimensions_window.h
-    ${PROJECT_SOURCE_DIR}/include/deltalab/app/file_dialogs.h
-    ${PROJECT_SOURCE_DIR}/include/deltalab/app/io_lamp.h
-    ${PROJECT_SOURCE_DIR}/include/deltalab/app/io_window.h
-    ${PROJECT_SOURCE_DIR}/include/deltalab/app/main_window.h
-    ${PROJECT_SOURCE_DIR}/include/deltalab/app/monitor_window.h
-    ${PROJECT_SOURCE_DIR}/include/deltalab/app/point_table_model.h
-    ${PROJECT_SOURCE_DIR}/include/deltalab/app/position_window.h
-    ${PROJECT_SOURCE_DIR}/include/deltalab/app/programming_window.h
-    ${PROJECT_SOURCE_DIR}/include/deltalab/app/robot_choice.h
-    ${PROJECT_SOURCE_DIR}/include/deltalab/app/robot_session.h
-    ${PROJECT_SOURCE_DIR}/include/deltalab/app/robot_view.h
-    ${PROJECT_SOURCE_DIR}/include/deltalab/app/robot_view_window.h
-    ${PROJECT_SOURCE_DIR}/include/deltalab/app/status_line.h
-    ${PROJECT_SOURCE_DIR}/include/deltalab/app/tp_highlighter.h
-    ${PROJECT_SOURCE_DIR}/include/deltalab/app/traffic_entry_ring.h
-    ${PROJECT_SOURCE_DIR}/include/deltalab/app/traffic_log_filter.h
-    ${PROJECT_SOURCE_DIR}/include/deltalab/app/traffic_log_model.h
-    ${PROJECT_SOURCE_DIR}/include/deltalab/app/traffic_log_window.h
-    ${PROJECT_SOURCE_DIR}/include/deltalab/app/translations.h
-    ${PROJECT_SOURCE_DIR}/include/deltalab/app/user_guide_window.h
-    ${PROJECT_SOURCE_DIR}/include/deltalab/app/virtual_robot_window.h
-    ${PROJECT_SOURCE_DIR}/include/deltalab/app/window_registry.h)
+    changed.h
+    form.h
+    register_link.h)
 # Forms are found through AUTOUIC_SEARCH_PATHS from each `#include "ui_<form>.h"`; listing them
 # as sources as well would make two rules for the same header.
 add_library(deltalab_app ${DELTALAB_APP_SOURCES} ${PROJECT_SOURCE_DIR}/resources/deltalab.qrc)
 add_library(deltalab::app ALIAS deltalab_app)
-deltalab_public_headers(deltalab_app app)
+deltalab_public_headers(deltalab_app app
+    app_settings.h code_editor.h communication_window.h control_window.h data_locations.h
+    dimensions_window.h file_dialogs.h io_lamp.h io_window.h main_window.h monitor_window.h
+    point_table_model.h position_window.h programming_window.h robot_choice.h robot_session.h
+    robot_view.h robot_view_window.h status_line.h tp_highlighter.h traffic_entry_ring.h
+    traffic_log_filter.h traffic_log_model.h traffic_log_window.h translations.h
+    user_guide_window.h virtual_robot_window.h window_registry.h)
 target_include_directories(deltalab_app
     PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(deltalab_app

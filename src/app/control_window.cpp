@@ -16,6 +16,7 @@
 #include <deltalab/app/status_line.h>
 #include <deltalab/core/workspace.h>
 
+#include "form.h"
 #include "ui_control_window.h"
 
 namespace deltalab::app {
@@ -46,8 +47,7 @@ int toSlider(double v) {
 ControlWindow::ControlWindow(RobotSession& session, QWidget* parent)
     : QWidget(parent)
     , m_session(session)
-    , m_ui(std::make_unique<::Ui::ControlWindow>()) {
-    m_ui->setupUi(this);
+    , m_ui(setUpForm<::Ui::ControlWindow>(this)) {
     m_joint = {Axis{m_ui->sliderA1, m_ui->spinA1, m_ui->jointMinus1, m_ui->jointPlus1},
                Axis{m_ui->sliderA2, m_ui->spinA2, m_ui->jointMinus2, m_ui->jointPlus2},
                Axis{m_ui->sliderA3, m_ui->spinA3, m_ui->jointMinus3, m_ui->jointPlus3}};

@@ -124,12 +124,12 @@ DimensionsWindow::DimensionsWindow(RobotSession& session, QWidget* parent)
     connect(&m_workspaceWatcher, &QFutureWatcher<WorkspaceResult>::finished, this,
             &DimensionsWindow::onWorkspaceFinished);
 
-    connect(&m_session, &RobotSession::geometryChanged, this,
-            &DimensionsWindow::onSessionGeometryChanged);
     link::RobotLink& robotLink = m_session.link();
     connectRegisterReplies(robotLink, this, &DimensionsWindow::onLinkStateChanged,
                            &DimensionsWindow::onHoldingRegistersRead,
                            &DimensionsWindow::onHoldingRegistersWritten);
+    connect(&m_session, &RobotSession::geometryChanged, this,
+            &DimensionsWindow::onSessionGeometryChanged);
 
     // The saved geometry is the one the pendant computes with from the start.
     const core::DeltaGeometry saved = savedGeometry();

@@ -3,6 +3,8 @@
 
 #include <deltalab/app/io_lamp.h>
 
+#include "changed.h"
+
 namespace deltalab::app {
 
 namespace {
@@ -23,11 +25,9 @@ IoLamp::IoLamp(const QString& caption, QWidget* parent)
 }
 
 void IoLamp::setState(State state) {
-    if (state == m_state) {
-        return;
+    if (changeTo(m_state, state)) {
+        update();
     }
-    m_state = state;
-    update();
 }
 
 void IoLamp::setOnColor(const QColor& color) {
@@ -36,11 +36,9 @@ void IoLamp::setOnColor(const QColor& color) {
 }
 
 void IoLamp::setWriteFailed(bool failed) {
-    if (failed == m_writeFailed) {
-        return;
+    if (changeTo(m_writeFailed, failed)) {
+        update();
     }
-    m_writeFailed = failed;
-    update();
 }
 
 QSize IoLamp::sizeHint() const {

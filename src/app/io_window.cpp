@@ -9,6 +9,7 @@
 #include <deltalab/app/status_line.h>
 #include <deltalab/core/register_map.h>
 
+#include "form.h"
 #include "ui_io_window.h"
 
 namespace deltalab::app {
@@ -35,8 +36,7 @@ int outputCoil(int robotOutput) {
 IoWindow::IoWindow(RobotSession& session, QWidget* parent)
     : QWidget(parent)
     , m_session(session)
-    , m_ui(std::make_unique<::Ui::IoWindow>()) {
-    m_ui->setupUi(this);
+    , m_ui(setUpForm<::Ui::IoWindow>(this)) {
 
     struct RobotLamp {
         const char* objectName;

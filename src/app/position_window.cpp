@@ -200,13 +200,9 @@ bool PositionWindow::maybeSave() {
 }
 
 void PositionWindow::open() {
-    if (!maybeSave()) {
-        return;
-    }
-    const QString path = m_openChooser(this, tr("Open point list"), startDirectory(), kCsvFilter);
-    if (!path.isEmpty()) {
-        loadFile(path);
-    }
+    openFile(
+        this, [this] { return maybeSave(); }, m_openChooser, tr("Open point list"),
+        startDirectory(), kCsvFilter, [this](const QString& path) { loadFile(path); });
 }
 
 bool PositionWindow::loadFile(const QString& path) {
@@ -349,13 +345,15 @@ void PositionWindow::selectRow(int row) {
     }
 }
 
+QString PositionWindow::labelOf(int row) const {
+    return toQString(m_session.points().points()[static_cast<std::size_t>(row)].label);
+}
+
 void PositionWindow::addPoint() {
     const core::JointAngles pose = currentPose();
     const int row = m_session.points().appendPose(pose, Eigen::Vector3d::Zero());
     selectRow(row);
-    setStatus(tr("%1 added: %2")
-                  .arg(toQString(m_session.points().points()[static_cast<std::size_t>(row)].label),
-                       anglesText(pose)));
+    setStatus(tr("%1 added: %2").arg(labelOf(row), anglesText(pose)));
 }
 
 void PositionWindow::deleteSelected() {
@@ -363,8 +361,7 @@ void PositionWindow::deleteSelected() {
     if (row < 0) {
         return;
     }
-    const QString label =
-        toQString(m_session.points().points()[static_cast<std::size_t>(row)].label);
+    const QString label = labelOf(row);
     m_session.points().removeRow(row);
     selectRow(std::min(row, m_session.points().rowCount() - 1));
     setStatus(tr("%1 deleted").arg(label));
@@ -392,9 +389,7 @@ void PositionWindow::touchUpSelected() {
     }
     const core::JointAngles pose = currentPose();
     m_session.points().touchUp(row, pose);
-    setStatus(tr("%1 touched up: %2")
-                  .arg(toQString(m_session.points().points()[static_cast<std::size_t>(row)].label),
-                       anglesText(pose)));
+    setStatus(tr("%1 touched up: %2").arg(labelOf(row), anglesText(pose)));
 }
 
 void PositionWindow::goToSelected() {

@@ -165,12 +165,16 @@ QString ProgrammingWindow::folder() const {
     return m_path.isEmpty() ? QDir::currentPath() : QFileInfo(m_path).absolutePath();
 }
 
+bool ProgrammingWindow::fileFailed(const QString& sentence, const QString& path,
+                                   const QFileDevice& file) {
+    setStatus(sentence.arg(QDir::toNativeSeparators(path), file.errorString()), true);
+    return false;
+}
+
 bool ProgrammingWindow::loadFile(const QString& path) {
     QFile file(path);
     if (!file.open(QIODevice::ReadOnly)) {
-        setStatus(tr("Cannot open %1: %2").arg(QDir::toNativeSeparators(path), file.errorString()),
-                  true);
-        return false;
+        return fileFailed(tr("Cannot open %1: %2"), path, file);
     }
     m_path = QFileInfo(path).absoluteFilePath();
     m_editor->setPlainText(QString::fromUtf8(file.readAll()));
@@ -183,15 +187,11 @@ bool ProgrammingWindow::loadFile(const QString& path) {
 bool ProgrammingWindow::saveToFile(const QString& path) {
     QSaveFile file(path);
     if (!file.open(QIODevice::WriteOnly)) {
-        setStatus(tr("Cannot write %1: %2").arg(QDir::toNativeSeparators(path), file.errorString()),
-                  true);
-        return false;
+        return fileFailed(tr("Cannot write %1: %2"), path, file);
     }
     file.write(m_editor->toPlainText().toUtf8());
     if (!file.commit()) {
-        setStatus(tr("Cannot write %1: %2").arg(QDir::toNativeSeparators(path), file.errorString()),
-                  true);
-        return false;
+        return fileFailed(tr("Cannot write %1: %2"), path, file);
     }
     m_path = QFileInfo(path).absoluteFilePath();
     m_editor->document()->setModified(false);
@@ -210,13 +210,9 @@ bool ProgrammingWindow::maybeSave() {
 }
 
 void ProgrammingWindow::onOpen() {
-    if (!maybeSave()) {
-        return;
-    }
-    const QString path = m_openChooser(this, tr("Open program"), folder(), kLsFilter);
-    if (!path.isEmpty()) {
-        loadFile(path);
-    }
+    openFile(
+        this, [this] { return maybeSave(); }, m_openChooser, tr("Open program"), folder(),
+        kLsFilter, [this](const QString& path) { loadFile(path); });
 }
 
 bool ProgrammingWindow::onSave() {

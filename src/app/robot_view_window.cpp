@@ -5,6 +5,7 @@
 #include <deltalab/app/robot_view.h>
 #include <deltalab/app/robot_view_window.h>
 
+#include "form.h"
 #include "ui_robot_view_window.h"
 
 namespace deltalab::app {
@@ -12,8 +13,7 @@ namespace deltalab::app {
 RobotViewWindow::RobotViewWindow(RobotSession& session, QWidget* parent)
     : QWidget(parent)
     , m_session(session)
-    , m_ui(std::make_unique<Ui::RobotViewWindow>()) {
-    m_ui->setupUi(this);
+    , m_ui(setUpForm<Ui::RobotViewWindow>(this)) {
     RobotView* v = m_ui->robotView;
     v->setKinematics(m_session.kinematics());
     v->setActualAngles(m_session.lastTarget());

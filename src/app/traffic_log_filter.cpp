@@ -5,25 +5,23 @@
 #include <deltalab/app/traffic_log_filter.h>
 #include <deltalab/app/traffic_log_model.h>
 
+#include "changed.h"
+
 namespace deltalab::app {
 
 TrafficLogFilter::TrafficLogFilter(QObject* parent)
     : QSortFilterProxyModel(parent) {}
 
 void TrafficLogFilter::setFunctionCode(int functionCode) {
-    if (functionCode == m_functionCode) {
-        return;
+    if (changeTo(m_functionCode, functionCode)) {
+        invalidateFilter();
     }
-    m_functionCode = functionCode;
-    invalidateFilter();
 }
 
 void TrafficLogFilter::setErrorsOnly(bool errorsOnly) {
-    if (errorsOnly == m_errorsOnly) {
-        return;
+    if (changeTo(m_errorsOnly, errorsOnly)) {
+        invalidateFilter();
     }
-    m_errorsOnly = errorsOnly;
-    invalidateFilter();
 }
 
 void TrafficLogFilter::setText(const QString& text) {

@@ -14,6 +14,7 @@
 #include <deltalab/app/virtual_robot_window.h>
 #include <deltalab/core/register_map.h>
 
+#include "form.h"
 #include "register_link.h"
 #include "ui_virtual_robot_window.h"
 
@@ -108,8 +109,7 @@ void addLabels(QGridLayout* grid, int row, const regs::RegisterInfo& info) {
 VirtualRobotWindow::VirtualRobotWindow(RobotSession& session, QWidget* parent)
     : QWidget(parent)
     , m_session(session)
-    , m_ui(std::make_unique<::Ui::VirtualRobotWindow>()) {
-    m_ui->setupUi(this);
+    , m_ui(setUpForm<::Ui::VirtualRobotWindow>(this)) {
     const std::pair<regs::Page, QGridLayout*> pages[] = {
         {regs::Page::Status, m_ui->statusGrid}, {regs::Page::Mass, m_ui->massGrid},
         {regs::Page::Motor, m_ui->motorGrid},   {regs::Page::Pid, m_ui->pidGrid},

@@ -66,4 +66,18 @@ inline bool resolveUnsavedChanges(bool modified, const UnsavedChangesQuestion& a
     }
 }
 
+/// Open…: once the unsaved changes are resolved (`maybeSave` false: the user cancelled), loads
+/// the file the user picks with `chooser`, if any.
+inline void openFile(QWidget* parent, const std::function<bool()>& maybeSave,
+                     const FileChooser& chooser, const QString& caption, const QString& directory,
+                     const QString& filter, const std::function<void(const QString&)>& load) {
+    if (!maybeSave()) {
+        return;
+    }
+    const QString path = chooser(parent, caption, directory, filter);
+    if (!path.isEmpty()) {
+        load(path);
+    }
+}
+
 } // namespace deltalab::app

@@ -114,6 +114,7 @@ private:
     void onReplayEvent(const core::ReplayEvent& event);
     void onReplayEnded(bool ok, const QString& message);
     int selectedRow() const;
+    QString labelOf(int row) const; ///< the label of point `row` (0-based)
     void selectRow(int row);
     void moveSelected(int delta);
     /// Enables the buttons and the table's editing for the replay state and the selection.

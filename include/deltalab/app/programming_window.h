@@ -25,6 +25,7 @@
 #include <deltalab/app/file_dialogs.h>
 #include <deltalab/core/tp_syntax.h>
 
+class QFileDevice;
 class QTextEdit;
 
 namespace deltalab::link {
@@ -91,6 +92,8 @@ private:
     void updateFileLabel();
     void setStatus(const QString& text, bool error = false);
     QString folder() const;
+    /// "Cannot … %1: %2" (`sentence`) with `path` and the file's error in the status line; false.
+    bool fileFailed(const QString& sentence, const QString& path, const QFileDevice& file);
 
     RobotSession& m_session;
     std::unique_ptr<Ui::ProgrammingWindow> m_ui;
