@@ -126,6 +126,15 @@ std::vector<std::uint8_t> readRegisters(DataModel& model, const std::uint8_t* pd
     return packRegisters(fc, regs);
 }
 
+/// A write's reply: the first `n` bytes of its request again, or the exception `ex` when the
+/// model refused it.
+std::vector<std::uint8_t> echoUnless(ExceptionCode ex, const std::uint8_t* pdu, std::size_t n) {
+    if (ex != ExceptionCode::None) {
+        return exceptionPdu(pdu[0], ex);
+    }
+    return {pdu, pdu + n};
+}
+
 std::vector<std::uint8_t> writeSingleCoil(DataModel& model, const std::uint8_t* pdu,
                                           std::size_t size) {
     const std::uint8_t fc = pdu[0];
@@ -136,11 +145,7 @@ std::vector<std::uint8_t> writeSingleCoil(DataModel& model, const std::uint8_t* 
     if (value != 0xFF00u && value != 0x0000u) {
         return exceptionPdu(fc, ExceptionCode::IllegalDataValue);
     }
-    const ExceptionCode ex = model.writeCoils(be16(pdu + 1), {value == 0xFF00u});
-    if (ex != ExceptionCode::None) {
-        return exceptionPdu(fc, ex);
-    }
-    return {pdu, pdu + size};
+    return echoUnless(model.writeCoils(be16(pdu + 1), {value == 0xFF00u}), pdu, size);
 }
 
 std::vector<std::uint8_t> writeSingleRegister(DataModel& model, const std::uint8_t* pdu,
@@ -149,29 +154,7 @@ std::vector<std::uint8_t> writeSingleRegister(DataModel& model, const std::uint8
     if (size != 5) {
         return exceptionPdu(fc, ExceptionCode::IllegalDataValue);
     }
-    const ExceptionCode ex = model.writeHoldingRegisters(be16(pdu + 1), {be16(pdu + 3)});
-    if (ex != ExceptionCode::None) {
-        return exceptionPdu(fc, ex);
-    }
-    return {pdu, pdu + size};
-}
-
-std::vector<std::uint8_t> writeMultipleCoils(DataModel& model, const std::uint8_t* pdu,
-                                             std::size_t size) {
-    const std::uint8_t fc = pdu[0];
-    const RangeRequest r = multipleWriteRequest(pdu, size, 1968, 1);
-    if (r.refusal != ExceptionCode::None) {
-        return exceptionPdu(fc, r.refusal);
-    }
-    std::vector<bool> values(r.count);
-    for (std::size_t i = 0; i < r.count; ++i) {
-        values[i] = ((unsigned{pdu[6 + i / 8]} >> (i % 8)) & 1u) != 0;
-    }
-    const ExceptionCode ex = model.writeCoils(r.address, values);
-    if (ex != ExceptionCode::None) {
-        return exceptionPdu(fc, ex);
-    }
-    return {pdu, pdu + 5};
+    return echoUnless(model.writeHoldingRegisters(be16(pdu + 1), {be16(pdu + 3)}), pdu, size);
 }
 
 std::vector<std::uint16_t> registersFrom(const std::uint8_t* data, std::size_t count) {
@@ -182,19 +165,25 @@ std::vector<std::uint16_t> registersFrom(const std::uint8_t* data, std::size_t c
     return regs;
 }
 
-std::vector<std::uint8_t> writeMultipleRegisters(DataModel& model, const std::uint8_t* pdu,
-                                                 std::size_t size) {
+/// FC15 and FC16: many coils (packed bits) or many registers from one request.
+std::vector<std::uint8_t> writeMultiple(DataModel& model, const std::uint8_t* pdu,
+                                        std::size_t size) {
     const std::uint8_t fc = pdu[0];
-    const RangeRequest r = multipleWriteRequest(pdu, size, 123, 16);
+    const bool coils = fc == static_cast<std::uint8_t>(FunctionCode::WriteMultipleCoils);
+    const RangeRequest r =
+        coils ? multipleWriteRequest(pdu, size, 1968, 1) : multipleWriteRequest(pdu, size, 123, 16);
     if (r.refusal != ExceptionCode::None) {
         return exceptionPdu(fc, r.refusal);
     }
-    const ExceptionCode ex =
-        model.writeHoldingRegisters(r.address, registersFrom(pdu + 6, r.count));
-    if (ex != ExceptionCode::None) {
-        return exceptionPdu(fc, ex);
+    if (!coils) {
+        return echoUnless(model.writeHoldingRegisters(r.address, registersFrom(pdu + 6, r.count)),
+                          pdu, 5);
     }
-    return {pdu, pdu + 5};
+    std::vector<bool> values(r.count);
+    for (std::size_t i = 0; i < r.count; ++i) {
+        values[i] = ((unsigned{pdu[6 + i / 8]} >> (i % 8)) & 1u) != 0;
+    }
+    return echoUnless(model.writeCoils(r.address, values), pdu, 5);
 }
 
 std::vector<std::uint8_t> readWriteRegisters(DataModel& model, const std::uint8_t* pdu,
@@ -313,8 +302,8 @@ std::vector<std::uint8_t> answerPdu(DataModel& model, const std::uint8_t* pdu, s
     case FunctionCode::ReadInputRegisters: return readRegisters(model, pdu, size);
     case FunctionCode::WriteSingleCoil: return writeSingleCoil(model, pdu, size);
     case FunctionCode::WriteSingleRegister: return writeSingleRegister(model, pdu, size);
-    case FunctionCode::WriteMultipleCoils: return writeMultipleCoils(model, pdu, size);
-    case FunctionCode::WriteMultipleRegisters: return writeMultipleRegisters(model, pdu, size);
+    case FunctionCode::WriteMultipleCoils:
+    case FunctionCode::WriteMultipleRegisters: return writeMultiple(model, pdu, size);
     case FunctionCode::ReadWriteMultipleRegisters: return readWriteRegisters(model, pdu, size);
     }
     // Everything else — including FC08 diagnostics, which could restart a server — is refused.
