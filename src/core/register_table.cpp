@@ -79,11 +79,11 @@ RegisterInfo parameter(std::uint16_t address, Type type, int joint, const char* 
     return r;
 }
 
-/// A float parameter a student may change.
+/// A float parameter a student (and the instructor) may change.
 RegisterInfo tunable(std::uint16_t address, int joint, const char* name, const char* unit,
                      Limits limits, Page page, int decimals, const char* meaning, Getter get,
                      Setter set) {
-    return parameter(address, Type::Float, joint, name, unit, Writer::Student, limits, page,
+    return parameter(address, Type::Float, joint, name, unit, Writer::Anyone, limits, page,
                      decimals, meaning, get, set);
 }
 
@@ -242,17 +242,18 @@ std::vector<RegisterInfo> buildTable() {
                     Page::Status, 1, "acceleration limit of the move profile", accelFields[k].first,
                     accelFields[k].second));
     }
-    add(parameter(kParDriveEnable, Type::Bits, 0, "Drive powered", "", Writer::Student,
+    add(parameter(kParDriveEnable, Type::Bits, 0, "Drive powered", "", Writer::Anyone,
                   Limits::between(0, 7), Page::Status, 0,
                   "bit k−1 = joint k's drive powered; an unpowered arm falls",
                   DELTALAB_VALUE(driveEnableMask)));
-    add(withChoices(parameter(kParGravityEnable, Type::UInt16, 0, "Gravity", "", Writer::Student,
+    add(withChoices(parameter(kParGravityEnable, Type::UInt16, 0, "Gravity", "", Writer::Anyone,
                               Limits::between(0, 1), Page::Status, 0, "gravity acts on the links",
                               DELTALAB_VALUE(gravity)),
                     "off|on"));
 
-    // Faults: the instructor's. deltasim's flags and config file set them; over Modbus they
-    // are read-only, so that a trainee's pendant cannot switch an exercise off.
+    // Faults: the instructor's. deltasim's flags and config file set them, and so does a write
+    // on the instructor port; on the robot's port they are read-only, so that a trainee's
+    // pendant cannot switch an exercise off.
     auto transport = [](std::uint16_t address, const char* name, const char* unit, Limits limits,
                         double defaultValue, const char* meaning) {
         RegisterInfo r =
@@ -320,7 +321,7 @@ std::vector<RegisterInfo> buildTable() {
                                        "1 stops the robot where it is and holds it; reads 1 "
                                        "until a new target is accepted (0 changes nothing)"),
                                0),
-                   Writer::Student));
+                   Writer::Anyone));
     add(writableBy(
         withDefault(reading(T::Coils, kCoilDigitalOutputs, Type::Bit, kDigitalOutputCount, 0,
                             "DO[1]…DO[16]", "", "digital outputs"),
@@ -385,8 +386,10 @@ std::string typeText(const RegisterInfo& r) {
 }
 
 std::string accessText(Writer writer) {
-    static constexpr EnumName<Writer> kNames[] = {
-        {Writer::Nobody, "R"}, {Writer::Student, "RW"}, {Writer::Instructor, "R (instructor)"}};
+    static constexpr EnumName<Writer> kNames[] = {{Writer::Nobody, "R"},
+                                                  {Writer::Student, "RW (student)"},
+                                                  {Writer::Instructor, "RW (instructor)"},
+                                                  {Writer::Anyone, "RW"}};
     return nameOf(writer, kNames, "");
 }
 
@@ -436,8 +439,9 @@ std::string Limits::describe() const {
 bool RegisterInfo::writable(Writer who) const {
     switch (writer) {
     case Writer::Nobody: return false;
-    case Writer::Student: return who == Writer::Student || who == Writer::Instructor;
+    case Writer::Student: return who == Writer::Student;
     case Writer::Instructor: return who == Writer::Instructor;
+    case Writer::Anyone: return who == Writer::Student || who == Writer::Instructor;
     }
     return false;
 }

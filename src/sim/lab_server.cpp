@@ -53,9 +53,7 @@ LabServer::Ports LabServer::addRobot(const SimConfig& config,
     QMetaObject::invokeMethod(
         robot,
         [robot, &config, &ports] {
-            const bool ok =
-                robot->listen(config.bind, config.port) &&
-                (!config.observerPort || robot->listenObserver(config.bind, *config.observerPort));
+            const bool ok = robot->listen(config.bind, config.port) && robot->listenExtraPorts();
             if (!ok) {
                 ports.error = robot->errorString();
                 delete robot;
@@ -64,6 +62,7 @@ LabServer::Ports LabServer::addRobot(const SimConfig& config,
             ports.address = robot->serverAddress();
             ports.port = robot->serverPort();
             ports.observerPort = robot->observerPort();
+            ports.instructorPort = robot->instructorPort();
         },
         Qt::BlockingQueuedConnection);
     if (ports.ok()) {

@@ -167,20 +167,35 @@ ExceptionCode RobotRegisters::readInputRegisters(std::uint16_t address, std::uin
     return ExceptionCode::None;
 }
 
+ExceptionCode RobotRegisters::checkWriter(regs::Writer who, regs::Table table,
+                                          std::uint16_t address, std::size_t count) {
+    const unsigned end = address + static_cast<unsigned>(count);
+    for (unsigned a = address; a < end; ++a) {
+        const regs::RegisterInfo* row = regs::findCovering(table, static_cast<std::uint16_t>(a));
+        if (row == nullptr) {
+            return ExceptionCode::IllegalDataAddress; // a gap in the map
+        }
+        if (!row->writable(who)) {
+            return reject(RejectReason::ReadOnly, ExceptionCode::IllegalDataAddress);
+        }
+    }
+    return ExceptionCode::None;
+}
+
 ExceptionCode RobotRegisters::writeCoils(std::uint16_t address, const std::vector<bool>& values) {
+    return writeCoils(regs::Writer::Student, address, values);
+}
+
+ExceptionCode RobotRegisters::writeCoils(regs::Writer who, std::uint16_t address,
+                                         const std::vector<bool>& values) {
     if (!inRange(address, values.size(), 0, regs::kCoilCount)) {
         return ExceptionCode::IllegalDataAddress;
     }
-    const unsigned end = address + static_cast<unsigned>(values.size());
-    for (unsigned a = address; a < end; ++a) {
-        if (a == regs::kCoilReached || a == regs::kCoilSensor) {
-            return reject(RejectReason::ReadOnly, ExceptionCode::IllegalDataAddress);
-        }
-        const bool gap = a > regs::kCoilHold && a < regs::kCoilDigitalOutputs;
-        if (gap) {
-            return ExceptionCode::IllegalDataAddress;
-        }
+    const ExceptionCode refused = checkWriter(who, regs::Table::Coils, address, values.size());
+    if (refused != ExceptionCode::None) {
+        return refused;
     }
+    const unsigned end = address + static_cast<unsigned>(values.size());
     for (unsigned a = address; a < end; ++a) {
         const bool v = values[a - address];
         if (a == regs::kCoilEffector) {
@@ -200,16 +215,21 @@ ExceptionCode RobotRegisters::writeCoils(std::uint16_t address, const std::vecto
 
 ExceptionCode RobotRegisters::writeHoldingRegisters(std::uint16_t address,
                                                     const std::vector<std::uint16_t>& values) {
+    return writeHoldingRegisters(regs::Writer::Student, address, values);
+}
+
+ExceptionCode RobotRegisters::writeHoldingRegisters(regs::Writer who, std::uint16_t address,
+                                                    const std::vector<std::uint16_t>& values) {
     if (inRange(address, values.size(), 0, regs::kHoldMoveBlockCount)) {
-        return writeMoveBlock(address, values);
+        return writeMoveBlock(who, address, values);
     }
     if (inRange(address, values.size(), regs::kHoldParameters, regs::kHoldParametersEnd)) {
-        return writeParameters(address, values);
+        return writeParameters(who, address, values);
     }
     return ExceptionCode::IllegalDataAddress;
 }
 
-ExceptionCode RobotRegisters::writeMoveBlock(std::uint16_t address,
+ExceptionCode RobotRegisters::writeMoveBlock(regs::Writer who, std::uint16_t address,
                                              const std::vector<std::uint16_t>& values) {
     const unsigned begin = address;
     const unsigned end = address + static_cast<unsigned>(values.size());
@@ -217,6 +237,11 @@ ExceptionCode RobotRegisters::writeMoveBlock(std::uint16_t address,
     const unsigned floatEnd = regs::kHoldSequence;
     if ((begin < floatEnd && begin % 2 != 0) || (end < floatEnd && end % 2 != 0)) {
         return ExceptionCode::IllegalDataAddress;
+    }
+    const ExceptionCode refused =
+        checkWriter(who, regs::Table::HoldingRegisters, address, values.size());
+    if (refused != ExceptionCode::None) {
+        return refused;
     }
     auto image = m_moveBlock;
     for (unsigned a = begin; a < end; ++a) {
@@ -288,7 +313,19 @@ RobotRegisters::setValues(regs::Writer who,
     return m_model.setParameters(p);
 }
 
-ExceptionCode RobotRegisters::writeParameters(std::uint16_t address,
+void RobotRegisters::setServerValue(TransportFaults* faults, std::uint16_t address, double value) {
+    switch (address) {
+    case regs::kParFaultDropAfter: faults->dropAfterRequests = toU16(value); break;
+    case regs::kParFaultDelayMs: faults->replyDelayMs = toU16(value); break;
+    case regs::kParFaultExceptionPermille: faults->exceptionFraction = value / 1000.0; break;
+    case regs::kParFaultExceptionCode:
+        faults->exceptionCode = static_cast<std::uint8_t>(toU16(value));
+        break;
+    default: break;
+    }
+}
+
+ExceptionCode RobotRegisters::writeParameters(regs::Writer who, std::uint16_t address,
                                               const std::vector<std::uint16_t>& values) {
     const unsigned begin = address;
     const unsigned end = address + static_cast<unsigned>(values.size());
@@ -302,12 +339,13 @@ ExceptionCode RobotRegisters::writeParameters(std::uint16_t address,
         if (f == nullptr) {
             const regs::RegisterInfo* half =
                 regs::findCovering(regs::Table::HoldingRegisters, static_cast<std::uint16_t>(a));
-            if (half != nullptr && !half->writable(regs::Writer::Student)) {
+            if (half != nullptr && !half->writable(who)) {
                 return reject(RejectReason::ReadOnly, ExceptionCode::IllegalDataAddress);
             }
             return ExceptionCode::IllegalDataAddress; // reserved, or the second half of a float
         }
-        if (!f->writable(regs::Writer::Student) || !f->set) {
+        // A row is stored in RobotParameters (set) or, for the transport faults, by us.
+        if (!f->writable(who)) {
             return reject(RejectReason::ReadOnly, ExceptionCode::IllegalDataAddress);
         }
         const unsigned width = f->width();
@@ -321,6 +359,7 @@ ExceptionCode RobotRegisters::writeParameters(std::uint16_t address,
         image[a - regs::kHoldParameters] = values[a - begin];
     }
     RobotParameters p = m_model.parameters();
+    TransportFaults transport = m_transport;
     for (const regs::RegisterInfo* f : touched) {
         const std::uint16_t* at = &image[f->address - regs::kHoldParameters];
         const double v = f->type == regs::Type::Float
@@ -329,11 +368,16 @@ ExceptionCode RobotRegisters::writeParameters(std::uint16_t address,
         if (!std::isfinite(v) || !f->limits.contains(v)) {
             return reject(RejectReason::BadParameter, ExceptionCode::IllegalDataValue);
         }
-        f->set(p, v);
+        if (f->set) {
+            f->set(p, v);
+        } else {
+            setServerValue(&transport, f->address, v);
+        }
     }
     if (!m_model.setParameters(p).ok()) {
         return reject(RejectReason::BadParameter, ExceptionCode::IllegalDataValue);
     }
+    m_transport = transport;
     return ExceptionCode::None;
 }
 

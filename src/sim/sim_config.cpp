@@ -118,9 +118,9 @@ public:
 
 void readServer(Reader& r, const QJsonObject& o, SimConfig* c) {
     r.checkKeys(o, "server",
-                {"bind", "port", "observerPort", "unit", "speed", "instant", "maxConnections",
-                 "frameTimeoutMs", "idleTimeoutMs", "firstRequestTimeoutMs", "unreadTimeoutMs",
-                 "wordOrder", "robots"});
+                {"bind", "port", "observerPort", "instructorPort", "unit", "speed", "instant",
+                 "maxConnections", "frameTimeoutMs", "idleTimeoutMs", "firstRequestTimeoutMs",
+                 "unreadTimeoutMs", "wordOrder", "robots"});
     if (o.contains("bind")) {
         const QHostAddress a(o.value("bind").toString());
         if (a.isNull()) {
@@ -131,10 +131,13 @@ void readServer(Reader& r, const QJsonObject& o, SimConfig* c) {
     int port = c->port;
     r.integer(o, "server", "port", &port, 0, 65535);
     c->port = static_cast<std::uint16_t>(port);
-    if (o.contains("observerPort")) {
-        int observer = 0;
-        r.integer(o, "server", "observerPort", &observer, 0, 65535);
-        c->observerPort = static_cast<std::uint16_t>(observer);
+    for (auto [key, field] : {std::pair{"observerPort", &c->observerPort},
+                              std::pair{"instructorPort", &c->instructorPort}}) {
+        if (o.contains(key)) {
+            int value = 0;
+            r.integer(o, "server", key, &value, 0, 65535);
+            *field = static_cast<std::uint16_t>(value);
+        }
     }
     int unit = c->unitId;
     r.integer(o, "server", "unit", &unit, 1, 247);

@@ -26,16 +26,26 @@ QString peerName(const QTcpSocket* socket) {
     return socket->peerAddress().toString() + ":" + QString::number(socket->peerPort());
 }
 
+/// What a log line adds to a peer of `port`.
+QString portSuffix(VirtualRobotServer::Port port) {
+    switch (port) {
+    case VirtualRobotServer::Port::Robot: return {};
+    case VirtualRobotServer::Port::Observer: return " (observer)";
+    case VirtualRobotServer::Port::Instructor: return " (instructor)";
+    }
+    return {};
+}
+
 } // namespace
 
 /// One client: its socket, the bytes of an incomplete frame, and replies held back by the
 /// delay fault. Lives in the server's thread.
 class VirtualRobotServer::Connection {
 public:
-    Connection(QTcpSocket* s, bool observer)
+    Connection(QTcpSocket* s, Port p)
         : socket(s)
-        , peer(peerName(s) + (observer ? " (observer)" : ""))
-        , readOnly(observer) {
+        , peer(peerName(s) + portSuffix(p))
+        , port(p) {
         frameTimer.setSingleShot(true);
         idleTimer.setSingleShot(true);
         delayTimer.setSingleShot(true);
@@ -46,18 +56,18 @@ public:
 
     /// The protocol engine's view of this connection: observers may only read.
     modbus::Access access() const {
-        return readOnly ? modbus::Access::ReadOnly : modbus::Access::ReadWrite;
+        return port == Port::Observer ? modbus::Access::ReadOnly : modbus::Access::ReadWrite;
     }
     /// The transport faults (drop, delay, exceptions) are the students' exercise; an observer
-    /// sees the robot unharmed.
-    bool takesTransportFaults() const { return !readOnly; }
+    /// or the instructor sees the robot unharmed.
+    bool takesTransportFaults() const { return port == Port::Robot; }
     /// Replies the client has not taken yet: in Qt's write buffer or held back [bytes].
     qint64 unsentBytes() const { return socket->bytesToWrite() + delayedBytes; }
 
     QTcpSocket* socket;
     QString peer;
-    /// Came in through the observer port.
-    bool readOnly;
+    /// The port it came in through.
+    Port port;
     /// Received bytes not answered yet: complete frames while reading is paused, then the
     /// start of an incomplete one.
     std::vector<std::uint8_t> buffer;
@@ -97,10 +107,10 @@ VirtualRobotServer::~VirtualRobotServer() {
 }
 
 QTcpServer* VirtualRobotServer::openPort(const QHostAddress& address, std::uint16_t port,
-                                         bool readOnly) {
+                                         Port kind) {
     auto* server = new QTcpServer(this);
     connect(server, &QTcpServer::newConnection, this,
-            [this, server, readOnly] { onNewConnection(server, readOnly); });
+            [this, server, kind] { onNewConnection(server, kind); });
     // Qt stops accepting on a port after an error such as EMFILE; the clients already
     // connected are served on, and the port listens again once descriptors may be free.
     connect(server, &QTcpServer::acceptError, this, [this, server](QAbstractSocket::SocketError) {
@@ -124,7 +134,7 @@ QTcpServer* VirtualRobotServer::openPort(const QHostAddress& address, std::uint1
 
 bool VirtualRobotServer::listen(const QHostAddress& address, std::uint16_t port) {
     stop();
-    m_server = openPort(address, port, false);
+    m_server = openPort(address, port, Port::Robot);
     if (m_server == nullptr) {
         return false;
     }
@@ -151,8 +161,18 @@ QHostAddress VirtualRobotServer::serverAddress() const {
 
 bool VirtualRobotServer::listenObserver(const QHostAddress& address, std::uint16_t port) {
     delete m_observer;
-    m_observer = openPort(address, port, true);
+    m_observer = openPort(address, port, Port::Observer);
     return m_observer != nullptr;
+}
+
+bool VirtualRobotServer::listenInstructor(const QHostAddress& address, std::uint16_t port) {
+    delete m_instructor;
+    m_instructor = openPort(address, port, Port::Instructor);
+    return m_instructor != nullptr;
+}
+
+std::uint16_t VirtualRobotServer::instructorPort() const {
+    return m_instructor != nullptr ? m_instructor->serverPort() : 0;
 }
 
 bool VirtualRobotServer::isObserving() const {
@@ -167,10 +187,14 @@ QHostAddress VirtualRobotServer::observerAddress() const {
     return m_observer != nullptr ? m_observer->serverAddress() : QHostAddress();
 }
 
+bool VirtualRobotServer::listenExtraPorts() {
+    const QHostAddress& bind = m_config.bind;
+    return (!m_config.observerPort || listenObserver(bind, *m_config.observerPort)) &&
+           (!m_config.instructorPort || listenInstructor(bind, *m_config.instructorPort));
+}
+
 void VirtualRobotServer::start() {
-    const bool ok =
-        listen(m_config.bind, m_config.port) &&
-        (!m_config.observerPort || listenObserver(m_config.bind, *m_config.observerPort));
+    const bool ok = listen(m_config.bind, m_config.port) && listenExtraPorts();
     if (ok) {
         emit listening(serverAddress(), serverPort());
     } else {
@@ -185,7 +209,7 @@ void VirtualRobotServer::stop() {
     while (!m_connections.empty()) {
         closeConnection(m_connections.back().get(), "server stopped", true);
     }
-    for (QTcpServer** server : {&m_server, &m_observer}) {
+    for (QTcpServer** server : {&m_server, &m_observer, &m_instructor}) {
         if (*server != nullptr) {
             (*server)->close();
             delete *server;
@@ -214,17 +238,17 @@ void VirtualRobotServer::onClockTick() {
     m_stepsDone += todo;
 }
 
-void VirtualRobotServer::onNewConnection(QTcpServer* server, bool readOnly) {
+void VirtualRobotServer::onNewConnection(QTcpServer* server, Port kind) {
     // A slot of clientConnected may stop() the server meanwhile, which deletes `server`.
     const QPointer<QTcpServer> alive(server);
     while (alive && alive->hasPendingConnections()) {
         QTcpSocket* socket = alive->nextPendingConnection();
         // Each port has its own cap: a crowd of watchers cannot lock the students out.
-        const auto onThisPort = std::count_if(
-            m_connections.begin(), m_connections.end(),
-            [readOnly](const std::unique_ptr<Connection>& c) { return c->readOnly == readOnly; });
+        const auto onThisPort =
+            std::count_if(m_connections.begin(), m_connections.end(),
+                          [kind](const std::unique_ptr<Connection>& c) { return c->port == kind; });
         if (onThisPort >= m_config.maxConnections) {
-            if (Connection* idle = evictionCandidate(readOnly)) {
+            if (Connection* idle = evictionCandidate(kind)) {
                 // A silent or long-idle socket gives its place to the newcomer, which is more
                 // likely a real client than the one that has said nothing.
                 closeConnection(idle,
@@ -250,7 +274,7 @@ void VirtualRobotServer::onNewConnection(QTcpServer* server, bool readOnly) {
         // Bounded: while reading is paused the kernel's TCP window, not our memory, holds
         // what the client keeps sending.
         socket->setReadBufferSize(kReadBufferBytes);
-        m_connections.push_back(std::make_unique<Connection>(socket, readOnly));
+        m_connections.push_back(std::make_unique<Connection>(socket, kind));
         Connection* c = m_connections.back().get();
         connect(socket, &QTcpSocket::readyRead, this, [this, c] { onReadyRead(c); });
         connect(socket, &QTcpSocket::bytesWritten, this, [this, c] { onBytesWritten(c); });
@@ -272,11 +296,11 @@ void VirtualRobotServer::onNewConnection(QTcpServer* server, bool readOnly) {
     }
 }
 
-VirtualRobotServer::Connection* VirtualRobotServer::evictionCandidate(bool readOnly) const {
+VirtualRobotServer::Connection* VirtualRobotServer::evictionCandidate(Port kind) const {
     Connection* candidate = nullptr;
     qint64 longest = -1;
     for (const std::unique_ptr<Connection>& c : m_connections) {
-        if (c->readOnly != readOnly) {
+        if (c->port != kind) {
             continue;
         }
         const qint64 idleMs = c->quiet.elapsed();
@@ -294,7 +318,7 @@ VirtualRobotServer::Connection* VirtualRobotServer::evictionCandidate(bool readO
 }
 
 bool VirtualRobotServer::injectException() {
-    const double fraction = m_config.transport.exceptionFraction;
+    const double fraction = m_registers.transportFaults().exceptionFraction;
     if (fraction <= 0) {
         return false;
     }
@@ -373,7 +397,8 @@ void VirtualRobotServer::onReadyRead(Connection* c) {
 bool VirtualRobotServer::answer(Connection* c, const std::uint8_t* frame, std::size_t size) {
     ++c->requests;
     const bool faulty = c->takesTransportFaults();
-    const std::uint16_t dropAfter = m_config.transport.dropAfterRequests;
+    const TransportFaults& faults = m_registers.transportFaults();
+    const std::uint16_t dropAfter = faults.dropAfterRequests;
     if (faulty && dropAfter > 0 && c->requests > dropAfter) {
         closeConnection(c, QString("dropped by fault injection after %1 requests").arg(dropAfter),
                         true);
@@ -381,10 +406,13 @@ bool VirtualRobotServer::answer(Connection* c, const std::uint8_t* frame, std::s
     }
     std::vector<std::uint8_t> reply;
     if (faulty && injectException()) {
-        reply = modbus::exceptionReply(
-            frame, size, static_cast<modbus::ExceptionCode>(m_config.transport.exceptionCode));
+        reply = modbus::exceptionReply(frame, size,
+                                       static_cast<modbus::ExceptionCode>(faults.exceptionCode));
     } else {
-        reply = modbus::answerFrame(m_registers, m_config.unitId, frame, size, c->access());
+        // The instructor port writes with the instructor's rights (register_table.h, Writer).
+        modbus::DataModel& model =
+            c->port == Port::Instructor ? m_registers.instructorView() : m_registers;
+        reply = modbus::answerFrame(model, m_config.unitId, frame, size, c->access());
         if (m_config.timeFactor <= 0 && !m_registers.model().reached() &&
             !m_registers.model().held()) {
             // Instant mode: the move completes before the next request is read, so the
@@ -413,7 +441,7 @@ void VirtualRobotServer::onBytesWritten(Connection* c) {
 void VirtualRobotServer::sendReply(Connection* c, std::vector<std::uint8_t> reply) {
     QByteArray bytes(reinterpret_cast<const char*>(reply.data()),
                      static_cast<qsizetype>(reply.size()));
-    const int delay = c->takesTransportFaults() ? m_config.transport.replyDelayMs : 0;
+    const int delay = c->takesTransportFaults() ? m_registers.transportFaults().replyDelayMs : 0;
     if (delay <= 0) {
         writeOut(c, bytes);
         return;

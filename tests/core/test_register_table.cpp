@@ -37,7 +37,7 @@ TEST(RegisterTable, AChangedRowShowsInTheGeneratedTable) {
                             "<!-- end register-table -->\ny\n";
     const std::string out = updateGeneratedTables(doc);
     EXPECT_EQ(out.find("stale"), std::string::npos);
-    EXPECT_NE(out.find("| 13 | uint16 | speed override | % | RW | 100 | 1–100 |"),
+    EXPECT_NE(out.find("| 13 | uint16 | speed override | % | RW (student) | 100 | 1–100 |"),
               std::string::npos)
         << out;
     EXPECT_EQ(out.substr(0, 2), "x\n");
@@ -164,6 +164,18 @@ TEST(RegisterTable, WritersDecideWhoMayWrite) {
     EXPECT_TRUE(stall->writable(Writer::Instructor));
     EXPECT_FALSE(time->writable(Writer::Instructor));
     EXPECT_FALSE(find(Table::Coils, kCoilReached)->writable(Writer::Instructor));
+    // The student's commands are the student's: the instructor holds the robot, never moves it.
+    for (const RegisterInfo* command :
+         {find(Table::HoldingRegisters, kHoldTarget), find(Table::HoldingRegisters, kHoldOverride),
+          find(Table::Coils, kCoilEffector), find(Table::Coils, kCoilDigitalOutputs)}) {
+        EXPECT_TRUE(command->writable(Writer::Student)) << command->label();
+        EXPECT_FALSE(command->writable(Writer::Instructor)) << command->label();
+    }
+    const RegisterInfo* hold = find(Table::Coils, kCoilHold);
+    EXPECT_TRUE(hold->writable(Writer::Student));
+    EXPECT_TRUE(hold->writable(Writer::Instructor));
+    EXPECT_TRUE(find(Table::HoldingRegisters, kParFaultDelayMs)->writable(Writer::Instructor));
+    EXPECT_FALSE(find(Table::HoldingRegisters, kParFaultDelayMs)->writable(Writer::Student));
 }
 
 TEST(RegisterTable, FloatsAreKnownByTheirFirstRegister) {

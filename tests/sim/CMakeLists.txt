@@ -21,6 +21,7 @@ add_executable(deltalab_sim_server_tests
     server_fixture.cpp
     test_sim_config.cpp
     test_sim_server.cpp
+    test_sim_instructor.cpp
     test_sim_peers.cpp
     test_sim_memory.cpp
     test_lab_server.cpp
@@ -33,7 +34,8 @@ target_compile_definitions(deltalab_sim_server_tests PRIVATE
     DELTALAB_MBPOLL_PATH="${DELTALAB_MBPOLL}"
     DELTALAB_PYTHON3_PATH="${DELTALAB_PYTHON3}"
     DELTALAB_PYMODBUS_PEER="${CMAKE_CURRENT_SOURCE_DIR}/pymodbus_peer.py"
-    DELTALAB_PYMODBUS_OBSERVER_PEER="${CMAKE_CURRENT_SOURCE_DIR}/pymodbus_observer_peer.py")
+    DELTALAB_PYMODBUS_OBSERVER_PEER="${CMAKE_CURRENT_SOURCE_DIR}/pymodbus_observer_peer.py"
+    DELTALAB_PYMODBUS_INSTRUCTOR_PEER="${CMAKE_CURRENT_SOURCE_DIR}/pymodbus_instructor_peer.py")
 add_dependencies(deltalab_sim_server_tests deltasim)
 gtest_discover_tests(deltalab_sim_server_tests DISCOVERY_TIMEOUT 60
     PROPERTIES TIMEOUT 60 LABELS sim)

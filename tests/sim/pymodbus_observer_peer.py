@@ -5,30 +5,12 @@ usage: pymodbus_observer_peer.py HOST PORT OBSERVER_PORT
 Moves the robot through PORT, watches it through OBSERVER_PORT, tries every write function
 code there, and prints one "name value" line per check; the C++ test asserts the values.
 """
-import struct
 import sys
 
-from pymodbus.client import ModbusTcpClient
+from peer_words import code, connect, floats, floats_abcd
 
 host, port, observer_port = sys.argv[1], int(sys.argv[2]), int(sys.argv[3])
 UNIT = 1
-
-
-def floats_abcd(*values):
-    regs = []
-    for v in values:
-        hi, lo = struct.unpack(">HH", struct.pack(">f", v))
-        regs += [hi, lo]
-    return regs
-
-
-def floats(regs):
-    return " ".join("%.3f" % struct.unpack(">f", struct.pack(">HH", regs[i], regs[i + 1]))[0]
-                    for i in range(0, len(regs), 2))
-
-
-def code(response):
-    return response.exception_code if response.isError() else 0
 
 
 def snapshot(c):
@@ -39,11 +21,7 @@ def snapshot(c):
             tuple(c.read_input_registers(0, 21, slave=UNIT).registers))
 
 
-main = ModbusTcpClient(host, port=port, timeout=3)
-watcher = ModbusTcpClient(host, port=observer_port, timeout=3)
-if not main.connect() or not watcher.connect():
-    print("connect failed")
-    sys.exit(1)
+main, watcher = connect(host, port, observer_port)
 
 # The student moves the robot; the instructor sees the new target and the reached pose.
 print("move", code(main.write_registers(0, floats_abcd(25.0, -10.0, 35.0), slave=UNIT)))

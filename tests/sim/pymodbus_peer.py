@@ -10,21 +10,11 @@ import threading
 
 from pymodbus.client import ModbusTcpClient
 
+from peer_words import floats_abcd, code
+
 host, port = sys.argv[1], int(sys.argv[2])
 UNIT = 1
 MAP_VERSION = 2  # input register 21 (docs/register-map.md)
-
-
-def floats_abcd(*values):
-    regs = []
-    for v in values:
-        hi, lo = struct.unpack(">HH", struct.pack(">f", v))
-        regs += [hi, lo]
-    return regs
-
-
-def code(response):
-    return response.exception_code if response.isError() else 0
 
 
 client = ModbusTcpClient(host, port=port, timeout=3)

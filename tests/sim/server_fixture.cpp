@@ -31,6 +31,9 @@ ServerThread::ServerThread(const sim::SimConfig& config) {
         if (config.observerPort && s.listenObserver(QHostAddress(QHostAddress::LocalHost), 0)) {
             m_observerPort = s.observerPort();
         }
+        if (config.instructorPort && s.listenInstructor(QHostAddress(QHostAddress::LocalHost), 0)) {
+            m_instructorPort = s.instructorPort();
+        }
     });
 }
 
@@ -139,6 +142,31 @@ std::vector<std::uint8_t> readInputsFrame(std::uint16_t transaction, std::uint16
     auto lo = [](unsigned v) { return static_cast<std::uint8_t>(v & 0xFFu); };
     return {hi(transaction), lo(transaction), 0,         0,        0, 6, 1, 0x04,
             hi(address),     lo(address),     hi(count), lo(count)};
+}
+
+bool writeTarget(modbus_t* ctx, float a, float b, float c) {
+    std::uint16_t words[6];
+    setFloatAbcd(a, words);
+    setFloatAbcd(b, words + 2);
+    setFloatAbcd(c, words + 4);
+    return modbus_write_registers(ctx, core::regs::kHoldTarget, 6, words) == 6;
+}
+
+View viewOf(modbus_t* ctx) {
+    namespace regs = core::regs;
+    View v;
+    v.ok = modbus_read_registers(ctx, regs::kHoldTarget, 14, v.move.data()) == 14 &&
+           modbus_read_registers(ctx, regs::kHoldParameters, 18, v.parameters.data()) == 18 &&
+           modbus_read_registers(ctx, regs::kParFaultDropAfter, 8, v.faults.data()) == 8 &&
+           modbus_read_bits(ctx, 0, 32, v.coils.data()) == 32 &&
+           modbus_read_input_bits(ctx, 0, 16, v.inputs.data()) == 16 &&
+           modbus_read_input_registers(ctx, 0, 22, v.feedback.data()) == 22;
+    return v;
+}
+
+int readInput(modbus_t* ctx, int address) {
+    std::uint16_t v = 0;
+    return modbus_read_input_registers(ctx, address, 1, &v) == 1 ? v : -1;
 }
 
 } // namespace deltalab::test

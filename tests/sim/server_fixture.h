@@ -1,8 +1,8 @@
 #pragma once
 
 /// Helpers for the server tests: a VirtualRobotServer in its own QThread (as the GUI embeds
-/// it) on 127.0.0.1 and a free port (and a free observer port when the config has one), libmodbus
-/// clients, and raw sockets for malformed frames. Every wait here is bounded.
+/// it) on 127.0.0.1 and a free port (and free observer and instructor ports when the config has
+/// them), libmodbus clients, and raw sockets for malformed frames. Every wait here is bounded.
 
 #include <cstdint>
 #include <functional>
@@ -32,6 +32,8 @@ public:
     std::uint16_t port() const { return m_port; }
     /// The read-only observer port, when the config asked for one (0 otherwise or on failure).
     std::uint16_t observerPort() const { return m_observerPort; }
+    /// The instructor port, when the config asked for one (0 otherwise or on failure).
+    std::uint16_t instructorPort() const { return m_instructorPort; }
     /// Runs `f` in the server's thread and waits for it.
     void inServerThread(const std::function<void(sim::VirtualRobotServer&)>& f);
 
@@ -40,6 +42,7 @@ private:
     sim::VirtualRobotServer* m_server = nullptr;
     std::uint16_t m_port = 0;
     std::uint16_t m_observerPort = 0;
+    std::uint16_t m_instructorPort = 0;
 };
 
 struct ModbusDeleter {
@@ -71,5 +74,28 @@ inline void setFloatAbcd(float value, std::uint16_t* words) {
 inline float getFloatAbcd(const std::uint16_t* words) {
     return deltalab::core::regs::decodeFloat(words[0], words[1]);
 }
+
+/// What the robot shows a client: the move block, the parameters (100–117 and the faults
+/// 190–197), the coils, the discrete inputs and the input registers, read with libmodbus.
+struct View {
+    std::vector<std::uint16_t> move = std::vector<std::uint16_t>(14);
+    std::vector<std::uint16_t> parameters = std::vector<std::uint16_t>(18);
+    std::vector<std::uint16_t> faults = std::vector<std::uint16_t>(8);
+    std::vector<std::uint8_t> coils = std::vector<std::uint8_t>(32);
+    std::vector<std::uint8_t> inputs = std::vector<std::uint8_t>(16);
+    std::vector<std::uint16_t> feedback = std::vector<std::uint16_t>(22);
+    bool ok = false;
+
+    bool operator==(const View& o) const {
+        return ok && o.ok && move == o.move && parameters == o.parameters && faults == o.faults &&
+               coils == o.coils && inputs == o.inputs && feedback == o.feedback;
+    }
+};
+View viewOf(modbus_t* ctx);
+
+/// Writes the target θ1..θ3 [deg] (holding 0–5, ABCD) in one FC16; true when acknowledged.
+bool writeTarget(modbus_t* ctx, float a, float b, float c);
+/// One input register, -1 when the read failed.
+int readInput(modbus_t* ctx, int address);
 
 } // namespace deltalab::test

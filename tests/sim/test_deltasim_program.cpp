@@ -197,6 +197,34 @@ TEST(DeltasimProgram, PrintsAnObserverLineAfterEachListeningLine) {
     EXPECT_EQ(stopWith(p, SIGTERM), 0);
 }
 
+TEST(DeltasimProgram, PrintsAnInstructorLineAfterTheObserverLine) {
+    QProcess p;
+    p.start(DELTALAB_DELTASIM_PATH, {"--port", "0", "--robots", "2", "--observer-port", "0",
+                                     "--instructor-port", "0", "--instant"});
+    ASSERT_TRUE(p.waitForStarted(5000));
+    const QStringList lines = readLines(p, 6);
+    ASSERT_EQ(lines.size(), 6) << lines.join('|').toStdString();
+    const std::uint16_t robot2 = portOf(lines[3], "listening");
+    const std::uint16_t instructor1 = portOf(lines[2], "instructor");
+    const std::uint16_t instructor2 = portOf(lines[5], "instructor");
+    ASSERT_TRUE(robot2 && instructor1 && instructor2) << lines.join('|').toStdString();
+    EXPECT_NE(portOf(lines[4], "observer"), 0);
+    // Robot 2's instructor port holds robot 2 and may not move it.
+    auto student2 = connectClient(robot2);
+    auto desk2 = connectClient(instructor2);
+    auto desk1 = connectClient(instructor1);
+    ASSERT_TRUE(student2 && desk2 && desk1);
+    ASSERT_EQ(modbus_write_bit(desk2.get(), regs::kCoilHold, 1), 1) << modbus_strerror(errno);
+    std::uint8_t held = 0;
+    ASSERT_EQ(modbus_read_bits(student2.get(), regs::kCoilHold, 1, &held), 1);
+    EXPECT_EQ(held, 1);
+    ASSERT_EQ(modbus_read_bits(desk1.get(), regs::kCoilHold, 1, &held), 1);
+    EXPECT_EQ(held, 0) << "robot 1 is not held";
+    EXPECT_FALSE(writeTarget(desk2.get(), 15, 15, 15));
+    EXPECT_EQ(errno, EMBXILADD);
+    EXPECT_EQ(stopWith(p, SIGTERM), 0);
+}
+
 TEST(DeltasimProgram, ObserversTakeConsecutivePorts) {
     const bool ran = onAFreePairOfPorts([](quint16 base) {
         QProcess p;

@@ -29,14 +29,6 @@ QThread* threadServing(VirtualRobotServer* robot) {
     return seen;
 }
 
-bool writeTarget(modbus_t* ctx, float a, float b, float c) {
-    std::uint16_t words[6];
-    setFloatAbcd(a, words);
-    setFloatAbcd(b, words + 2);
-    setFloatAbcd(c, words + 4);
-    return modbus_write_registers(ctx, regs::kHoldTarget, 6, words) == 6;
-}
-
 float angle1(modbus_t* ctx) {
     std::uint16_t words[2] = {};
     return modbus_read_input_registers(ctx, regs::kInputAngles, 2, words) == 2 ? getFloatAbcd(words)

@@ -17,7 +17,7 @@ using deltalab::sim::SimConfig;
 TEST(SimConfig, FileOverridesOnlyTheKeysItHas) {
     const auto r = parseSimConfig(R"({
         "server": {"port": 0, "unit": 3, "speed": 4, "maxConnections": 5,
-                   "observerPort": 1600, "idleTimeoutMs": 60000},
+                   "observerPort": 1600, "instructorPort": 1700, "idleTimeoutMs": 60000},
         "geometry": {"rf": 120},
         "limits": {"min": -30},
         "pid": [{"kp": 1}, {"kp": 2}, {"kp": 3, "ki": 0}],
@@ -36,6 +36,8 @@ TEST(SimConfig, FileOverridesOnlyTheKeysItHas) {
     EXPECT_EQ(c.maxConnections, 5);
     ASSERT_TRUE(c.observerPort.has_value());
     EXPECT_EQ(*c.observerPort, 1600);
+    ASSERT_TRUE(c.instructorPort.has_value());
+    EXPECT_EQ(*c.instructorPort, 1700);
     EXPECT_EQ(c.idleTimeoutMs, 60000);
     EXPECT_EQ(c.frameTimeoutMs, 2000) << "untouched";
     EXPECT_DOUBLE_EQ(c.robot.geometry.rf, 120.0);
@@ -96,6 +98,8 @@ INSTANTIATE_TEST_SUITE_P(
                   "server.observerPort: expected a whole number from 0 to 65535"},
         BadConfig{"ObserverPortNull", R"({"server": {"observerPort": null}})",
                   "server.observerPort: expected a number"},
+        BadConfig{"InstructorPortTooBig", R"({"server": {"instructorPort": 70000}})",
+                  "server.instructorPort: expected a whole number from 0 to 65535"},
         BadConfig{"ObserverKeyTypo", R"({"server": {"observer": 1600}})",
                   "server.observer: unknown key"},
         BadConfig{"UnreadTimeoutZero", R"({"server": {"unreadTimeoutMs": 0}})",
@@ -153,6 +157,16 @@ TEST(SimOptions, ObserverPortAndIdleTimeout) {
     EXPECT_TRUE(
         parseSimOptions({"--port", "1502", "--robots", "2", "--observer-port", "1504"}).ok());
     EXPECT_TRUE(parseSimOptions({"--port", "0", "--robots", "2", "--observer-port", "0"}).ok());
+}
+
+TEST(SimOptions, InstructorPort) {
+    EXPECT_FALSE(parseSimOptions({}).config.instructorPort.has_value()) << "none unless asked";
+    const auto o = parseSimOptions({"--port", "1502", "--robots", "3", "--observer-port", "1600",
+                                    "--instructor-port", "1700"});
+    ASSERT_TRUE(o.ok()) << o.error.toStdString();
+    EXPECT_EQ(o.config.instructorPort, std::optional<std::uint16_t>(1700));
+    const auto any = parseSimOptions({"--instructor-port=0"});
+    EXPECT_EQ(any.config.instructorPort, std::optional<std::uint16_t>(0)) << "0 = a free port";
 }
 
 TEST(SimOptions, FlagsSetTheConfig) {
@@ -230,6 +244,15 @@ INSTANTIATE_TEST_SUITE_P(
         BadArgs{"ObserverPortsPast65535",
                 {"--port", "0", "--robots", "3", "--observer-port", "65534"},
                 "the observer ports would run past 65535"},
+        BadArgs{"InstructorOnTheObservers",
+                {"--robots", "3", "--observer-port", "1600", "--instructor-port", "1602"},
+                "--instructor-port 1602: overlaps the observer ports 1600-1602"},
+        BadArgs{"InstructorOnTheRobots",
+                {"--port", "1502", "--instructor-port", "1502"},
+                "--instructor-port 1502: overlaps the robots' ports 1502-1502"},
+        BadArgs{"InstructorPortsPast65535",
+                {"--port", "0", "--robots", "3", "--instructor-port", "65535"},
+                "the instructor ports would run past 65535"},
         BadArgs{"MissingConfig",
                 {"--config", "/nonexistent/deltasim.json"},
                 "/nonexistent/deltasim.json: cannot open"}),

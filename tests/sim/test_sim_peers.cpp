@@ -1,5 +1,5 @@
 // Clients nobody here wrote, against the virtual robot on 127.0.0.1: mbpoll and pymodbus, on
-// the main port and on the read-only observer port.
+// the main port, the read-only observer port and the instructor port.
 
 #include <map>
 
@@ -292,6 +292,31 @@ TEST(SimPeers, PymodbusOnTheObserverPortReadsEverythingAndEveryWriteGets01) {
     }
     EXPECT_EQ(result["unchanged"], "1");
     EXPECT_EQ(result["target_after"], "25.000 -10.000 35.000");
+}
+
+TEST(SimPeers, PymodbusOnTheInstructorPortIsRefusedTheMoveAndSetsTheFaultAndHold) {
+    SimConfig config = testConfig();
+    config.instructorPort = 0;
+    ServerThread server(config);
+    ASSERT_NE(server.instructorPort(), 0);
+    PymodbusRun run = runPymodbusPeer(
+        DELTALAB_PYMODBUS_INSTRUCTOR_PEER,
+        {"127.0.0.1", QString::number(server.port()), QString::number(server.instructorPort())});
+    ASSERT_TRUE(run.finished) << run.log.toStdString();
+    if (run.missingPymodbus) {
+        GTEST_SKIP() << "python3-pymodbus is not installed (scripts/deps.sh installs it)";
+    }
+    ASSERT_EQ(run.exitCode, 0) << run.log.toStdString();
+    auto& result = run.results;
+    EXPECT_EQ(result["student_move"], "0");
+    EXPECT_EQ(result["instructor_move"], "2") << "illegal data address: not this port's";
+    EXPECT_EQ(result["instructor_effector"], "2");
+    EXPECT_EQ(result["target_after"], "25.000 -10.000 35.000") << "still the student's target";
+    EXPECT_EQ(result["instructor_stall"], "0");
+    EXPECT_EQ(result["stall_seen"], "3");
+    EXPECT_EQ(result["student_stall"], "2") << "the robot's port cannot clear the fault";
+    EXPECT_EQ(result["instructor_hold"], "0");
+    EXPECT_EQ(result["hold_seen"], "1");
 }
 
 } // namespace

@@ -31,19 +31,6 @@ using deltalab::sim::SimConfig;
 using deltalab::sim::VirtualRobotServer;
 using namespace deltalab::test;
 
-bool writeTarget(modbus_t* ctx, float a, float b, float c) {
-    std::uint16_t words[6];
-    setFloatAbcd(a, words);
-    setFloatAbcd(b, words + 2);
-    setFloatAbcd(c, words + 4);
-    return modbus_write_registers(ctx, regs::kHoldTarget, 6, words) == 6;
-}
-
-int readInput(modbus_t* ctx, int address) {
-    std::uint16_t v = 0;
-    return modbus_read_input_registers(ctx, address, 1, &v) == 1 ? v : -1;
-}
-
 TEST(SimServer, StartsInItsOwnThreadOnAFreePortAndReportsIt) {
     SimConfig config = testConfig();
     auto* server = new VirtualRobotServer(config);
@@ -396,32 +383,6 @@ SimConfig observedConfig() {
     SimConfig config = testConfig();
     config.observerPort = 0; // ServerThread picks a free one
     return config;
-}
-
-/// What the robot shows a client: the move block, the parameters, the coils, the discrete
-/// inputs and the input registers, read with libmodbus.
-struct View {
-    std::vector<std::uint16_t> move = std::vector<std::uint16_t>(14);
-    std::vector<std::uint16_t> parameters = std::vector<std::uint16_t>(18);
-    std::vector<std::uint8_t> coils = std::vector<std::uint8_t>(32);
-    std::vector<std::uint8_t> inputs = std::vector<std::uint8_t>(16);
-    std::vector<std::uint16_t> feedback = std::vector<std::uint16_t>(22);
-    bool ok = false;
-
-    bool operator==(const View& o) const {
-        return ok && o.ok && move == o.move && parameters == o.parameters && coils == o.coils &&
-               inputs == o.inputs && feedback == o.feedback;
-    }
-};
-
-View viewOf(modbus_t* ctx) {
-    View v;
-    v.ok = modbus_read_registers(ctx, regs::kHoldTarget, 14, v.move.data()) == 14 &&
-           modbus_read_registers(ctx, 100, 18, v.parameters.data()) == 18 &&
-           modbus_read_bits(ctx, 0, 32, v.coils.data()) == 32 &&
-           modbus_read_input_bits(ctx, 0, 16, v.inputs.data()) == 16 &&
-           modbus_read_input_registers(ctx, 0, 22, v.feedback.data()) == 22;
-    return v;
 }
 
 TEST(SimServerObserver, SeesTheSameRobotAsTheMainPortAfterAMove) {

@@ -31,11 +31,14 @@ enum class Type : std::uint8_t {
     Bits,   ///< one register of flags
 };
 
-/// Who may write a row. A read-only (observer) connection writes nothing at all.
+/// Who may write a row, and who a connection writes as. A read-only (observer) connection
+/// writes nothing at all; a connection to the robot's port (a pendant, deltactl, a PLC) is a
+/// Student; one to deltasim's instructor port is an Instructor.
 enum class Writer : std::uint8_t {
     Nobody,     ///< measured or reported by the robot: read-only for everyone
-    Student,    ///< any connection that may write: a pendant, deltactl, a PLC
-    Instructor, ///< only an instructor's connection; deltasim's flags and config set it too
+    Student,    ///< the student's commands (the move block, the outputs): the robot's port only
+    Instructor, ///< the instructor port only (the faults); deltasim's flags and config set it too
+    Anyone,     ///< the robot's port and the instructor port (the parameters, HOLD)
 };
 
 /// The Virtual robot window's tab a parameter shows on.

@@ -34,7 +34,8 @@ public:
         QString error; ///< empty when every port of the robot is open
         QHostAddress address;
         std::uint16_t port = 0;
-        std::uint16_t observerPort = 0; ///< 0 when the robot has none
+        std::uint16_t observerPort = 0;   ///< 0 when the robot has none
+        std::uint16_t instructorPort = 0; ///< 0 when the robot has none
 
         bool ok() const { return error.isEmpty(); }
     };
@@ -48,8 +49,8 @@ public:
 
     /// Creates a robot with `config`, lets `prepare` connect to its signals (in this thread,
     /// before any client can reach it), hands it to the next worker and opens its ports there:
-    /// the main port, and the observer port when the config has one. A robot whose ports
-    /// cannot be opened is removed again (see Ports::error).
+    /// the main port, and the observer and instructor ports when the config has them. A robot whose
+    /// ports cannot be opened is removed again (see Ports::error).
     Ports addRobot(const SimConfig& config,
                    const std::function<void(VirtualRobotServer&)>& prepare = {});
 

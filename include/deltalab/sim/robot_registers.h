@@ -5,6 +5,11 @@
 /// The virtual robot's parameters are served through the table's rows; who may write a row is
 /// the row's writer. Pure C++17, no Qt.
 ///
+/// Who writes: the DataModel functions write as a Student (the robot's port); the overloads
+/// with a Writer, and the view instructorView() returns (deltasim's instructor port), write with
+/// that writer's rights. A row the writer may not write (core::regs::RegisterInfo::writable) is
+/// refused with exception 02 and reason ReadOnly, as a read-only one is.
+///
 /// Writes are all-or-nothing: the request's registers are decoded into a copy, checked, and
 /// only then applied; a refused write changes nothing except input register 19 (the reason).
 /// A write that touches the target (holding 0–5) is one move command: it is checked whole
@@ -38,12 +43,18 @@ class RobotRegisters final : public modbus::DataModel {
 public:
     explicit RobotRegisters(const RobotParameters& parameters = {},
                             core::regs::WordOrder order = core::regs::WordOrder::ABCD);
+    /// Not copied: instructorView() refers to this object.
+    RobotRegisters(const RobotRegisters&) = delete;
+    RobotRegisters& operator=(const RobotRegisters&) = delete;
 
     RobotModel& model() { return m_model; }
     const RobotModel& model() const { return m_model; }
 
     /// What holding 190–195 and 200 show.
     void setTransportInfo(const TransportFaults& faults, double timeFactor);
+    /// The transport faults as set at the start or written since on the instructor port; the
+    /// server applies them to its connections.
+    const TransportFaults& transportFaults() const { return m_transport; }
 
     /// Sets parameters by holding-register address with `who`'s rights, as a write would but
     /// from values instead of registers (the embedded robot's own panel: the instructor's model
@@ -70,17 +81,68 @@ public:
     modbus::ExceptionCode writeHoldingRegisters(std::uint16_t address,
                                                 const std::vector<std::uint16_t>& values) override;
 
+    modbus::ExceptionCode writeCoils(core::regs::Writer who, std::uint16_t address,
+                                     const std::vector<bool>& values);
+    modbus::ExceptionCode writeHoldingRegisters(core::regs::Writer who, std::uint16_t address,
+                                                const std::vector<std::uint16_t>& values);
+    /// These registers as the instructor port serves them: the same reads, writes with the
+    /// instructor's rights.
+    modbus::DataModel& instructorView() { return m_instructorView; }
+
 private:
+    /// Reads through to the registers, writes with a writer's rights.
+    class WriterView final : public modbus::DataModel {
+    public:
+        WriterView(RobotRegisters& registers, core::regs::Writer who)
+            : m_registers(registers)
+            , m_who(who) {}
+        modbus::ExceptionCode readCoils(std::uint16_t address, std::uint16_t count,
+                                        std::vector<bool>* out) override {
+            return m_registers.readCoils(address, count, out);
+        }
+        modbus::ExceptionCode readDiscreteInputs(std::uint16_t address, std::uint16_t count,
+                                                 std::vector<bool>* out) override {
+            return m_registers.readDiscreteInputs(address, count, out);
+        }
+        modbus::ExceptionCode readHoldingRegisters(std::uint16_t address, std::uint16_t count,
+                                                   std::vector<std::uint16_t>* out) override {
+            return m_registers.readHoldingRegisters(address, count, out);
+        }
+        modbus::ExceptionCode readInputRegisters(std::uint16_t address, std::uint16_t count,
+                                                 std::vector<std::uint16_t>* out) override {
+            return m_registers.readInputRegisters(address, count, out);
+        }
+        modbus::ExceptionCode writeCoils(std::uint16_t address,
+                                         const std::vector<bool>& values) override {
+            return m_registers.writeCoils(m_who, address, values);
+        }
+        modbus::ExceptionCode
+        writeHoldingRegisters(std::uint16_t address,
+                              const std::vector<std::uint16_t>& values) override {
+            return m_registers.writeHoldingRegisters(m_who, address, values);
+        }
+
+    private:
+        RobotRegisters& m_registers;
+        core::regs::Writer m_who;
+    };
+
     modbus::ExceptionCode reject(core::regs::RejectReason reason, modbus::ExceptionCode code);
-    modbus::ExceptionCode writeMoveBlock(std::uint16_t address,
+    /// Refuses (02, ReadOnly) a write of `count` items from `address` of `table` that touches
+    /// a row `who` may not write; 02 alone for an address no row has.
+    modbus::ExceptionCode checkWriter(core::regs::Writer who, core::regs::Table table,
+                                      std::uint16_t address, std::size_t count);
+    modbus::ExceptionCode writeMoveBlock(core::regs::Writer who, std::uint16_t address,
                                          const std::vector<std::uint16_t>& values);
-    modbus::ExceptionCode writeParameters(std::uint16_t address,
+    modbus::ExceptionCode writeParameters(core::regs::Writer who, std::uint16_t address,
                                           const std::vector<std::uint16_t>& values);
     std::array<std::uint16_t, core::regs::kHoldParametersEnd - core::regs::kHoldParameters>
     parameterImage() const;
     /// A parameter register the server holds outside RobotParameters (transport faults, time
     /// factor), by address.
     double serverValue(std::uint16_t address) const;
+    /// Sets one of those in `faults` (only the transport faults are writable).
+    static void setServerValue(TransportFaults* faults, std::uint16_t address, double value);
 
     RobotModel m_model;
     core::regs::WordOrder m_order;
@@ -90,6 +152,7 @@ private:
     double m_timeFactor = 1.0;
     core::regs::RejectReason m_lastReject = core::regs::RejectReason::None;
     std::uint64_t m_acceptedMoves = 0;
+    WriterView m_instructorView{*this, core::regs::Writer::Instructor};
 };
 
 } // namespace deltalab::sim

@@ -34,10 +34,14 @@ struct SimConfig {
     /// A second, read-only port on the same robot (an instructor watching): every read works,
     /// every write is answered with exception 01. None = no observer port; 0 = any free port.
     std::optional<std::uint16_t> observerPort;
+    /// A third port on the same robot for the instructor's desk: it writes the faults, the
+    /// parameters and HOLD, and is refused the student's commands (the move block, the
+    /// outputs) with exception 02. None = no instructor port; 0 = any free port.
+    std::optional<std::uint16_t> instructorPort;
     std::uint8_t unitId = core::regs::kDefaultUnitId;
     /// Simulated seconds per wall-clock second; 0 = instant (targets reached at once).
     double timeFactor = 1.0;
-    /// Clients per port: the main port and the observer port have a cap each, so watchers
+    /// Clients per port: the main, observer and instructor ports have a cap each, so watchers
     /// cannot lock the students out nor the other way round.
     int maxConnections = 16;
     /// A connection whose current incomplete frame is this old is closed [ms]: the age of the

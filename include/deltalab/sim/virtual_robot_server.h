@@ -12,9 +12,10 @@
 /// port, closes a connection whose current incomplete frame is too old (frameTimeoutMs), that
 /// sends no request within firstRequestTimeoutMs of connecting or for idleTimeoutMs later,
 /// and can open a second, read-only observer port on the same robot for an instructor to
-/// watch a student's robot without being able to move it. At the cap, a newcomer takes the
-/// place of the longest-idle connection that has sent no request yet (or none for
-/// firstRequestTimeoutMs), so a handful of silent sockets cannot lock the students out.
+/// watch a student's robot without being able to move it, and an instructor port through
+/// which the instructor sets faults and parameters and holds the robot, but cannot move it. At the
+/// cap, a newcomer takes the place of the longest-idle connection that has sent no request yet (or
+/// none for firstRequestTimeoutMs), so a handful of silent sockets cannot lock the students out.
 ///
 /// Back-pressure: a client that sends requests and does not read the replies is no longer
 /// read from once more than kMaxUnsentBytes of replies wait for it (Qt's read buffer is
@@ -54,6 +55,13 @@ class VirtualRobotServer : public QObject {
     Q_OBJECT
 
 public:
+    /// The ports a robot listens on.
+    enum class Port : std::uint8_t {
+        Robot,      ///< the students' port: reads and writes as a Student
+        Observer,   ///< read-only: every write gets exception 01
+        Instructor, ///< writes with the instructor's rights: faults, parameters, HOLD; no motion
+    };
+
     /// Replies waiting to be sent (in Qt's write buffer or held back by the delay fault)
     /// above which a connection's requests are no longer read [bytes].
     static constexpr qint64 kMaxUnsentBytes = 16 * 1024;
@@ -88,8 +96,18 @@ public:
     /// The observer port actually bound, 0 when there is none.
     std::uint16_t observerPort() const;
     QHostAddress observerAddress() const;
+    /// Opens the instructor port on `address`:`port` (0 = any free port), after listen() as
+    /// for the observer port. Its connections write as core::regs::Writer::Instructor: the
+    /// faults, the parameters and HOLD are writable, the student's commands (the move block,
+    /// the outputs) are refused with exception 02. It has its own connection cap and is spared
+    /// the transport faults. False with errorString() set when it cannot be bound.
+    bool listenInstructor(const QHostAddress& address, std::uint16_t port);
+    /// The instructor port actually bound, 0 when there is none.
+    std::uint16_t instructorPort() const;
+    /// listenObserver() and listenInstructor() as the config asks (after listen()).
+    bool listenExtraPorts();
     QString errorString() const { return m_error; }
-    /// Open connections on both ports.
+    /// Open connections on every port.
     int connectionCount() const { return static_cast<int>(m_connections.size()); }
 
     const SimConfig& config() const { return m_config; }
@@ -97,8 +115,8 @@ public:
     RobotRegisters& registers() { return m_registers; }
 
 public slots:
-    /// listen() on the configured address and port, and listenObserver() when the config has
-    /// an observer port; emits listening() or errorOccurred() (then nothing is left open).
+    /// listen() on the configured address and port, and listenExtraPorts(); emits listening() or
+    /// errorOccurred() (then nothing is left open).
     void start();
     /// Closes the listening sockets and every connection.
     void stop();
@@ -109,7 +127,8 @@ signals:
     void clientConnected(const QString& peer);
     /// `reason` says why when the server closed it ("bad frame: …", "dropped by fault …",
     /// "idle for N ms", "no request within N ms", "replies unread for N ms", "made room for
-    /// a new connection"). An observer's `peer` ends in " (observer)".
+    /// a new connection"). An observer's `peer` ends in " (observer)", an instructor's in
+    /// " (instructor)".
     void clientDisconnected(const QString& peer, const QString& reason);
     /// Something went wrong that the server gets over by itself, e.g. a connection it could
     /// not accept (too many open files); it tries again kAcceptRetryMs later.
@@ -118,8 +137,8 @@ signals:
 private:
     class Connection;
 
-    QTcpServer* openPort(const QHostAddress& address, std::uint16_t port, bool readOnly);
-    void onNewConnection(QTcpServer* server, bool readOnly);
+    QTcpServer* openPort(const QHostAddress& address, std::uint16_t port, Port kind);
+    void onNewConnection(QTcpServer* server, Port kind);
     void onClockTick();
     void onReadyRead(Connection* connection);
     void onBytesWritten(Connection* connection);
@@ -127,7 +146,7 @@ private:
     /// connection (which is then gone).
     bool answer(Connection* connection, const std::uint8_t* frame, std::size_t size);
     /// The connection on `server`'s port that may make room for a newcomer, or null.
-    Connection* evictionCandidate(bool readOnly) const;
+    Connection* evictionCandidate(Port kind) const;
     void closeConnection(Connection* connection, const QString& reason, bool abort);
     void removeConnection(Connection* connection);
     void sendReply(Connection* connection, std::vector<std::uint8_t> reply);
@@ -144,7 +163,8 @@ private:
     SimConfig m_config;
     RobotRegisters m_registers;
     QTcpServer* m_server = nullptr;
-    QTcpServer* m_observer = nullptr; ///< the read-only port, when open
+    QTcpServer* m_observer = nullptr;   ///< the read-only port, when open
+    QTcpServer* m_instructor = nullptr; ///< the instructor port, when open
     QTimer m_clock;
     QElapsedTimer m_wall;
     std::uint64_t m_stepsDone = 0;   ///< model steps run since the clock started

@@ -12,7 +12,7 @@ constexpr long kReservedDescriptors = 64;
 
 /// Ports per robot: the main one and the optional ones.
 int portsPerRobot(const SimConfig& config) {
-    return 1 + (config.observerPort ? 1 : 0);
+    return 1 + (config.observerPort ? 1 : 0) + (config.instructorPort ? 1 : 0);
 }
 
 } // namespace
@@ -22,8 +22,10 @@ SimConfig robotConfig(const SimOptions& options, int index) {
     if (config.port != 0) {
         config.port = static_cast<std::uint16_t>(config.port + index);
     }
-    if (config.observerPort && *config.observerPort != 0) {
-        config.observerPort = static_cast<std::uint16_t>(*config.observerPort + index);
+    for (std::optional<std::uint16_t>* extra : {&config.observerPort, &config.instructorPort}) {
+        if (*extra && **extra != 0) {
+            *extra = static_cast<std::uint16_t>(**extra + index);
+        }
     }
     return config;
 }

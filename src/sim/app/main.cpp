@@ -1,5 +1,5 @@
 // deltasim: the virtual delta robot as a program (docs/design.md §5, §8). One process, N robots,
-// each a VirtualRobotServer on its own port (and its own read-only observer port when asked),
+// each a VirtualRobotServer on its own port (and its own observer and instructor ports when asked),
 // spread over worker threads by a LabServer; this thread only starts them, prints, and stops.
 
 #include <csignal>
@@ -89,10 +89,12 @@ int main(int argc, char* argv[]) {
         }
         std::printf("deltasim listening on %s:%u\n", ports.address.toString().toUtf8().constData(),
                     unsigned{ports.port});
-        if (ports.observerPort != 0) {
-            std::printf("deltasim observer on %s:%u\n",
-                        ports.address.toString().toUtf8().constData(),
-                        unsigned{ports.observerPort});
+        for (auto [kind, port] : {std::pair{"observer", ports.observerPort},
+                                  std::pair{"instructor", ports.instructorPort}}) {
+            if (port != 0) {
+                std::printf("deltasim %s on %s:%u\n", kind,
+                            ports.address.toString().toUtf8().constData(), unsigned{port});
+            }
         }
         std::fflush(stdout);
     }

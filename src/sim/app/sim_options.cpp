@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <functional>
+#include <iterator>
 
 #include <deltalab/core/command_line.h>
 
@@ -44,6 +45,10 @@ const IntegerOption* findIntegerOption(const QString& name) {
          [](SimOptions& o, long long n) { o.config.port = static_cast<std::uint16_t>(n); }},
         {"--observer-port", 0, 65535, "expected a port from 0 to 65535",
          [](SimOptions& o, long long n) { o.config.observerPort = static_cast<std::uint16_t>(n); }},
+        {"--instructor-port", 0, 65535, "expected a port from 0 to 65535",
+         [](SimOptions& o, long long n) {
+             o.config.instructorPort = static_cast<std::uint16_t>(n);
+         }},
         {"--unit", 1, 247, "expected a unit id from 1 to 247",
          [](SimOptions& o, long long n) { o.config.unitId = static_cast<std::uint8_t>(n); }},
         {"--robots", 1, kMaxRobots, "expected 1 to %1 robots",
@@ -98,14 +103,18 @@ QString simUsage() {
         "\n"
         "A virtual delta robot serving the DeltaLab register map over Modbus TCP.\n"
         "Prints \"deltasim listening on ADDR:PORT\" (one line per robot) once it accepts\n"
-        "connections, each followed by \"deltasim observer on ADDR:PORT\" when there is an\n"
-        "observer port; stops cleanly on SIGINT/SIGTERM.\n"
+        "connections, each followed by \"deltasim observer on ADDR:PORT\" and \"deltasim\n"
+        "instructor on ADDR:PORT\" when it has those ports; stops cleanly on SIGINT/SIGTERM.\n"
         "\n"
         "  --bind ADDR            address to listen on (default 127.0.0.1)\n"
         "  --port P               TCP port (default 1502); 0 picks a free port\n"
         "  --observer-port P      also a read-only port on the same robot, for an instructor\n"
         "                         to watch: reads work, writes get exception 01 (default:\n"
         "                         none); 0 picks a free port; robot i gets P+i\n"
+        "  --instructor-port P    also an instructor's port on the same robot: faults,\n"
+        "                         parameters and HOLD are writable, the student's moves and\n"
+        "                         outputs get exception 02 (default: none); 0 picks a free\n"
+        "                         port; robot i gets P+i\n"
         "  --unit U               Modbus unit id (default 1); 0 and 255 are answered too\n"
         "  --speed F              simulated seconds per real second (default 1)\n"
         "  --instant              no dynamics: every target is reached at once\n"
@@ -130,7 +139,7 @@ QString simUsage() {
         "  --verbose              log connections to stderr\n"
         "  -h, --help             print this help; --version: the version\n"
         "fault injection (also in the config's \"faults\"; readable at holding 190-201;\n"
-        "observer connections are spared the transport faults):\n"
+        "observer and instructor connections are spared the transport faults):\n"
         "  --drop-after N         close a connection instead of answering request N+1\n"
         "  --delay-ms N           send every reply N ms late\n"
         "  --exception-rate F     answer this fraction (0-1) of requests with an exception\n"
@@ -167,6 +176,7 @@ SimOptions parseSimOptions(const QStringList& arguments) {
     spec.valueOptions = {"bind",
                          "port",
                          "observer-port",
+                         "instructor-port",
                          "unit",
                          "speed",
                          "config",
@@ -291,16 +301,39 @@ SimOptions parseSimOptions(const QStringList& arguments) {
     if (o.robots > 1 && c.port != 0 && c.port + o.robots - 1 > 65535) {
         o.error = "--robots: the ports would run past 65535";
     }
-    // Checked here, after the file and the flags, so that both are judged together.
-    if (o.ok() && c.observerPort && *c.observerPort != 0) {
-        const int observer = *c.observerPort;
-        if (observer + o.robots - 1 > 65535) {
-            o.error = "--observer-port: the observer ports would run past 65535";
-        } else if (c.port != 0 && observer < c.port + o.robots && c.port < observer + o.robots) {
-            o.error = QString("--observer-port %1: overlaps the robots' ports %2-%3")
-                          .arg(observer)
-                          .arg(c.port)
-                          .arg(c.port + o.robots - 1);
+    // Checked here, after the file and the flags, so that both are judged together: each run
+    // of ports (one per robot) must fit below 65536 and overlap no other.
+    struct PortRun {
+        const char* option;
+        const char* what;
+        std::optional<std::uint16_t> first;
+    };
+    const PortRun runs[] = {{"--port", "robots'", c.port},
+                            {"--observer-port", "observer", c.observerPort},
+                            {"--instructor-port", "instructor", c.instructorPort}};
+    auto fixed = [](const PortRun& r) { return r.first && *r.first != 0; };
+    for (std::size_t i = 1; i < std::size(runs) && o.ok(); ++i) {
+        const PortRun& run = runs[i];
+        if (!fixed(run)) {
+            continue;
+        }
+        const int first = *run.first;
+        if (first + o.robots - 1 > 65535) {
+            o.error = QString("%1: the %2 ports would run past 65535").arg(run.option, run.what);
+            break;
+        }
+        for (std::size_t j = 0; j < i; ++j) {
+            const PortRun& other = runs[j];
+            const int start = fixed(other) ? int{*other.first} : 0;
+            if (start != 0 && first < start + o.robots && start < first + o.robots) {
+                o.error = QString("%1 %2: overlaps the %3 ports %4-%5")
+                              .arg(run.option)
+                              .arg(first)
+                              .arg(other.what)
+                              .arg(start)
+                              .arg(start + o.robots - 1);
+                break;
+            }
         }
     }
     return o;
