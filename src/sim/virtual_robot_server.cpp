@@ -147,16 +147,16 @@ bool VirtualRobotServer::listen(const QHostAddress& address, std::uint16_t port)
     return true;
 }
 
-bool VirtualRobotServer::isListening() const {
-    return m_server != nullptr && m_server->isListening();
+std::uint16_t VirtualRobotServer::portOf(const QTcpServer* server) {
+    return server != nullptr ? server->serverPort() : 0;
 }
 
-std::uint16_t VirtualRobotServer::serverPort() const {
-    return m_server != nullptr ? m_server->serverPort() : 0;
+bool VirtualRobotServer::listeningOn(const QTcpServer* server) {
+    return server != nullptr && server->isListening();
 }
 
-QHostAddress VirtualRobotServer::serverAddress() const {
-    return m_server != nullptr ? m_server->serverAddress() : QHostAddress();
+QHostAddress VirtualRobotServer::addressOf(const QTcpServer* server) {
+    return server != nullptr ? server->serverAddress() : QHostAddress();
 }
 
 bool VirtualRobotServer::listenObserver(const QHostAddress& address, std::uint16_t port) {
@@ -169,22 +169,6 @@ bool VirtualRobotServer::listenInstructor(const QHostAddress& address, std::uint
     delete m_instructor;
     m_instructor = openPort(address, port, Port::Instructor);
     return m_instructor != nullptr;
-}
-
-std::uint16_t VirtualRobotServer::instructorPort() const {
-    return m_instructor != nullptr ? m_instructor->serverPort() : 0;
-}
-
-bool VirtualRobotServer::isObserving() const {
-    return m_observer != nullptr && m_observer->isListening();
-}
-
-std::uint16_t VirtualRobotServer::observerPort() const {
-    return m_observer != nullptr ? m_observer->serverPort() : 0;
-}
-
-QHostAddress VirtualRobotServer::observerAddress() const {
-    return m_observer != nullptr ? m_observer->serverAddress() : QHostAddress();
 }
 
 bool VirtualRobotServer::listenExtraPorts() {

@@ -81,10 +81,10 @@ public:
     /// Starts listening on `address`:`port` (port 0 = any free port); false with
     /// errorString() set when the port cannot be bound.
     bool listen(const QHostAddress& address, std::uint16_t port);
-    bool isListening() const;
+    bool isListening() const { return listeningOn(m_server); }
     /// The port actually bound (the free one picked for port 0).
-    std::uint16_t serverPort() const;
-    QHostAddress serverAddress() const;
+    std::uint16_t serverPort() const { return portOf(m_server); }
+    QHostAddress serverAddress() const { return addressOf(m_server); }
     /// Opens the read-only observer port on `address`:`port` (0 = any free port) on the same
     /// robot; call it after listen(), which (like stop()) closes an observer port already
     /// open. Its connections read every table, and every writing function code (05, 06, 15,
@@ -92,10 +92,10 @@ public:
     /// (maxConnections) and the transport faults spare them: the instructor watches the robot,
     /// not the exercise's broken wire. False with errorString() set when it cannot be bound.
     bool listenObserver(const QHostAddress& address, std::uint16_t port);
-    bool isObserving() const;
+    bool isObserving() const { return listeningOn(m_observer); }
     /// The observer port actually bound, 0 when there is none.
-    std::uint16_t observerPort() const;
-    QHostAddress observerAddress() const;
+    std::uint16_t observerPort() const { return portOf(m_observer); }
+    QHostAddress observerAddress() const { return addressOf(m_observer); }
     /// Opens the instructor port on `address`:`port` (0 = any free port), after listen() as
     /// for the observer port. Its connections write as core::regs::Writer::Instructor: the
     /// faults, the parameters and HOLD are writable, the student's commands (the move block,
@@ -103,7 +103,7 @@ public:
     /// the transport faults. False with errorString() set when it cannot be bound.
     bool listenInstructor(const QHostAddress& address, std::uint16_t port);
     /// The instructor port actually bound, 0 when there is none.
-    std::uint16_t instructorPort() const;
+    std::uint16_t instructorPort() const { return portOf(m_instructor); }
     /// listenObserver() and listenInstructor() as the config asks (after listen()).
     bool listenExtraPorts();
     QString errorString() const { return m_error; }
@@ -137,6 +137,10 @@ signals:
 private:
     class Connection;
 
+    /// What the accessors say of a port that may not be open (nullptr).
+    static bool listeningOn(const QTcpServer* server);
+    static std::uint16_t portOf(const QTcpServer* server);
+    static QHostAddress addressOf(const QTcpServer* server);
     QTcpServer* openPort(const QHostAddress& address, std::uint16_t port, Port kind);
     void onNewConnection(QTcpServer* server, Port kind);
     void onClockTick();
