@@ -323,6 +323,13 @@ std::vector<RegisterInfo> buildTable() {
                                0),
                    Writer::Anyone));
     add(writableBy(
+        withDefault(reading(T::Coils, kCoilSceneReset, Type::Bit, 1, 0, "scene reset", "",
+                            "1 puts every part back where the scene has it, empties "
+                            "the belt, zeroes the cell's counters (input 100–103) and "
+                            "ends a collision stop; reads 0"),
+                    0),
+        Writer::Anyone));
+    add(writableBy(
         withDefault(reading(T::Coils, kCoilDigitalOutputs, Type::Bit, kDigitalOutputCount, 0,
                             "DO[1]…DO[16]", "", "digital outputs"),
                     0),
@@ -349,8 +356,9 @@ std::vector<RegisterInfo> buildTable() {
                     "mm", "forward kinematics of the actual angles"));
     }
     add(reading(T::InputRegisters, kInputStatus, Type::Bits, 1, 0, "status", "",
-                "bit 0 moving, 1 reached, 2 fault (following error above its limit), 3 effector "
-                "on, 4 sensor, 5 held (HOLD)"));
+                "bit 0 moving, 1 reached, 2 fault (following error above its limit, or a "
+                "collision), 3 effector on, 4 sensor, 5 held (HOLD), 6 collision (stopped "
+                "where it touched until the next accepted target)"));
     add(withChoices(reading(T::InputRegisters, kInputReason, Type::UInt16, 1, 0, "refusal reason",
                             "", "why the last write was refused"),
                     "none|NaN/Inf|outside limits|unreachable|bad speed|bad override|bad "
@@ -360,6 +368,62 @@ std::vector<RegisterInfo> buildTable() {
     add(withDefault(reading(T::InputRegisters, kInputMapVersion, Type::UInt16, 1, 0, "map version",
                             "", "version of the extension block"),
                     kMapVersion));
+
+    // ---- input registers: the work cell ----
+    const std::pair<std::uint16_t, const char*> counters[] = {
+        {kInputPlaced, "parts in a bin now"},
+        {kInputDropped, "parts released onto the table or the floor, lying there now"},
+        {kInputMissed, "parts that fell off the belt's end"},
+        {kInputCollisions, "collisions since the scene's reset"},
+    };
+    const char* const counterName[] = {"placed", "dropped", "missed", "collisions"};
+    for (std::size_t i = 0; i < 4; ++i) {
+        add(reading(T::InputRegisters, counters[i].first, Type::UInt16, 1, 0, counterName[i], "",
+                    counters[i].second));
+    }
+    add(withChoices(reading(T::InputRegisters, kInputCollisionKind, Type::UInt16, 1, 0, "collision",
+                            "", "what the last collision hit"),
+                    "none|table|bin wall|bin floor|belt|floor"));
+    add(reading(T::InputRegisters, kInputCollisionByPart, Type::UInt16, 1, 0, "collision by part",
+                "", "1: the held part hit it, 0: the effector"));
+    const char* const hitName[] = {"collision x", "collision y", "collision z"};
+    for (int k = 0; k < 3; ++k) {
+        add(reading(T::InputRegisters, at(kInputCollisionPoint, k, 2), Type::Float, 1, 0,
+                    hitName[k], "mm", "lowest point of what hit, at the last collision"));
+    }
+    add(reading(T::InputRegisters, kInputPartCount, Type::UInt16, 1, 0, "parts", "",
+                "parts of the scene, the belt's included (absent until they arrive)"));
+    add(withChoices(reading(T::InputRegisters, kInputHeldPart, Type::UInt16, 1, 0, "held part", "",
+                            "number of the part in the gripper"),
+                    nullptr, "none"));
+    // Names live as long as the table: one per slot and field.
+    static const std::vector<std::string> slotNames = [] {
+        std::vector<std::string> names;
+        for (int n = 1; n <= kCellPartSlots; ++n) {
+            for (const char* field : {" x", " y", " z", " state", " bin"}) {
+                names.push_back("part " + std::to_string(n) + field);
+            }
+        }
+        return names;
+    }();
+    for (int n = 0; n < kCellPartSlots; ++n) {
+        const std::uint16_t base = at(kInputParts, n, kInputPartStride);
+        for (int k = 0; k < 3; ++k) {
+            add(reading(T::InputRegisters, at(base, k, 2), Type::Float, 1, 0,
+                        slotNames[static_cast<std::size_t>(5 * n + k)].c_str(), "mm",
+                        "centre of the part's top"));
+        }
+        add(withChoices(reading(T::InputRegisters, static_cast<std::uint16_t>(base + 6),
+                                Type::UInt16, 1, 0,
+                                slotNames[static_cast<std::size_t>(5 * n + 3)].c_str(), "",
+                                "what the part is doing"),
+                        "absent|waiting|held|placed|dropped|on the floor|on the belt|missed"));
+        add(withChoices(reading(T::InputRegisters, static_cast<std::uint16_t>(base + 7),
+                                Type::UInt16, 1, 0,
+                                slotNames[static_cast<std::size_t>(5 * n + 4)].c_str(), "",
+                                "placed: the number of its bin"),
+                        nullptr, "none"));
+    }
     return rows;
 }
 

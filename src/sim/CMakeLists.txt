@@ -6,6 +6,8 @@
 #                        LabServer, a lab's robots over worker threads
 #   deltasim             the program (docs/design.md §8)
 add_library(deltalab_sim_model
+    cell.cpp
+    scene_presets.cpp
     robot_model.cpp
     robot_registers.cpp
     modbus_protocol.cpp)

@@ -44,6 +44,7 @@ void setSignal(std::array<bool, N>& bank, int index1, bool on) {
 RobotModel::RobotModel(const RobotParameters& parameters)
     : m_p(parameters)
     , m_kin(parameters.geometry)
+    , m_cell(parameters)
     , m_rng(parameters.faults.seed) {
     std::array<double, 3> home{};
     for (int k = 0; k < 3; ++k) {
@@ -61,6 +62,7 @@ ParameterCheck RobotModel::setParameters(const RobotParameters& parameters) {
     const bool seedChanged = parameters.faults.seed != m_p.faults.seed;
     m_p = parameters;
     m_kin = core::DeltaKinematics(m_p.geometry);
+    m_cell.setParameters(m_p);
     // New dimensions put the effector elsewhere at once, moving or not (an instant robot at
     // rest takes no further step that would recompute it).
     const core::FkResult fk = m_kin.forward(core::JointAngles(
@@ -105,6 +107,7 @@ RejectReason RobotModel::setTarget(const std::array<double, 3>& targetDeg, std::
     m_moveSequence = sequence;
     m_moveCompleted = false;
     m_held = false;
+    m_collided = false;
     m_reached = false;
     m_settledSteps = 0;
     planProfiles();
@@ -173,6 +176,7 @@ void RobotModel::resetAt(const std::array<double, 3>& anglesDeg) {
     m_settledSteps = 0;
     measure();
     updateOutputsAndReached();
+    updateSensor();
     m_reached = true;
 }
 
@@ -208,7 +212,8 @@ double RobotModel::jointAngleDeg(const Joint& j) const {
     return j.motorAngle / m_p.motor.gearRatio * kRadToDeg;
 }
 
-std::array<double, 3> RobotModel::gravityTorques(const std::array<double, 3>& anglesDeg) const {
+std::array<double, 3> RobotModel::gravityTorques(const std::array<double, 3>& anglesDeg,
+                                                 double payloadKg) const {
     std::array<double, 3> torque{};
     if (!m_p.gravity) {
         return torque;
@@ -216,18 +221,18 @@ std::array<double, 3> RobotModel::gravityTorques(const std::array<double, 3>& an
     const double rfM = m_p.geometry.rf * 1e-3;
     // Upper arm: a rod about its shoulder; half of the forearm sits at the knee.
     const double arm = (m_p.masses.upperArm * 0.5 + m_p.masses.forearm * 0.5) * kGravity * rfM;
-    // Platform plus the wrist halves of the forearms, through the Jacobian (virtual work):
-    // τ = Jᵀ F with ẋ [mm/s] = J θ̇ [deg/s].
-    const double weightN = (m_p.masses.platform + 1.5 * m_p.masses.forearm) * kGravity;
+    // Platform (with what it carries) plus the wrist halves of the forearms, through the
+    // Jacobian (virtual work): τ = Jᵀ F with ẋ [mm/s] = J θ̇ [deg/s].
+    const double weightN = (m_p.masses.platform + 1.5 * m_p.masses.forearm + payloadKg) * kGravity;
     const core::JacobianResult jac =
         m_kin.jacobian(core::JointAngles(anglesDeg[0], anglesDeg[1], anglesDeg[2]));
     for (int k = 0; k < 3; ++k) {
         torque[idx(k)] = arm * std::cos(anglesDeg[idx(k)] * kDegToRad);
         if (jac.ok()) {
-            m_platformGravityNm[idx(k)] = -weightN * jac.jacobian(2, k) * 1e-3 * kRadToDeg;
+            m_platformDzDeg[idx(k)] = jac.jacobian(2, k);
         }
-        // On a singular pose the last valid platform share is kept.
-        torque[idx(k)] += m_platformGravityNm[idx(k)];
+        // On a singular pose the last valid Jacobian is kept.
+        torque[idx(k)] += -weightN * m_platformDzDeg[idx(k)] * 1e-3 * kRadToDeg;
     }
     return torque;
 }
@@ -331,13 +336,13 @@ void RobotModel::control(int index) {
     j.voltage = v;
 }
 
-double RobotModel::totalInertia() const {
+double RobotModel::totalInertia(double payloadKg) const {
     const MotorParameters& m = m_p.motor;
     const double rfM = m_p.geometry.rf * 1e-3;
     // Load inertia about the shoulder: rod upper arm, forearm half at the knee, a third of the
     // platform and the wrist halves at the knee radius (the platform moves about as fast).
     const double load = (m_p.masses.upperArm / 3.0 + m_p.masses.forearm * 0.5 +
-                         (m_p.masses.platform + 1.5 * m_p.masses.forearm) / 3.0) *
+                         (m_p.masses.platform + 1.5 * m_p.masses.forearm + payloadKg) / 3.0) *
                         rfM * rfM;
     return m.inertia + load / (m.gearRatio * m.gearRatio);
 }
@@ -347,7 +352,8 @@ void RobotModel::integratePlant(const std::array<double, 3>& gravityNm) {
     const double h = kStepS / kSubsteps;
     const double decay = std::exp(-m.resistance * h / m.inductance);
     const double friction = m.friction / kKrpmToRadPerS;
-    const double inertia = totalInertia();
+    // The plant carries the held part; the drive's feed-forward (control()) does not know it.
+    const double inertia = totalInertia(m_cell.payloadKg());
     for (int k = 0; k < 3; ++k) {
         Joint& j = m_joints[idx(k)];
         const bool powered = (m_p.driveEnableMask & (1u << static_cast<unsigned>(k))) != 0;
@@ -405,12 +411,15 @@ void RobotModel::measure() {
 }
 
 void RobotModel::step() {
+    const std::array<Joint, 3> before = m_joints;
+    const core::Position beforePosition = m_position;
     const std::array<double, 3> angles = {jointAngleDeg(m_joints[0]), jointAngleDeg(m_joints[1]),
                                           jointAngleDeg(m_joints[2])};
-    const std::array<double, 3> gravity = gravityTorques(angles);
-    // The drive's gravity model works from what the encoders say.
-    const std::array<double, 3> sensed =
-        m_p.faults.encoderNoiseDeg > 0 ? gravityTorques(anglesDeg()) : gravity;
+    const std::array<double, 3> gravity = gravityTorques(angles, m_cell.payloadKg());
+    // The drive's gravity model works from what the encoders say, and knows no payload.
+    const std::array<double, 3> sensed = m_p.faults.encoderNoiseDeg > 0 || m_cell.payloadKg() > 0
+                                             ? gravityTorques(anglesDeg())
+                                             : gravity;
     for (int k = 0; k < 3; ++k) {
         m_gravityFeedForwardNm[idx(k)] = -sensed[idx(k)] / m_p.motor.gearRatio;
         advanceSetpoint(m_joints[idx(k)], m_target[idx(k)]);
@@ -419,7 +428,45 @@ void RobotModel::step() {
     integratePlant(gravity);
     ++m_steps;
     measure();
+    stopAtContact(before, beforePosition);
     updateOutputsAndReached();
+    m_cell.step(kStepS, m_position, effectorOn(), digitalOutput(beltOutput()));
+    updateSensor();
+}
+
+void RobotModel::stopAtContact(const std::array<Joint, 3>& before,
+                               const core::Position& beforePosition) {
+    const core::FkResult fk = m_kin.forward(core::JointAngles(
+        jointAngleDeg(m_joints[0]), jointAngleDeg(m_joints[1]), jointAngleDeg(m_joints[2])));
+    if (!fk.ok()) {
+        return;
+    }
+    const Contact contact = m_cell.penetration(fk.position);
+    if (!contact.hit()) {
+        return;
+    }
+    const double depthBefore = m_cell.penetration(beforePosition).depthMm;
+    if (contact.depthMm <= depthBefore) {
+        return; // already touching and not going deeper: backing out is allowed
+    }
+    // Nothing passes through: the step is undone and the robot stops where it touched. The
+    // move is never completed; the next accepted target ends the stop.
+    m_joints = before;
+    for (int k = 0; k < 3; ++k) {
+        m_target[idx(k)] = jointAngleDeg(m_joints[idx(k)]);
+    }
+    if (depthBefore <= 0) {
+        m_cell.noteCollision(contact);
+    }
+    m_collided = true;
+    m_moveCompleted = false;
+    m_held = false;
+    holdAtRest();
+    measure();
+}
+
+int RobotModel::beltOutput() const {
+    return m_p.scene.belt.present ? m_p.scene.belt.runOutput : 0;
 }
 
 void RobotModel::run(std::uint64_t count) {
@@ -429,6 +476,8 @@ void RobotModel::run(std::uint64_t count) {
 }
 
 void RobotModel::jumpToTarget() {
+    const std::array<Joint, 3> before = m_joints;
+    const core::Position beforePosition = m_position;
     for (int k = 0; k < 3; ++k) {
         if (m_p.faults.stalledJoint != k + 1) { // a jammed joint stays where it is
             m_joints[idx(k)].motorAngle = m_target[idx(k)] * kDegToRad * m_p.motor.gearRatio;
@@ -436,10 +485,15 @@ void RobotModel::jumpToTarget() {
     }
     holdAtRest();
     measure();
+    // Without dynamics only the end of the move is judged: a target inside something is not
+    // reached, the robot stays where it was.
+    stopAtContact(before, beforePosition);
     const std::uint64_t settle =
         static_cast<std::uint64_t>(std::ceil(m_p.motion.settleTimeS / kStepS));
     m_settledSteps = settle;
     updateOutputsAndReached();
+    m_cell.grip(m_position, effectorOn());
+    updateSensor();
 }
 
 void RobotModel::updateOutputsAndReached() {
@@ -466,27 +520,25 @@ void RobotModel::updateOutputsAndReached() {
     m_settledSteps = settled ? m_settledSteps + 1 : 0;
     // "In position": within tolerance and slow for the whole settle time. A held robot is
     // never "reached": it stands where HOLD stopped it, not where a move was sent.
-    m_reached = !m_held && settled && m_settledSteps >= settleSteps;
+    m_reached = !m_held && !m_collided && settled && m_settledSteps >= settleSteps;
     if (m_reached && !m_moveCompleted) {
         m_moveCompleted = true;
         m_completedSequence = m_moveSequence;
     }
+}
 
-    bool seen = false;
-    for (const TableObject& o : m_p.objects) {
-        const double dx = m_position.x() - o.x;
-        const double dy = m_position.y() - o.y;
-        const double above = m_position.z() - o.z;
-        if (dx * dx + dy * dy <= o.radius * o.radius && above >= 0 && above <= m_p.sensorRangeMm) {
-            seen = true;
-            break;
-        }
-    }
+void RobotModel::updateSensor() {
     switch (m_p.faults.stuckSensor) {
-    case ModelFaults::StuckSensor::None: m_sensor = seen; break;
+    case ModelFaults::StuckSensor::None: m_sensor = m_cell.sensorSees(m_position); break;
     case ModelFaults::StuckSensor::StuckOff: m_sensor = false; break;
     case ModelFaults::StuckSensor::StuckOn: m_sensor = true; break;
     }
+}
+
+void RobotModel::resetScene() {
+    m_cell.reset();
+    m_collided = false;
+    updateSensor();
 }
 
 bool RobotModel::moving() const {
@@ -508,8 +560,11 @@ std::uint16_t RobotModel::statusBits() const {
     if (m_reached) {
         bits |= core::regs::kStatusReached;
     }
-    if (m_fault) {
+    if (m_fault || m_collided) {
         bits |= core::regs::kStatusFault;
+    }
+    if (m_collided) {
+        bits |= core::regs::kStatusCollision;
     }
     if (effectorOn()) {
         bits |= core::regs::kStatusEffectorOn;
@@ -525,6 +580,10 @@ std::uint16_t RobotModel::statusBits() const {
 
 void RobotModel::setRobotOutput(int index1, bool on) {
     setSignal(m_robotOutputs, index1, on);
+    if (index1 == 1) { // the gripper acts at once, also on a robot without dynamics
+        m_cell.grip(m_position, on);
+        updateSensor();
+    }
 }
 
 bool RobotModel::robotOutput(int index1) const {
@@ -542,6 +601,9 @@ bool RobotModel::digitalOutput(int index1) const {
 bool RobotModel::digitalInput(int index1) const {
     if (index1 < 1 || index1 > core::regs::kDigitalInputCount) {
         return false;
+    }
+    if (m_p.scene.belt.present && index1 == m_p.scene.belt.eyeInput) {
+        return m_cell.photoEye();
     }
     return m_p.inputLoopback ? digitalOutput(index1) : m_p.digitalInputs[idx(index1 - 1)];
 }

@@ -147,6 +147,13 @@ ExceptionCode RobotRegisters::readHoldingRegisters(std::uint16_t address, std::u
 
 ExceptionCode RobotRegisters::readInputRegisters(std::uint16_t address, std::uint16_t count,
                                                  std::vector<std::uint16_t>* out) {
+    if (inRange(address, count, regs::kInputCell, regs::kInputCellEnd)) {
+        const auto image = cellImage();
+        const std::size_t first = address - regs::kInputCell;
+        out->assign(image.begin() + static_cast<std::ptrdiff_t>(first),
+                    image.begin() + static_cast<std::ptrdiff_t>(first + count));
+        return ExceptionCode::None;
+    }
     if (!inRange(address, count, 0, regs::kInputCount)) {
         return ExceptionCode::IllegalDataAddress;
     }
@@ -182,6 +189,36 @@ ExceptionCode RobotRegisters::checkWriter(regs::Writer who, regs::Table table,
     return ExceptionCode::None;
 }
 
+std::array<std::uint16_t, regs::kInputCellEnd - regs::kInputCell>
+RobotRegisters::cellImage() const {
+    std::array<std::uint16_t, regs::kInputCellEnd - regs::kInputCell> image{};
+    auto at = [&image](unsigned address) { return &image[address - regs::kInputCell]; };
+    const Cell& cell = m_model.cell();
+    *at(regs::kInputPlaced) = toU16(cell.placed());
+    *at(regs::kInputDropped) = toU16(cell.dropped());
+    *at(regs::kInputMissed) = toU16(cell.missed());
+    *at(regs::kInputCollisions) = toU16(cell.collisions());
+    const Contact& hit = cell.lastCollision();
+    *at(regs::kInputCollisionKind) = static_cast<std::uint16_t>(hit.kind);
+    *at(regs::kInputCollisionByPart) = hit.byPart ? 1 : 0;
+    for (int k = 0; k < 3; ++k) {
+        putFloat(at(regs::kInputCollisionPoint + 2u * static_cast<unsigned>(k)), hit.where[k],
+                 m_order);
+    }
+    *at(regs::kInputPartCount) = toU16(static_cast<double>(cell.parts().size()));
+    *at(regs::kInputHeldPart) = toU16(cell.held() + 1);
+    for (std::size_t n = 0; n < regs::kCellPartSlots && n < cell.parts().size(); ++n) {
+        const Part& part = cell.parts()[n];
+        const unsigned base = regs::kInputParts + regs::kInputPartStride * static_cast<unsigned>(n);
+        for (int k = 0; k < 3; ++k) {
+            putFloat(at(base + 2u * static_cast<unsigned>(k)), part.top[k], m_order);
+        }
+        *at(base + 6) = static_cast<std::uint16_t>(part.state);
+        *at(base + 7) = part.state == PartState::Placed ? toU16(part.bin + 1) : 0;
+    }
+    return image;
+}
+
 ExceptionCode RobotRegisters::writeCoils(std::uint16_t address, const std::vector<bool>& values) {
     return writeCoils(regs::Writer::Student, address, values);
 }
@@ -203,6 +240,10 @@ ExceptionCode RobotRegisters::writeCoils(regs::Writer who, std::uint16_t address
         } else if (a == regs::kCoilHold) {
             if (v) { // 0 changes nothing: only a new target ends a hold
                 m_model.hold();
+            }
+        } else if (a == regs::kCoilSceneReset) {
+            if (v) {
+                m_model.resetScene();
             }
         } else if (a < regs::kCoilDigitalOutputs) {
             m_model.setRobotOutput(static_cast<int>(a - regs::kCoilRobotOutputs) + 2, v);

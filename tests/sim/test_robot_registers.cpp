@@ -200,12 +200,12 @@ TEST(RobotRegisters, HoldCoilStopsTheMoveAndOnlyANewTargetEndsIt) {
     EXPECT_EQ(status & (regs::kStatusHeld | regs::kStatusReached | regs::kStatusMoving),
               regs::kStatusHeld);
     EXPECT_LT(robot.model().anglesDeg()[0], 30.0) << "it stopped well short of the target";
-    // Writing 0 changes nothing; an FC15 over the outputs and HOLD is taken, 11–15 are not.
+    // Writing 0 changes nothing; an FC15 over the outputs and HOLD is taken, 12–15 are not.
     EXPECT_EQ(call(robot, pduFor({0x05, 0, regs::kCoilHold, 0, 0}))[0], 0x05);
     EXPECT_TRUE(robot.model().held());
     EXPECT_EQ(call(robot, pduFor({0x0F, 0, 3, 0, 8, 1, 0x80}))[0], 0x0F);
-    EXPECT_EQ(call(robot, pduFor({0x0F, 0, 3, 0, 9, 2, 0x80, 0})), (Bytes{0x8F, 0x02}));
-    EXPECT_EQ(call(robot, pduFor({0x05, 0, 11, 0xFF, 0})), (Bytes{0x85, 0x02}));
+    EXPECT_EQ(call(robot, pduFor({0x0F, 0, 3, 0, 10, 2, 0x80, 0})), (Bytes{0x8F, 0x02}));
+    EXPECT_EQ(call(robot, pduFor({0x05, 0, 12, 0xFF, 0})), (Bytes{0x85, 0x02}));
     // A new target ends the hold.
     ASSERT_EQ(call(robot, writeFloats(0, {10.f, 10.f, 10.f}))[0], 0x10);
     EXPECT_FALSE(coil(robot, regs::kCoilHold));
@@ -328,6 +328,60 @@ TEST(RobotRegisters, FloatWordOrderFollowsTheConfiguration) {
     const auto p = readRegs(robot, 0x03, regs::kParGearRatio, 2);
     EXPECT_EQ(regs::decodeFloat(p[0], p[1], regs::WordOrder::CDAB), 100.f);
     EXPECT_NE(regs::decodeFloat(p[0], p[1], regs::WordOrder::ABCD), 100.f);
+}
+
+TEST(RobotRegisters, TheCellBlockShowsThePartsAndCoil11ResetsThem) {
+    deltalab::sim::RobotParameters p;
+    p.scene.table.present = true;
+    p.scene.table.topZMm = -290;
+    deltalab::sim::TableObject part;
+    part.name = "part";
+    part.x = 40;
+    part.y = 0;
+    part.z = -270;
+    part.radius = 12;
+    p.objects = {part};
+    RobotRegisters robot(p);
+    auto cell = [&] { return readRegs(robot, 0x04, regs::kInputCell, 14); };
+    auto slot = [&] { return readRegs(robot, 0x04, regs::kInputParts, regs::kInputPartStride); };
+    EXPECT_EQ(cell()[regs::kInputPartCount - regs::kInputCell], 1);
+    EXPECT_EQ(slot()[6], 1) << "waiting";
+    EXPECT_FLOAT_EQ(floatAt(slot(), 0), 40.f);
+    EXPECT_FLOAT_EQ(floatAt(slot(), 4), -270.f);
+    // Over the part, suction on: held, and it moves with the effector.
+    const deltalab::core::DeltaKinematics kin;
+    const auto over = kin.inverse({40, 0, -265}).angles;
+    ASSERT_EQ(call(robot, writeFloats(0, {float(over[0]), float(over[1]), float(over[2])}))[0],
+              0x10);
+    robot.model().jumpToTarget();
+    EXPECT_EQ(call(robot, pduFor({0x05, 0, regs::kCoilEffector, 0xFF, 0}))[0], 0x05);
+    EXPECT_EQ(cell()[regs::kInputHeldPart - regs::kInputCell], 1);
+    EXPECT_EQ(slot()[6], 2) << "held";
+    EXPECT_NEAR(floatAt(slot(), 4), -265.f, 1e-3f);
+    // Let go over the table: dropped.
+    EXPECT_EQ(call(robot, pduFor({0x05, 0, regs::kCoilEffector, 0, 0}))[0], 0x05);
+    EXPECT_EQ(cell()[regs::kInputDropped - regs::kInputCell], 1);
+    EXPECT_EQ(slot()[6], 4) << "dropped";
+    // Into the table: a collision, in the status and the cell block.
+    const auto inside = kin.inverse({0, 0, -300}).angles;
+    ASSERT_EQ(
+        call(robot, writeFloats(0, {float(inside[0]), float(inside[1]), float(inside[2])}))[0],
+        0x10);
+    robot.model().run(3000);
+    const auto status = readRegs(robot, 0x04, regs::kInputStatus, 1)[0];
+    EXPECT_EQ(status & (regs::kStatusCollision | regs::kStatusFault | regs::kStatusReached),
+              regs::kStatusCollision | regs::kStatusFault);
+    EXPECT_EQ(cell()[regs::kInputCollisions - regs::kInputCell], 1);
+    EXPECT_EQ(cell()[regs::kInputCollisionKind - regs::kInputCell], 1) << "the table";
+    EXPECT_NEAR(floatAt(cell(), regs::kInputCollisionPoint + 4 - regs::kInputCell), -290.f, 0.1f);
+    // The gap between the blocks does not exist; coil 11 resets the scene.
+    EXPECT_EQ(call(robot, pduFor({0x04, 0, 21, 0, 2})), (Bytes{0x84, 0x02}));
+    EXPECT_EQ(call(robot, pduFor({0x05, 0, regs::kCoilSceneReset, 0xFF, 0}))[0], 0x05);
+    EXPECT_FALSE(coil(robot, regs::kCoilSceneReset));
+    EXPECT_EQ(cell()[regs::kInputCollisions - regs::kInputCell], 0);
+    EXPECT_EQ(cell()[regs::kInputDropped - regs::kInputCell], 0);
+    EXPECT_EQ(slot()[6], 1) << "waiting again";
+    EXPECT_EQ(readRegs(robot, 0x04, regs::kInputStatus, 1)[0] & regs::kStatusCollision, 0);
 }
 
 } // namespace

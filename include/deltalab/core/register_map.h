@@ -20,8 +20,9 @@ namespace deltalab::core::regs {
 
 constexpr std::uint8_t kDefaultUnitId = 1;
 /// Version of the extension block, in input register kInputMapVersion. Version 2 added HOLD
-/// (kCoilHold, kStatusHeld); every version keeps the registers of the ones before it.
-constexpr std::uint16_t kMapVersion = 2;
+/// (kCoilHold, kStatusHeld), version 3 the work cell (kCoilSceneReset, kStatusCollision, the
+/// cell block of input registers); every version keeps the registers of the ones before it.
+constexpr std::uint16_t kMapVersion = 3;
 /// The oldest version a client still drives as the extension block (version 1: no HOLD).
 constexpr std::uint16_t kFirstMapVersion = 1;
 /// The first version with the HOLD coil.
@@ -94,6 +95,9 @@ constexpr std::uint16_t kRobotOutputCount = 8; ///< RO[1]..RO[8]
 /// acceleration limits and holds); it reads 1 until a new target is accepted. Writing 0 changes
 /// nothing: only a new target ends a hold.
 constexpr std::uint16_t kCoilHold = 10;
+/// Scene reset, RW (map version 3): writing 1 puts every part back where the scene has it,
+/// empties the belt, zeroes the cell's counters and ends a collision stop; reads 0.
+constexpr std::uint16_t kCoilSceneReset = 11;
 constexpr std::uint16_t kCoilDigitalOutputs = 16; ///< DO[1]..DO[16] at 16–31, RW
 constexpr std::uint16_t kDigitalOutputCount = 16;
 constexpr std::uint16_t kCoilCount = 32;
@@ -114,6 +118,24 @@ constexpr std::uint16_t kInputCompletedSequence = 20; ///< sequence of the last 
 constexpr std::uint16_t kInputMapVersion = 21;        ///< kMapVersion
 constexpr std::uint16_t kInputCount = 22;
 
+// ---- input registers: the work cell (map version 3) ----
+constexpr std::uint16_t kInputCell = 100;            ///< first register of the cell block
+constexpr std::uint16_t kInputPlaced = 100;          ///< parts in a bin (uint16)
+constexpr std::uint16_t kInputDropped = 101;         ///< parts released onto table or floor
+constexpr std::uint16_t kInputMissed = 102;          ///< parts that fell off the belt's end
+constexpr std::uint16_t kInputCollisions = 103;      ///< collisions since the scene's reset
+constexpr std::uint16_t kInputCollisionKind = 104;   ///< what the last collision hit
+constexpr std::uint16_t kInputCollisionByPart = 105; ///< 1: the held part hit it, 0: effector
+constexpr std::uint16_t kInputCollisionPoint = 106;  ///< where: x, y, z [mm], float ×3
+constexpr std::uint16_t kInputPartCount = 112;       ///< parts of the scene (uint16)
+constexpr std::uint16_t kInputHeldPart = 113;        ///< held part's number, 0 = none
+/// The first kCellPartSlots parts: x, y, z of the top centre [mm] (float ×3), state, bin.
+constexpr std::uint16_t kInputParts = 120;
+constexpr std::uint16_t kInputPartStride = 8;
+constexpr std::uint16_t kCellPartSlots = 8;
+/// One past the cell block.
+constexpr std::uint16_t kInputCellEnd = kInputParts + kInputPartStride * kCellPartSlots;
+
 /// Bits of input register kInputStatus.
 enum StatusBit : std::uint16_t {
     kStatusMoving = 1u << 0,
@@ -122,6 +144,8 @@ enum StatusBit : std::uint16_t {
     kStatusEffectorOn = 1u << 3,
     kStatusSensor = 1u << 4,
     kStatusHeld = 1u << 5, ///< HOLD is on (coil kCoilHold); map version 2
+    /// Stopped at a collision until the next accepted target (with kStatusFault); map version 3
+    kStatusCollision = 1u << 6,
 };
 
 /// Why the last write was refused (input register kInputReason).

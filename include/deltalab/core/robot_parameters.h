@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include <deltalab/core/cell_scene.h>
 #include <deltalab/core/delta_geometry.h>
 
 namespace deltalab::core {
@@ -54,13 +55,16 @@ struct MotionParameters {
     double followingErrorDeg = 10.0;
 };
 
-/// An object on the table the effector sensor can see: a cylinder standing on the table.
+/// A part in the cell the effector sensor can see and the gripper can pick: an upright
+/// cylinder, here where the scene starts.
 struct TableObject {
     std::string name;
-    double x = 0;       ///< centre [mm]
-    double y = 0;       ///< centre [mm]
-    double z = -260;    ///< top surface [mm]
-    double radius = 20; ///< [mm]
+    double x = 0;        ///< centre [mm]
+    double y = 0;        ///< centre [mm]
+    double z = -260;     ///< top surface [mm]
+    double radius = 20;  ///< [mm]
+    double height = 20;  ///< [mm]
+    double massKg = 0.2; ///< what it adds to the platform while held [kg]
 };
 
 /// Faults inside the robot (the transport's faults live with the server).
@@ -83,6 +87,8 @@ struct RobotParameters {
     /// The effector sensor sees an object this far above its top surface [mm].
     double sensorRangeMm = 15.0;
     std::vector<TableObject> objects;
+    /// The table, bins, belt and floor the parts and the effector meet.
+    CellScene scene;
     /// DI[n] follows DO[n] (a loopback plug) unless false; then DI = `digitalInputs`.
     bool inputLoopback = true;
     std::array<bool, 16> digitalInputs{};
@@ -101,6 +107,7 @@ enum class ParameterError {
     NotPositive, ///< a value outside the table that must be > 0 is not (following error)
     Negative,    ///< a value outside the table that must be ≥ 0 is not (sensor range)
     BadObject,   ///< a table object has a non-finite centre or a radius ≤ 0
+    BadScene,    ///< a value of the cell scene (table, bins, belt) is unusable
     // Only from a change by address (sim::RobotRegisters::setValues):
     NotAParameter, ///< the holding register is no parameter of the robot
     NotWritable,   ///< the writer may not write the row
@@ -116,8 +123,9 @@ struct ParameterCheck {
     /// limits); rows live as long as the program.
     const regs::RegisterInfo* row = nullptr;
     std::uint16_t address = 0; ///< NotAParameter: the holding register asked for
-    std::string name;          ///< NotPositive, Negative: the value's name; BadObject: the object's
-    double value = 0;          ///< OutOfRange, NotPositive, Negative: the value refused
+    /// NotPositive, Negative: the value's name; BadObject: the object's; BadScene: what is wrong
+    std::string name;
+    double value = 0; ///< OutOfRange, NotPositive, Negative: the value refused
 
     bool ok() const { return error == ParameterError::None; }
     /// A sentence naming the offending value, "" when ok: "Kt torque constant [N·m/A] must be

@@ -10,6 +10,12 @@
 /// sub-steps, the armature current exactly), so a given sequence of calls always produces the
 /// same trajectory, bit for bit.
 ///
+/// The robot stands in a work cell (cell.h): the effector RO[1] is a suction gripper, a held
+/// part's mass loads the arms (the drive's feed-forward does not know it: the PID carries it),
+/// and a step that would take the effector or a held part deeper into the table, a bin, the
+/// belt or the floor does not happen: the robot stops where it touched, with a collision
+/// fault, until the next accepted target.
+///
 /// A RobotModel is a plain value owned by one thread; it has no locks.
 
 #include <array>
@@ -18,6 +24,7 @@
 
 #include <deltalab/core/delta_kinematics.h>
 #include <deltalab/core/register_map.h>
+#include <deltalab/sim/cell.h>
 #include <deltalab/sim/robot_parameters.h>
 
 namespace deltalab::sim {
@@ -49,7 +56,8 @@ public:
     /// Why `targetDeg` would be refused (None when it would be accepted).
     core::regs::RejectReason checkTarget(const std::array<double, 3>& targetDeg) const;
     /// Starts a move to `targetDeg` [deg] (refused whole if checkTarget() says so). Clears
-    /// "reached" at once; `sequence` becomes completedSequence() when this move is reached.
+    /// "reached" and a collision at once; `sequence` becomes completedSequence() when this move
+    /// is reached.
     core::regs::RejectReason setTarget(const std::array<double, 3>& targetDeg,
                                        std::uint16_t sequence = 0);
     /// HOLD: stops the current move now. Every joint's setpoint brakes from the speed it has,
@@ -85,8 +93,17 @@ public:
     bool digitalOutput(int index1) const;
     bool digitalInput(int index1) const;
     bool effectorOn() const { return m_robotOutputs[0]; }
-    /// The effector sensor (RI[1]): an object is just below the effector (or a stuck fault).
+    /// The effector sensor (RI[1]): a part is just below the effector or held by it (or a
+    /// stuck fault).
     bool sensor() const { return m_sensor; }
+
+    // ---- the work cell ----
+    const Cell& cell() const { return m_cell; }
+    /// Every part back where the scene puts it, the belt empty, the counters 0, no collision.
+    void resetScene();
+    /// The robot stopped at a collision and no target has been accepted since
+    /// (cell().lastCollision() says what it hit).
+    bool collided() const { return m_collided; }
 
     // ---- state ----
     JointState joint(int index0) const;
@@ -123,12 +140,20 @@ private:
     };
 
     double jointAngleDeg(const Joint& j) const;
-    /// Gravity torque on each joint at these angles [N·m], positive pulling the arm down.
-    std::array<double, 3> gravityTorques(const std::array<double, 3>& anglesDeg) const;
+    /// Gravity torque on each joint at these angles [N·m], positive pulling the arm down, with
+    /// `payloadKg` [kg] on the platform.
+    std::array<double, 3> gravityTorques(const std::array<double, 3>& anglesDeg,
+                                         double payloadKg = 0) const;
     void planProfiles();
     void advanceSetpoint(Joint& j, double target) const;
     void control(int index);
-    double totalInertia() const; ///< rotor + load seen at the motor [kg·m²]
+    /// Rotor + load seen at the motor, with `payloadKg` [kg] on the platform [kg·m²].
+    double totalInertia(double payloadKg = 0) const;
+    /// After a step from `before`: when it took the effector or the held part deeper into the
+    /// cell, the step is undone and the robot stops there (a collision).
+    void stopAtContact(const std::array<Joint, 3>& before, const core::Position& beforePosition);
+    void updateSensor();
+    int beltOutput() const;
     void integratePlant(const std::array<double, 3>& gravityNm);
     void measure();
     void updateOutputsAndReached();
@@ -148,12 +173,15 @@ private:
     bool m_reached = true;
     bool m_fault = false;
     bool m_sensor = false;
+    bool m_collided = false; ///< stopped at a collision (see collided())
+    Cell m_cell;
     std::uint64_t m_settledSteps = 0;
     std::uint64_t m_steps = 0;
     std::uint64_t m_rng = 0;
     core::Position m_position = core::Position::Zero();
-    /// Last valid platform share of the gravity torque [N·m] (a cache, hence mutable).
-    mutable std::array<double, 3> m_platformGravityNm{};
+    /// Last valid ∂z/∂θk of the Jacobian [mm/deg], for the platform's share of the gravity
+    /// torque on a singular pose (a cache, hence mutable).
+    mutable std::array<double, 3> m_platformDzDeg{};
     /// Motor torque the drive feeds forward against gravity this step [N·m].
     std::array<double, 3> m_gravityFeedForwardNm{};
     std::array<bool, core::regs::kRobotOutputCount> m_robotOutputs{};

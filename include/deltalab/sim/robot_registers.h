@@ -138,6 +138,8 @@ private:
                                           const std::vector<std::uint16_t>& values);
     std::array<std::uint16_t, core::regs::kHoldParametersEnd - core::regs::kHoldParameters>
     parameterImage() const;
+    /// Input registers kInputCell… (the work cell's counters, last collision and parts).
+    std::array<std::uint16_t, core::regs::kInputCellEnd - core::regs::kInputCell> cellImage() const;
     /// A parameter register the server holds outside RobotParameters (transport faults, time
     /// factor), by address.
     double serverValue(std::uint16_t address) const;
