@@ -9,6 +9,7 @@
 #include <QSet>
 #include <QStringList>
 
+#include <deltalab/sim/scene_presets.h>
 #include <deltalab/sim/sim_config.h>
 
 namespace deltalab::sim {
@@ -172,6 +173,134 @@ void readServer(Reader& r, const QJsonObject& o, SimConfig* c) {
     }
 }
 
+/// An array of parts ({"name", "x", "y", "z", "radius", "height", "mass"}), replacing `out`.
+void readParts(Reader& r, const QJsonValue& value, const QString& path,
+               std::vector<TableObject>* out) {
+    if (!value.isArray()) {
+        r.fail(path, "expected an array of {\"x\",\"y\",\"z\",\"radius\"}");
+    }
+    out->clear();
+    const QJsonArray a = value.toArray();
+    for (int i = 0; i < a.size(); ++i) {
+        const QString at = QString("%1[%2]").arg(path).arg(i);
+        const QJsonObject o = a.at(i).toObject();
+        r.checkKeys(o, at, {"name", "x", "y", "z", "radius", "height", "mass"});
+        TableObject t;
+        t.name = o.value("name").toString(QString("object %1").arg(i + 1)).toStdString();
+        for (const char* key : {"x", "y", "z"}) {
+            if (!o.contains(key)) {
+                r.fail(at + "." + key, "missing");
+            }
+        }
+        r.number(o, at, "x", &t.x);
+        r.number(o, at, "y", &t.y);
+        r.number(o, at, "z", &t.z);
+        r.number(o, at, "radius", &t.radius);
+        r.number(o, at, "height", &t.height);
+        r.number(o, at, "mass", &t.massKg);
+        out->push_back(t);
+    }
+}
+
+/// A point in the xy plane: an array of two numbers [mm].
+void readXy(Reader& r, const QJsonObject& o, const QString& path, const char* key, double* x,
+            double* y) {
+    if (!o.contains(key)) {
+        return;
+    }
+    const QJsonArray a = o.value(key).toArray();
+    if (!o.value(key).isArray() || a.size() != 2 || !a.at(0).isDouble() || !a.at(1).isDouble()) {
+        r.fail(path + "." + key, "expected [x, y] in mm");
+        return;
+    }
+    *x = a.at(0).toDouble();
+    *y = a.at(1).toDouble();
+}
+
+/// scene.`key`: an object (the thing is there, with these values) or false (it is not).
+QJsonObject presentOrNone(Reader& r, const QJsonObject& scene, const char* key, bool* present) {
+    const QJsonValue v = scene.value(key);
+    if (!v.isObject() && !v.isBool()) {
+        r.fail(QString("scene.") + key, "expected an object, or false for none");
+    }
+    *present = !(v.isBool() && !v.toBool());
+    return v.toObject();
+}
+
+/// "scene": a preset by name, then what the file says about the floor, the table, the bins,
+/// the belt and the parts (docs/register-map.md, the configuration file).
+void readScene(Reader& r, const QJsonObject& root, RobotParameters* p) {
+    const QJsonObject o = r.object(root, "scene");
+    r.checkKeys(o, "scene", {"preset", "floor", "table", "bins", "belt", "parts"});
+    if (o.contains("preset")) {
+        const std::optional<ScenePreset> preset =
+            scenePreset(o.value("preset").toString().toStdString());
+        if (!preset) {
+            r.fail("scene.preset", "expected \"table\", \"conveyor\" or \"empty\"");
+            return;
+        }
+        p->scene = preset->scene;
+        p->objects = preset->parts;
+    }
+    core::CellScene& s = p->scene;
+    r.number(o, "scene", "floor", &s.floorZMm);
+    if (o.contains("table")) {
+        const QJsonObject t = presentOrNone(r, o, "table", &s.table.present);
+        r.checkKeys(t, "scene.table", {"xMin", "xMax", "yMin", "yMax", "top"});
+        r.number(t, "scene.table", "xMin", &s.table.xMinMm);
+        r.number(t, "scene.table", "xMax", &s.table.xMaxMm);
+        r.number(t, "scene.table", "yMin", &s.table.yMinMm);
+        r.number(t, "scene.table", "yMax", &s.table.yMaxMm);
+        r.number(t, "scene.table", "top", &s.table.topZMm);
+    }
+    if (o.contains("bins")) {
+        if (!o.value("bins").isArray()) {
+            r.fail("scene.bins", "expected an array of bins");
+        }
+        s.bins.clear();
+        const QJsonArray a = o.value("bins").toArray();
+        for (int i = 0; i < a.size(); ++i) {
+            const QString at = QString("scene.bins[%1]").arg(i);
+            const QJsonObject b = a.at(i).toObject();
+            r.checkKeys(b, at, {"name", "x", "y", "width", "depth", "floor", "rim", "wall"});
+            core::CellBin bin;
+            bin.name = b.value("name").toString(QString("bin %1").arg(i + 1)).toStdString();
+            r.number(b, at, "x", &bin.xMm);
+            r.number(b, at, "y", &bin.yMm);
+            r.number(b, at, "width", &bin.widthMm);
+            r.number(b, at, "depth", &bin.depthMm);
+            r.number(b, at, "floor", &bin.floorZMm);
+            r.number(b, at, "rim", &bin.rimZMm);
+            r.number(b, at, "wall", &bin.wallMm);
+            s.bins.push_back(bin);
+        }
+    }
+    if (o.contains("belt")) {
+        const QJsonObject b = presentOrNone(r, o, "belt", &s.belt.present);
+        const QString at = "scene.belt";
+        r.checkKeys(b, at,
+                    {"start", "end", "width", "top", "speed", "runOutput", "interval", "parts",
+                     "partRadius", "partHeight", "partMass", "eyeAt", "eyeInput"});
+        core::CellBelt& belt = s.belt;
+        readXy(r, b, at, "start", &belt.startXMm, &belt.startYMm);
+        readXy(r, b, at, "end", &belt.endXMm, &belt.endYMm);
+        r.number(b, at, "width", &belt.widthMm);
+        r.number(b, at, "top", &belt.topZMm);
+        r.number(b, at, "speed", &belt.speedMmPerS);
+        r.integer(b, at, "runOutput", &belt.runOutput, 1, core::regs::kDigitalOutputCount);
+        r.number(b, at, "interval", &belt.partIntervalS);
+        r.integer(b, at, "parts", &belt.partCount, 0, 1000);
+        r.number(b, at, "partRadius", &belt.partRadiusMm);
+        r.number(b, at, "partHeight", &belt.partHeightMm);
+        r.number(b, at, "partMass", &belt.partMassKg);
+        r.number(b, at, "eyeAt", &belt.eyeAtMm);
+        r.integer(b, at, "eyeInput", &belt.eyeInput, 1, core::regs::kDigitalInputCount);
+    }
+    if (o.contains("parts")) {
+        readParts(r, o.value("parts"), "scene.parts", &p->objects);
+    }
+}
+
 void readRobot(Reader& r, const QJsonObject& root, SimConfig* c) {
     RobotParameters& p = c->robot;
     const QJsonObject g = r.object(root, "geometry");
@@ -273,29 +402,9 @@ void readRobot(Reader& r, const QJsonObject& root, SimConfig* c) {
     r.number(sensor, "sensor", "range", &p.sensorRangeMm);
 
     if (root.contains("objects")) {
-        if (!root.value("objects").isArray()) {
-            r.fail("objects", "expected an array of {\"x\",\"y\",\"z\",\"radius\"}");
-        }
-        p.objects.clear();
-        const QJsonArray a = root.value("objects").toArray();
-        for (int i = 0; i < a.size(); ++i) {
-            const QString path = QString("objects[%1]").arg(i);
-            const QJsonObject o = a.at(i).toObject();
-            r.checkKeys(o, path, {"name", "x", "y", "z", "radius"});
-            TableObject t;
-            t.name = o.value("name").toString(QString("object %1").arg(i + 1)).toStdString();
-            for (const char* key : {"x", "y", "z"}) {
-                if (!o.contains(key)) {
-                    r.fail(path + "." + key, "missing");
-                }
-            }
-            r.number(o, path, "x", &t.x);
-            r.number(o, path, "y", &t.y);
-            r.number(o, path, "z", &t.z);
-            r.number(o, path, "radius", &t.radius);
-            p.objects.push_back(t);
-        }
+        readParts(r, root.value("objects"), "objects", &p.objects);
     }
+    readScene(r, root, &p);
 
     const QJsonObject inputs = r.object(root, "inputs");
     r.checkKeys(inputs, "inputs", {"loopback", "values"});
@@ -398,7 +507,7 @@ SimConfigResult parseSimConfig(const QByteArray& json, const QString& name, cons
     Reader r;
     r.checkKeys(root, QString(),
                 {"server", "geometry", "limits", "motor", "pid", "masses", "motion", "sensor",
-                 "objects", "inputs", "faults"});
+                 "objects", "scene", "inputs", "faults"});
     readServer(r, r.object(root, "server"), &result.config);
     readRobot(r, root, &result.config);
     readFaults(r, r.object(root, "faults"), &result.config);

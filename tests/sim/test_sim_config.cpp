@@ -60,6 +60,44 @@ TEST(SimConfig, FileOverridesOnlyTheKeysItHas) {
     EXPECT_EQ(c.robot.faults.seed, 7u);
 }
 
+TEST(SimConfig, SceneStartsFromAPresetAndTakesTheFilesChanges) {
+    const auto r = parseSimConfig(R"({"scene": {
+        "preset": "table", "floor": -500,
+        "table": {"top": -295},
+        "bins": [{"name": "left", "x": -50, "y": 10, "width": 40, "depth": 60, "floor": -295,
+                  "rim": -280}],
+        "belt": {"start": [-100, 40], "end": [100, 40], "speed": 25, "parts": 2,
+                 "eyeAt": 120, "eyeInput": 3},
+        "parts": [{"name": "cup", "x": 30, "y": 0, "z": -275, "radius": 10, "height": 20,
+                   "mass": 0.3}]
+    }})",
+                                  "scene.json");
+    ASSERT_TRUE(r.ok()) << r.error.toStdString();
+    const deltalab::core::CellScene& s = r.config.robot.scene;
+    EXPECT_DOUBLE_EQ(s.floorZMm, -500.0);
+    EXPECT_TRUE(s.table.present);
+    EXPECT_DOUBLE_EQ(s.table.topZMm, -295.0);
+    EXPECT_DOUBLE_EQ(s.table.xMaxMm, 150.0) << "the preset's";
+    ASSERT_EQ(s.bins.size(), 1u);
+    EXPECT_EQ(s.bins[0].name, "left");
+    EXPECT_DOUBLE_EQ(s.bins[0].rimZMm, -280.0);
+    EXPECT_DOUBLE_EQ(s.bins[0].wallMm, 3.0) << "a bin's default";
+    EXPECT_TRUE(s.belt.present);
+    EXPECT_DOUBLE_EQ(s.belt.startYMm, 40.0);
+    EXPECT_DOUBLE_EQ(s.belt.speedMmPerS, 25.0);
+    EXPECT_EQ(s.belt.partCount, 2);
+    EXPECT_EQ(s.belt.eyeInput, 3);
+    ASSERT_EQ(r.config.robot.objects.size(), 1u);
+    EXPECT_EQ(r.config.robot.objects[0].name, "cup");
+    EXPECT_DOUBLE_EQ(r.config.robot.objects[0].massKg, 0.3);
+
+    const auto defaults = parseSimConfig("{}", "none.json");
+    ASSERT_TRUE(defaults.ok());
+    EXPECT_FALSE(defaults.config.robot.scene.table.present) << "today's cell: nothing to hit";
+    EXPECT_TRUE(defaults.config.robot.scene.bins.empty());
+    EXPECT_EQ(defaults.config.robot.objects.size(), 1u);
+}
+
 struct BadConfig {
     const char* name;
     const char* json;
@@ -108,7 +146,18 @@ INSTANTIATE_TEST_SUITE_P(
                   "server.firstRequestTimeoutMs: expected a whole number from 0 to 600000"},
         BadConfig{"NoRobots", R"({"server": {"robots": 0}})",
                   "server.robots: expected a whole number from 1 to 1000"},
-        BadConfig{"TooManyRobots", R"({"server": {"robots": 1001}})", "server.robots"}),
+        BadConfig{"TooManyRobots", R"({"server": {"robots": 1001}})", "server.robots"},
+        BadConfig{"UnknownPreset", R"({"scene": {"preset": "kitchen"}})",
+                  "scene.preset: expected \"table\", \"conveyor\" or \"empty\""},
+        BadConfig{"SceneKeyTypo", R"({"scene": {"bin": []}})", "scene.bin: unknown key"},
+        BadConfig{"BeltPoint", R"({"scene": {"belt": {"start": [1]}}})",
+                  "scene.belt.start: expected [x, y] in mm"},
+        BadConfig{"UpsideDownBin",
+                  R"({"scene": {"bins": [{"name": "b", "floor": -270, "rim": -290}]}})",
+                  "scene: bin 'b' needs a positive width, depth and wall, and its rim above its "
+                  "floor"},
+        BadConfig{"EyeOffTheBelt", R"({"scene": {"preset": "conveyor", "belt": {"eyeAt": 400}}})",
+                  "scene: the belt needs"}),
     [](const ::testing::TestParamInfo<BadConfig>& p) { return p.param.name; });
 
 TEST(SimOptions, DefaultsAreLoopbackPort1502RealTime) {
@@ -125,6 +174,29 @@ TEST(SimOptions, DefaultsAreLoopbackPort1502RealTime) {
     EXPECT_EQ(o.config.frameTimeoutMs, 2000);
     EXPECT_EQ(o.config.firstRequestTimeoutMs, 5000);
     EXPECT_EQ(o.config.unreadTimeoutMs, 10000);
+}
+
+TEST(SimOptions, SceneFlagReplacesTheFilesScene) {
+    QTemporaryDir dir;
+    QFile file(dir.filePath("lab.json"));
+    ASSERT_TRUE(file.open(QIODevice::WriteOnly));
+    file.write(R"({"scene": {"preset": "table"}})");
+    file.close();
+    const auto fromFile = parseSimOptions({"--config", file.fileName()});
+    ASSERT_TRUE(fromFile.ok()) << fromFile.error.toStdString();
+    EXPECT_TRUE(fromFile.config.robot.scene.table.present);
+    EXPECT_EQ(fromFile.config.robot.objects.size(), 3u);
+    const auto conveyor = parseSimOptions({"--scene", "conveyor", "--config", file.fileName()});
+    ASSERT_TRUE(conveyor.ok()) << conveyor.error.toStdString();
+    EXPECT_TRUE(conveyor.config.robot.scene.belt.present);
+    EXPECT_FALSE(conveyor.config.robot.scene.table.present);
+    EXPECT_TRUE(conveyor.config.robot.objects.empty());
+    const auto empty = parseSimOptions({"--scene", "empty"});
+    ASSERT_TRUE(empty.ok());
+    EXPECT_TRUE(empty.config.robot.objects.empty());
+    EXPECT_TRUE(empty.config.robot.scene.bins.empty());
+    EXPECT_EQ(parseSimOptions({"--scene", "garden"}).error,
+              QString("--scene garden: expected table, conveyor or empty"));
 }
 
 TEST(SimOptions, StreamTimeoutsFromTheFileAndTheFlags) {

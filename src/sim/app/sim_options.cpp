@@ -5,6 +5,7 @@
 #include <iterator>
 
 #include <deltalab/core/command_line.h>
+#include <deltalab/sim/scene_presets.h>
 
 namespace deltalab::sim {
 
@@ -119,6 +120,9 @@ QString simUsage() {
         "  --speed F              simulated seconds per real second (default 1)\n"
         "  --instant              no dynamics: every target is reached at once\n"
         "  --config FILE.json     robot, server and fault settings (docs/register-map.md)\n"
+        "  --scene NAME           the work cell: table (three parts and a bin), conveyor\n"
+        "                         (a belt on DO[1], its photo-eye on DI[1], a bin) or empty\n"
+        "                         (default: one part at (0, 0, -230) and nothing to hit)\n"
         "  --robots N             N independent robots on ports P, P+1, ... (default 1,\n"
         "                         at most 1000, as the file-descriptor limit allows)\n"
         "  --threads N            serve them from N worker threads (default: one per\n"
@@ -180,6 +184,7 @@ SimOptions parseSimOptions(const QStringList& arguments) {
                          "unit",
                          "speed",
                          "config",
+                         "scene",
                          "robots",
                          "threads",
                          "max-connections",
@@ -262,6 +267,14 @@ SimOptions parseSimOptions(const QStringList& arguments) {
                 return o;
             }
             c.timeFactor = x;
+        } else if (name == "--scene") {
+            const std::optional<ScenePreset> preset = scenePreset(value.toStdString());
+            if (!preset) {
+                bad("expected table, conveyor or empty");
+                return o;
+            }
+            c.robot.scene = preset->scene;
+            c.robot.objects = preset->parts;
         } else if (name == "--instant") {
             c.timeFactor = 0;
         } else if (name == "--word-order") {
