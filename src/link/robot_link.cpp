@@ -92,6 +92,8 @@ RobotLink::RobotLink(LinkThread thread, QObject* parent)
         Qt::QueuedConnection);
     connect(m_worker, &RobotLinkWorker::holdingRegistersRead, this,
             &RobotLink::holdingRegistersRead, Qt::QueuedConnection);
+    connect(m_worker, &RobotLinkWorker::inputRegistersRead, this, &RobotLink::inputRegistersRead,
+            Qt::QueuedConnection);
     connect(m_worker, &RobotLinkWorker::holdingRegistersWritten, this,
             &RobotLink::holdingRegistersWritten, Qt::QueuedConnection);
     connect(m_worker, &RobotLinkWorker::trafficLogged, this, &RobotLink::trafficLogged,
@@ -166,6 +168,14 @@ quint64 RobotLink::readHoldingRegisters(int address, int count) {
     return queueRequest(m_worker, m_nextReadId, [address, count](RobotLinkWorker& w, quint64 id) {
         w.readHoldingRegisters(address, count, id);
     });
+}
+
+quint64 RobotLink::readInputRegisters(int address, int count) {
+    const quint64 id = m_nextReadId++;
+    QMetaObject::invokeMethod(
+        m_worker, [w = m_worker, address, count, id] { w->readInputRegisters(address, count, id); },
+        Qt::QueuedConnection);
+    return id;
 }
 
 quint64 RobotLink::writeHoldingRegisters(int address, const QVector<quint16>& values) {

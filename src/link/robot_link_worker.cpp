@@ -374,8 +374,26 @@ QString badSpan(const char* what, int address, int count, int max) {
 
 } // namespace
 
+void RobotLinkWorker::readInputRegisters(int address, int count, quint64 requestId) {
+    readRegisters(address, count, requestId, true);
+}
+
 void RobotLinkWorker::readHoldingRegisters(int address, int count, quint64 requestId) {
+    readRegisters(address, count, requestId, false);
+}
+
+void RobotLinkWorker::emitRegistersRead(const Command& c, const QVector<quint16>& values, bool ok,
+                                        const QString& error) {
+    if (c.input) {
+        emit inputRegistersRead(c.id, values, ok, error);
+    } else {
+        emit holdingRegistersRead(c.id, values, ok, error);
+    }
+}
+
+void RobotLinkWorker::readRegisters(int address, int count, quint64 requestId, bool input) {
     Command c = Command::of(Command::Kind::ReadHolding, address, requestId);
+    c.input = input;
     c.count = count;
     queue(c, badSpan("read", address, count, kMaxReadRegisters));
 }
@@ -411,7 +429,7 @@ void RobotLinkWorker::failCommand(const Command& c, const QString& reason) {
         break; // its sender learns of the drop from stateChanged and decides
     case Command::Kind::Coil: emit coilWritten(c.address, c.on, false, reason, c.id); break;
     case Command::Kind::WriteHolding: emit holdingRegistersWritten(c.id, false, 0, reason); break;
-    case Command::Kind::ReadHolding: emit holdingRegistersRead(c.id, {}, false, reason); break;
+    case Command::Kind::ReadHolding: emitRegistersRead(c, {}, false, reason); break;
     }
 }
 
@@ -571,8 +589,9 @@ bool RobotLinkWorker::issueFirstCommand() {
         break;
     case Command::Kind::ReadHolding:
         sent = issue(RequestKind::ReadHolding,
-                     QModbusDataUnit(QModbusDataUnit::HoldingRegisters, c.address,
-                                     static_cast<quint16>(c.count)),
+                     QModbusDataUnit(c.input ? QModbusDataUnit::InputRegisters
+                                             : QModbusDataUnit::HoldingRegisters,
+                                     c.address, static_cast<quint16>(c.count)),
                      false);
         break;
     }
@@ -700,9 +719,7 @@ void RobotLinkWorker::finishInFlight(QModbusReply* reply, bool timedOut) {
         case RequestKind::WriteCoil:
             emit coilWritten(f.command->address, f.command->on, true, {}, f.command->id);
             break;
-        case RequestKind::ReadHolding:
-            emit holdingRegistersRead(f.command->id, entry.values, true, {});
-            break;
+        case RequestKind::ReadHolding: emitRegistersRead(*f.command, entry.values, true, {}); break;
         case RequestKind::WriteHolding:
             emit holdingRegistersWritten(f.command->id, true, 0, {});
             break;
@@ -746,7 +763,11 @@ QString RobotLinkWorker::describeFailure(const InFlight& f, QModbusReply* reply,
         break;
     case RequestKind::ReadPose:
     case RequestKind::ReadBack:
-    case RequestKind::ReadHolding: what = QStringLiteral("the read of holding %1").arg(span); break;
+    case RequestKind::ReadHolding:
+        what = (f.command && f.command->input ? QStringLiteral("the read of input %1")
+                                              : QStringLiteral("the read of holding %1"))
+                   .arg(span);
+        break;
     case RequestKind::ReadGeometry:
         what = QStringLiteral("the read of the robot's dimensions (holding %1)").arg(span);
         break;
@@ -918,7 +939,7 @@ void RobotLinkWorker::handleRequestFailure(const InFlight& f, QModbusReply* repl
             : timedOut ? QStringLiteral("no reply")
                        : (reply ? reply->errorString() : QStringLiteral("request not sent"));
         if (f.kind == RequestKind::ReadHolding) {
-            emit holdingRegistersRead(f.command->id, {}, false, reason);
+            emitRegistersRead(*f.command, {}, false, reason);
         } else {
             emit holdingRegistersWritten(f.command->id, false, code, reason);
         }

@@ -39,6 +39,7 @@ public:
     void writeCoil(int address, bool on, quint64 requestId);
     void setPollInterval(int milliseconds);
     void readHoldingRegisters(int address, int count, quint64 requestId);
+    void readInputRegisters(int address, int count, quint64 requestId);
     void writeHoldingRegisters(int address, const QVector<quint16>& values, quint64 requestId);
 
 signals:
@@ -51,6 +52,8 @@ signals:
     void coilWritten(int address, bool on, bool ok, const QString& error, quint64 requestId);
     void holdingRegistersRead(quint64 requestId, const QVector<quint16>& values, bool ok,
                               const QString& error);
+    void inputRegistersRead(quint64 requestId, const QVector<quint16>& values, bool ok,
+                            const QString& error);
     void holdingRegistersWritten(quint64 requestId, bool ok, int exceptionCode,
                                  const QString& error);
     void trafficLogged(const deltalab::link::TrafficEntry& entry);
@@ -70,7 +73,7 @@ private:
         ReadPose,     ///< holding 0–5: the target the robot holds (original block)
         ReadBack,     ///< holding 0–5 after the first acknowledged target (extended map)
         ReadGeometry, ///< the robot's own dimensions (extended map), to check its x, y, z
-        ReadHolding,  ///< a caller's readHoldingRegisters()
+        ReadHolding,  ///< a caller's readHoldingRegisters() or readInputRegisters()
         WriteHolding, ///< a caller's writeHoldingRegisters()
     };
 
@@ -92,6 +95,7 @@ private:
         bool on = false;         ///< Coil
         QVector<quint16> values; ///< WriteHolding
         int count = 0;           ///< ReadHolding
+        bool input = false;      ///< ReadHolding: of the input registers (FC04), not holding
         quint64 id = 0;          ///< the caller's request id (Coil, WriteHolding, ReadHolding)
         /// A target the server answered busy / failure waits until then before it goes
         /// again [ms], and so does everything issued after it.
@@ -106,6 +110,11 @@ private:
             return c;
         }
     };
+
+    void readRegisters(int address, int count, quint64 requestId, bool input);
+    /// holdingRegistersRead or inputRegistersRead, as `c` asked.
+    void emitRegistersRead(const Command& c, const QVector<quint16>& values, bool ok,
+                           const QString& error);
 
     struct InFlight {
         QPointer<QModbusReply> reply;

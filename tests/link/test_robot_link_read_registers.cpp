@@ -1,4 +1,4 @@
-/// RobotLink::readHoldingRegisters against the independent pymodbus robot
+/// RobotLink::readHoldingRegisters (and readInputRegisters) against the independent pymodbus robot
 /// (tests/link/peers/robot_peer.py): the registers a target wrote read back as the peer holds
 /// them, an address the peer lacks answers with its exception, and a read without a connection
 /// still gets its answer.
@@ -113,6 +113,27 @@ TEST_F(LinkReadRegisters, AddressThePeerLacksAnswersWithItsException) {
     const QList<QVariant> second = answerTo(read, next);
     ASSERT_FALSE(second.isEmpty());
     EXPECT_TRUE(second.at(2).toBool());
+}
+
+TEST_F(LinkReadRegisters, InputRegistersReadAsThePeerHoldsThemAndOnlyThereAnswered) {
+    ASSERT_TRUE(startPeer()) << peer.log().toStdString();
+    ASSERT_TRUE(connectLink());
+    QSignalSpy inputs(&link, &RobotLink::inputRegistersRead);
+    QSignalSpy holding(&link, &RobotLink::holdingRegistersRead);
+    // The peer's map version (input 21) is 1.
+    const quint64 id = link.readInputRegisters(core::regs::kInputCompletedSequence, 2);
+    const QList<QVariant> answer = answerTo(inputs, id);
+    ASSERT_FALSE(answer.isEmpty());
+    ASSERT_TRUE(answer.at(2).toBool()) << answer.at(3).toString().toStdString();
+    EXPECT_EQ(answer.at(1).value<QVector<quint16>>(), (QVector<quint16>{0, 1}));
+    // It has no work cell (input 100…): its exception, and the link goes on.
+    const quint64 cell = link.readInputRegisters(core::regs::kInputPlaced, 4);
+    const QList<QVariant> refused = answerTo(inputs, cell);
+    ASSERT_FALSE(refused.isEmpty());
+    EXPECT_FALSE(refused.at(2).toBool());
+    EXPECT_EQ(refused.at(3).toString(), QStringLiteral("illegal data address"));
+    EXPECT_EQ(link.state(), LinkState::Connected);
+    EXPECT_EQ(holding.count(), 0) << "an input read is never answered as a holding one";
 }
 
 TEST(LinkReadRegistersOffline, ReadWithoutAConnectionIsAnsweredNotConnected) {

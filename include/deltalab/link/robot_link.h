@@ -86,6 +86,9 @@ public:
     /// lost with the connection, reports ok = false. The raw registers are returned: decode
     /// floats with core::regs::decodeFloat and settings().wordOrder.
     quint64 readHoldingRegisters(int address, int count);
+    /// The same for `count` (1–125) input registers (FC04), e.g. the work cell's counters
+    /// (core::regs::kInputPlaced…); answered by inputRegistersRead.
+    quint64 readInputRegisters(int address, int count);
     /// Writes `values` (1–123 registers) from `address`: FC06 for one register, FC16 for more
     /// (QModbusClient picks by count), e.g. the virtual robot's parameters (core::regs::kParPid…;
     /// floats encoded with core::regs::encodeFloat and settings().wordOrder, whole floats only).
@@ -134,6 +137,9 @@ signals:
     /// empty with a one-line `error` (exception, timeout, not connected) otherwise.
     void holdingRegistersRead(quint64 requestId, const QVector<quint16>& values, bool ok,
                               const QString& error);
+    /// The answer to readInputRegisters(), as holdingRegistersRead.
+    void inputRegistersRead(quint64 requestId, const QVector<quint16>& values, bool ok,
+                            const QString& error);
     /// The answer to writeHoldingRegisters(): ok, or the Modbus exception code (0 for none:
     /// timeout, not connected) and a one-line `error`.
     void holdingRegistersWritten(quint64 requestId, bool ok, int exceptionCode,
