@@ -15,6 +15,7 @@
 #include <QEventLoop>
 
 #include <deltalab/core/delta_kinematics.h>
+#include <deltalab/core/register_map.h>
 #include <deltalab/core/text_file.h>
 #include <deltalab/core/tp_checker.h>
 #include <deltalab/core/tp_parser.h>
@@ -38,7 +39,7 @@ constexpr const char* kCheckUsage =
     "deltactl check PROGRAM.ls... [--points FILE.csv] [--lenient-calls] [--summary]";
 constexpr const char* kRunUsage =
     "deltactl run PROGRAM.ls [--points FILE.csv] --host H --port P [--unit U] [--timeout S] "
-    "[--time-limit S] [--geometry f,e,rf,re] [--limits MIN,MAX]";
+    "[--time-limit S] [--report] [--geometry f,e,rf,re] [--limits MIN,MAX]";
 
 /// Program files larger than this are refused rather than read into memory. [bytes]
 constexpr std::size_t kMaxProgramBytes = 16u * 1024u * 1024u;
@@ -281,8 +282,27 @@ int runCheck(const Tokens& tokens, std::ostream& out, std::ostream& err) {
     return allOk ? kExitOk : kExitBadInput;
 }
 
+namespace {
+
+/// The registers `run --report` reads: placed, dropped, missed, collisions.
+constexpr int kReportRegisters = core::regs::kInputCollisions - core::regs::kInputPlaced + 1;
+
+/// `run --report`'s last line: "parts: placed N, dropped N, missed N, collisions N", or why
+/// the robot could not say (a robot without the work cell answers exception 02).
+void printPartsReport(std::ostream& out, const QVector<quint16>& values, bool ok,
+                      const std::string& why) {
+    if (!ok || values.size() != kReportRegisters) {
+        out << "parts: unknown (" << (why.empty() ? "no answer" : why) << ")\n";
+        return;
+    }
+    out << "parts: placed " << values[0] << ", dropped " << values[1] << ", missed " << values[2]
+        << ", collisions " << values[3] << "\n";
+}
+
+} // namespace
+
 int runRun(const Tokens& tokens, std::ostream& out, std::ostream& err) {
-    const CliArgs args(tokens, robotCommandValueOptions({"points", "time-limit"}), {});
+    const CliArgs args(tokens, robotCommandValueOptions({"points", "time-limit"}), {"report"});
     const auto options = robotCommandOptions(args, 1, "expected one program file", kRunUsage, err);
     if (!options) {
         return kExitBadInput;
@@ -350,6 +370,27 @@ int runRun(const Tokens& tokens, std::ostream& out, std::ostream& err) {
     driver.setMotionTimeout(static_cast<int>(link->timeoutMs())); // fits: --timeout is bounded
     QEventLoop loop;
     bool started = false;
+    // --report: once the program has ended, what it did to the work cell's parts (input
+    // registers kInputPlaced…kInputCollisions), then the exit code it ended with.
+    const bool report = args.flag("report");
+    quint64 reportRead = 0;
+    int endCode = kExitOk;
+    auto end = [&](int exitCode) {
+        if (!report) {
+            loop.exit(exitCode);
+            return;
+        }
+        endCode = exitCode;
+        reportRead = robot.readInputRegisters(core::regs::kInputPlaced, kReportRegisters);
+    };
+    QObject::connect(&robot, &link::RobotLink::inputRegistersRead, &loop,
+                     [&](quint64 id, const QVector<quint16>& values, bool ok, const QString& why) {
+                         if (id != reportRead || reportRead == 0) {
+                             return;
+                         }
+                         printPartsReport(out, values, ok, why.toStdString());
+                         loop.exit(endCode);
+                     });
     // A program that never ends (a JMP loop, a WAIT for a signal that never comes) is aborted
     // at the limit — which also holds the robot where it is — and reported at its line.
     bool timeLimitReached = false;
@@ -400,7 +441,7 @@ int runRun(const Tokens& tokens, std::ostream& out, std::ostream& err) {
             timeLimit.stop();
             if (ok) {
                 out << "END: " << driver.runner().statementsExecuted() << " statements\n";
-                loop.exit(kExitOk);
+                end(kExitOk);
                 return;
             }
             const core::tp::ProgramRunner& runner = driver.runner();
@@ -409,7 +450,7 @@ int runRun(const Tokens& tokens, std::ostream& out, std::ostream& err) {
             if (timeLimitReached) {
                 err << where << "the time limit of " << formatValue(*timeLimitS)
                     << " s was reached; the program was aborted\n";
-                loop.exit(kExitCommunication);
+                end(kExitCommunication);
                 return;
             }
             switch (driver.endReason()) {
@@ -425,7 +466,7 @@ int runRun(const Tokens& tokens, std::ostream& out, std::ostream& err) {
             }
             const bool communication =
                 driver.endReason() == Reason::LinkLost || driver.endReason() == Reason::Timeout;
-            loop.exit(communication ? kExitCommunication : kExitBadInput);
+            end(communication ? kExitCommunication : kExitBadInput);
         });
     Deadline connectDeadline([&] {
         if (!started) {

@@ -36,10 +36,13 @@ const QStringList kSquareTrace{
 
 class DeltactlRun : public ::testing::Test {
 protected:
-    /// deltasim --instant, with a --config file when `configJson` is given.
-    void startRobot(const QByteArray& configJson = {}, const QString& speed = {}) {
-        QStringList args{QStringLiteral("--port"), QStringLiteral("0"),
-                         QStringLiteral("--verbose")};
+    /// deltasim --instant, with a --config file when `configJson` is given, and `extra`
+    /// arguments.
+    void startRobot(const QByteArray& configJson = {}, const QString& speed = {},
+                    const QStringList& extra = {}) {
+        QStringList args = QStringList{QStringLiteral("--port"), QStringLiteral("0"),
+                                       QStringLiteral("--verbose")} +
+                           extra;
         if (speed.isEmpty()) {
             args << QStringLiteral("--instant");
         } else {
@@ -104,9 +107,39 @@ TEST_F(DeltactlRun, PickAndPlaceMovesThreePartsWhileTheSensorSeesThem) {
     const CommandRun run = deltactl(QStringList{"run", kPrograms + "/pick_and_place.ls"} + at());
     EXPECT_EQ(run.code, 0) << run.err.toStdString();
     EXPECT_EQ(run.out.count(QStringLiteral("RO[1]=ON")), 3) << run.out.toStdString();
-    EXPECT_EQ(run.out.count(QStringLiteral("L P[5:Place] 50mm/sec FINE")), 3);
+    EXPECT_EQ(run.out.count(QStringLiteral("L P[5:Place] 50mm/sec FINE Offset,PR[2]")), 3);
     EXPECT_FALSE(run.out.contains(QStringLiteral("MESSAGE"))) << run.out.toStdString();
-    EXPECT_TRUE(run.out.endsWith(QStringLiteral("END: 48 statements\n"))) << run.out.toStdString();
+    EXPECT_TRUE(run.out.endsWith(QStringLiteral("END: 60 statements\n"))) << run.out.toStdString();
+}
+
+TEST_F(DeltactlRun, PickAndPlacePutsTheTableScenesThreePartsIntoTheBin) {
+    // The real dynamics (on a clock four times real time): the suction grips each part where
+    // the sensor sees it, carries it over the bin's rim and lets it fall inside.
+    ASSERT_NO_FATAL_FAILURE(startRobot({}, QStringLiteral("4"), {"--scene", "table"}));
+    const CommandRun run =
+        deltactl(QStringList{"run", kPrograms + "/pick_and_place.ls", "--report"} + at());
+    EXPECT_EQ(run.code, 0) << run.err.toStdString();
+    EXPECT_EQ(run.out.count(QStringLiteral("RO[1]=ON")), 3) << run.out.toStdString();
+    EXPECT_FALSE(run.out.contains(QStringLiteral("MESSAGE"))) << run.out.toStdString();
+    EXPECT_TRUE(run.out.endsWith(
+        QStringLiteral("END: 60 statements\nparts: placed 3, dropped 0, missed 0, collisions 0\n")))
+        << run.out.toStdString();
+}
+
+TEST_F(DeltactlRun, TheReportCountsAMoveIntoTheTableAsACollision) {
+    // (0, 0, −300): 10 mm inside the table scene's table. The robot stops at its top and the
+    // move is never reached: the motion timeout ends the program (exit 3), the report says why.
+    ASSERT_NO_FATAL_FAILURE(startRobot({}, {}, {"--scene", "table"}));
+    const QString program =
+        write(QStringLiteral("into_table.ls"),
+              "/PROG INTO_TABLE\n/MN\n 1: J P[1] 50% FINE ;\n/POS\nP[1]{\n GP1:\n UF : 0, UT : 0,\n"
+              " J1 = 73.951 deg, J2 = 73.951 deg, J3 = 73.951 deg\n};\n/END\n");
+    const CommandRun run =
+        deltactl(QStringList{"run", program, "--report"} + at(QStringLiteral("1")));
+    EXPECT_EQ(run.code, 3) << run.err.toStdString();
+    EXPECT_TRUE(
+        run.out.endsWith(QStringLiteral("parts: placed 0, dropped 0, missed 0, collisions 1\n")))
+        << run.out.toStdString();
 }
 
 TEST_F(DeltactlRun, ThesisExampleLoopsOnTheRobotUntilStopped) {

@@ -226,13 +226,21 @@ TEST(CounterLoopExample, MakesFiveStrokesCountsThemAndSumsOneToFive) {
     EXPECT_LE((run.path.back() - Position(-60, 0, -230)).norm(), 1e-3);
 }
 
-// ---- pick_and_place.ls: "Pick up to three parts with the effector RO[1] while the sensor
-// RI[1] sees them" ----
+// ---- pick_and_place.ls: "Pick the table's three parts into the bin with the suction gripper
+// RO[1]" ----
 
-// Where its /POS joint angles put the effector on the lab robot (`deltactl fk`) [mm].
+// Where its /POS joint angles put the effector on the lab robot (`deltactl fk`) [mm]: 5 mm
+// above the middle part of deltasim's table scene, and over the middle of its bin.
 const Position kHome(0, 0, -180);
-const Position kPick(60, 0, -280);
-const Position kPlace(-60, 20, -280);
+const Position kPick(40, 0, -265);
+const Position kPlace(-45, 0, -248);
+// Part n (0-based) is picked PR[1] = 30·n − 30 and placed PR[2] = 25·n − 25 along y from them.
+Position pickOf(int part) {
+    return kPick + Position(0, 30.0 * part - 30, 0);
+}
+Position placeOf(int part) {
+    return kPlace + Position(0, 25.0 * part - 25, 0);
+}
 constexpr double kFkMm = 0.01; // the /POS angles are written to 0.001 deg
 
 struct PickCase {
@@ -259,9 +267,9 @@ TEST_P(PickAndPlaceExample, GripsAtThePickReleasesAtThePlaceWhileTheSensorSeesPa
         const OutputAt& grip = run.outputs[1 + 2 * static_cast<std::size_t>(part)];
         const OutputAt& release = run.outputs[2 + 2 * static_cast<std::size_t>(part)];
         EXPECT_EQ(grip.output, "RO[1]=ON") << "part " << part + 1;
-        EXPECT_LE((grip.where - kPick).norm(), kFkMm) << "part " << part + 1;
+        EXPECT_LE((grip.where - pickOf(part)).norm(), kFkMm) << "part " << part + 1;
         EXPECT_EQ(release.output, "RO[1]=OFF") << "part " << part + 1;
-        EXPECT_LE((release.where - kPlace).norm(), kFkMm) << "part " << part + 1;
+        EXPECT_LE((release.where - placeOf(part)).norm(), kFkMm) << "part " << part + 1;
     }
     // Every way out of the program ends at Home.
     EXPECT_LE((run.path.back() - kHome).norm(), kFkMm);
