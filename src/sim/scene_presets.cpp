@@ -67,7 +67,7 @@ std::optional<ScenePreset> scenePreset(const std::string& name) {
         belt.partHeightMm = 20;
         belt.partMassKg = 0.2;
         belt.eyeAtMm = 180; // x = 30
-        p.scene.bins.push_back(bin(-45, -30, 50, 40));
+        p.scene.bins.push_back(bin(-45, -30, 70, 40));
         return p;
     }
     return std::nullopt;

@@ -58,6 +58,7 @@ deltactl_e2e(CheckThesisExampleOk 0 "thesis_example\\.ls: ok$"
 deltactl_e2e(CheckSquareOk 0 "square\\.ls: ok$" check ${_programs}/square.ls)
 deltactl_e2e(CheckPickAndPlaceOk 0 "pick_and_place\\.ls: ok$" check ${_programs}/pick_and_place.ls)
 deltactl_e2e(CheckCounterLoopOk 0 "counter_loop\\.ls: ok$" check ${_programs}/counter_loop.ls)
+deltactl_e2e(CheckConveyorOk 0 "conveyor\\.ls: ok$" check ${_programs}/conveyor.ls)
 deltactl_e2e(CheckThesisWithoutPointsExits2 2
     "thesis_example\\.ls:4:6: P\\[1\\] is not taught" check ${_programs}/thesis_example.ls)
 deltactl_e2e(CheckWrongSpeedUnitExits2 2

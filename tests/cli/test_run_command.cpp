@@ -126,6 +126,20 @@ TEST_F(DeltactlRun, PickAndPlacePutsTheTableScenesThreePartsIntoTheBin) {
         << run.out.toStdString();
 }
 
+TEST_F(DeltactlRun, ConveyorPicksThreePartsAtThePhotoEyeAndMissesNone) {
+    // The belt runs while the robot waits over the station and stops when a part breaks the
+    // photo-eye's beam; the part is picked where it stopped (a clock twice real time).
+    ASSERT_NO_FATAL_FAILURE(startRobot({}, QStringLiteral("2"), {"--scene", "conveyor"}));
+    const CommandRun run =
+        deltactl(QStringList{"run", kPrograms + "/conveyor.ls", "--report"} + at());
+    EXPECT_EQ(run.code, 0) << run.err.toStdString();
+    EXPECT_EQ(run.out.count(QStringLiteral("RO[1]=ON")), 3) << run.out.toStdString();
+    EXPECT_FALSE(run.out.contains(QStringLiteral("MESSAGE"))) << run.out.toStdString();
+    EXPECT_TRUE(run.out.endsWith(
+        QStringLiteral("END: 65 statements\nparts: placed 3, dropped 0, missed 0, collisions 0\n")))
+        << run.out.toStdString();
+}
+
 TEST_F(DeltactlRun, TheReportCountsAMoveIntoTheTableAsACollision) {
     // (0, 0, −300): 10 mm inside the table scene's table. The robot stops at its top and the
     // move is never reached: the motion timeout ends the program (exit 3), the report says why.
