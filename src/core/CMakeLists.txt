@@ -4,6 +4,7 @@ find_package(Threads REQUIRED)
 
 add_library(deltalab_core
     cartesian_path.cpp
+    cell_scene.cpp
     command_line.cpp
     delta_geometry.cpp
     delta_kinematics.cpp

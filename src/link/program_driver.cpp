@@ -1,3 +1,4 @@
+#include <deltalab/core/cell_scene.h>
 #include <deltalab/core/register_map.h>
 #include <deltalab/link/program_driver.h>
 
@@ -47,6 +48,7 @@ ProgramDriver::ProgramDriver(MotionControl& motion, const core::DeltaKinematics&
 
     connect(&m_link, &RobotLink::targetAccepted, this, [this](quint16 sequence) {
         if (const std::uint16_t s = runnerSequence(sequence)) {
+            m_targetAccepted = true;
             m_runner->onTargetAccepted(s);
         }
     });
@@ -71,8 +73,14 @@ ProgramDriver::ProgramDriver(MotionControl& motion, const core::DeltaKinematics&
             tickNow();
         }
     });
-    connect(&m_link, &RobotLink::feedbackReceived, this,
-            [this](const RobotFeedback&) { tickNow(); }); // a WAIT on an input goes on at once
+    connect(&m_link, &RobotLink::feedbackReceived, this, &ProgramDriver::onFeedback);
+    connect(
+        &m_link, &RobotLink::inputRegistersRead, this,
+        [this](quint64 requestId, const QVector<quint16>& values, bool ok, const QString& error) {
+            if (requestId != 0 && requestId == m_collisionRead) {
+                onCollisionRead(values, ok, error);
+            }
+        });
     connect(&m_link, &RobotLink::coilWritten, this,
             [this](int address, bool, bool ok, const QString& error, quint64 requestId) {
                 const auto written = m_writtenCoils.find(address);
@@ -141,6 +149,8 @@ RunResult ProgramDriver::start(const core::tp::Program& program, const core::Poi
     m_sequences.clear();
     m_outputWrites.clear();
     m_moving = false;
+    m_targetAccepted = false;
+    m_collisionRead = 0;
     m_pendingReason = EndReason::None;
     m_pendingMessage.clear();
     // Motion starts where the robot is: its actual angles, or on the original block the target
@@ -301,6 +311,42 @@ void ProgramDriver::onMotionTimeout() {
     m_pendingMessage = QStringLiteral("line %1: the target was not reached within %2 s")
                            .arg(currentLine())
                            .arg(m_motionTimeoutMs / 1000.0);
+    m_runner->abort();
+}
+
+void ProgramDriver::onFeedback(const RobotFeedback& feedback) {
+    const bool collided = (feedback.status & regs::kStatusCollision) != 0;
+    if (collided && m_targetAccepted && m_collisionRead == 0 && m_runner->active()) {
+        // What was hit is in the cell block: read it, then end the program with it.
+        m_moving = false;
+        m_motionTimer.stop();
+        m_collisionRead = m_link.readInputRegisters(
+            regs::kInputCollisionKind, regs::kInputCollisionPoint + 6 - regs::kInputCollisionKind);
+        return;
+    }
+    tickNow(); // a WAIT on an input goes on at once
+}
+
+void ProgramDriver::onCollisionRead(const QVector<quint16>& values, bool ok, const QString& error) {
+    if (!m_runner->active()) {
+        return;
+    }
+    QString message =
+        QStringLiteral("line %1: the robot stopped at a collision (what it hit could not be "
+                       "read: %2)")
+            .arg(currentLine())
+            .arg(error);
+    constexpr int kZ = regs::kInputCollisionPoint + 4 - regs::kInputCollisionKind;
+    if (ok && values.size() > kZ + 1) {
+        const auto kind = static_cast<core::CollisionKind>(values[0]);
+        const double z = regs::decodeFloat(values[kZ], values[kZ + 1], m_link.settings().wordOrder);
+        message =
+            QStringLiteral("line %1: the robot stopped: %2")
+                .arg(currentLine())
+                .arg(QString::fromStdString(core::describeCollision(kind, values[1] != 0, z)));
+    }
+    m_pendingReason = EndReason::Collision;
+    m_pendingMessage = message;
     m_runner->abort();
 }
 

@@ -144,23 +144,10 @@ std::string Contact::describe(const core::CellScene& scene) const {
     if (!hit()) {
         return {};
     }
-    auto binName = [&] {
-        return bin >= 0 && idx(bin) < scene.bins.size() ? "bin '" + scene.bins[idx(bin)].name + "'"
-                                                        : std::string("a bin");
-    };
-    std::string what;
-    switch (kind) {
-    case CollisionKind::None: return {};
-    case CollisionKind::Table: what = "the table"; break;
-    case CollisionKind::BinWall: what = "the wall of " + binName(); break;
-    case CollisionKind::BinFloor: what = "the floor of " + binName(); break;
-    case CollisionKind::Belt: what = "the belt"; break;
-    case CollisionKind::Floor: what = "the floor"; break;
-    }
-    std::ostringstream out;
-    out << (byPart ? "held part" : "effector") << " hit " << what << " at z = " << std::fixed
-        << std::setprecision(1) << (where.z() == 0 ? 0.0 : where.z()) << " mm";
-    return out.str();
+    const std::string binName = bin >= 0 && idx(bin) < scene.bins.size()
+                                    ? "bin '" + scene.bins[idx(bin)].name + "'"
+                                    : std::string();
+    return core::describeCollision(kind, byPart, where.z(), binName);
 }
 
 Cell::Cell(const RobotParameters& parameters)

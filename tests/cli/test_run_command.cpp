@@ -140,17 +140,21 @@ TEST_F(DeltactlRun, ConveyorPicksThreePartsAtThePhotoEyeAndMissesNone) {
         << run.out.toStdString();
 }
 
-TEST_F(DeltactlRun, TheReportCountsAMoveIntoTheTableAsACollision) {
-    // (0, 0, −300): 10 mm inside the table scene's table. The robot stops at its top and the
-    // move is never reached: the motion timeout ends the program (exit 3), the report says why.
+TEST_F(DeltactlRun, AMoveIntoTheTableEndsTheProgramAtTheCollisionAndTheReportCountsIt) {
+    // (0, 0, −300): 10 mm inside the table scene's table. The robot stops at its top; the
+    // program ends there with what was hit (exit 2: the program's fault), long before the
+    // motion timeout, and the report counts the collision.
     ASSERT_NO_FATAL_FAILURE(startRobot({}, {}, {"--scene", "table"}));
     const QString program =
         write(QStringLiteral("into_table.ls"),
               "/PROG INTO_TABLE\n/MN\n 1: J P[1] 50% FINE ;\n/POS\nP[1]{\n GP1:\n UF : 0, UT : 0,\n"
               " J1 = 73.951 deg, J2 = 73.951 deg, J3 = 73.951 deg\n};\n/END\n");
     const CommandRun run =
-        deltactl(QStringList{"run", program, "--report"} + at(QStringLiteral("1")));
-    EXPECT_EQ(run.code, 3) << run.err.toStdString();
+        deltactl(QStringList{"run", program, "--report"} + at(QStringLiteral("20")));
+    EXPECT_EQ(run.code, 2) << run.err.toStdString();
+    EXPECT_TRUE(run.err.contains(QStringLiteral(
+        "into_table.ls:3: line 3: the robot stopped: effector hit the table at z = -300.0 mm")))
+        << run.err.toStdString();
     EXPECT_TRUE(
         run.out.endsWith(QStringLiteral("parts: placed 0, dropped 0, missed 0, collisions 1\n")))
         << run.out.toStdString();

@@ -5,6 +5,7 @@
 /// centre, z up, every position [mm]). The parts themselves are RobotParameters::objects; what
 /// happens to them (picked, carried, released, placed) is the simulation's (sim/cell.h). No Qt.
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -56,6 +57,21 @@ struct CellBelt {
     double eyeAtMm = 150;     ///< photo-eye, from the start along the belt [mm]
     int eyeInput = 1;         ///< DI[n] that the photo-eye drives
 };
+
+/// What a collision hit: the values of input register kInputCollisionKind.
+enum class CollisionKind : std::uint16_t {
+    None = 0,
+    Table = 1,
+    BinWall = 2,
+    BinFloor = 3,
+    Belt = 4,
+    Floor = 5,
+};
+
+/// "effector hit the table at z = -290.0 mm", "held part hit the wall of bin 'A' at z = …";
+/// `bin` names the bin of BinWall / BinFloor ("bin 'A'"; "a bin" when empty). "" for None.
+std::string describeCollision(CollisionKind kind, bool byPart, double zMm,
+                              const std::string& bin = {});
 
 struct CellScene {
     CellTable table;

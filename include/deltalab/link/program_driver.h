@@ -21,6 +21,11 @@
 /// to the runner's, so a reached flag from before this program, or of another source, is never
 /// mistaken for one of its moves.
 ///
+/// A collision (status bit 6, after a target of this run was accepted: the bit from an earlier
+/// collision clears with the next accepted target) ends the program at its line with what was
+/// hit, read from the cell block ("line 9: the robot stopped: effector hit the table at
+/// z = -290.0 mm").
+///
 /// abort() (or a motion timeout, or a run-time error) also stops the robot where it is, with
 /// HOLD (MotionControl::hold()), so an aborted long move does not carry on to its end; a HOLD
 /// from anywhere aborts the program.
@@ -57,6 +62,7 @@ public:
                       ///< a target the robot refused)
         LinkLost,     ///< the link dropped while the program was active
         Timeout,      ///< a target not reached within the motion timeout
+        Collision,    ///< the robot stopped at a collision with the work cell (status bit 6)
     };
 
     /// Moves the robot through `motion`, which must outlive the driver (a pendant's session).
@@ -120,6 +126,10 @@ private:
     void tickNow();
     void onLinkStateChanged(LinkState state);
     void onMotionTimeout();
+    /// Feedback while active: ends the program at a collision, else lets the runner go on.
+    void onFeedback(const RobotFeedback& feedback);
+    /// The cell block's collision registers (kind, by part, x, y, z), read after a collision.
+    void onCollisionRead(const QVector<quint16>& values, bool ok, const QString& error);
     void holdRobot();
     void end(EndReason reason, bool ok, const QString& message);
     /// The runner's sequence for a link sequence; 0 when it is not one of this run's.
@@ -136,7 +146,9 @@ private:
     QElapsedTimer m_clock;
     int m_motionTimeoutMs = 0;
     bool m_linkUp = false;
-    bool m_moving = false; ///< a target was sent and not yet reached
+    bool m_moving = false;         ///< a target was sent and not yet reached
+    bool m_targetAccepted = false; ///< the robot accepted a target of this run
+    quint64 m_collisionRead = 0;   ///< request id of the collision registers' read, 0 = none
     EndReason m_endReason = EndReason::None;
     EndReason m_pendingReason = EndReason::None; ///< why the driver itself stopped the runner
     QString m_pendingMessage;

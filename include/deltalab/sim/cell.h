@@ -59,15 +59,7 @@ struct Part {
     double beltSMm = 0; ///< OnBelt: distance from the belt's start along it [mm]
 };
 
-/// What a collision hit (input register of the cell block).
-enum class CollisionKind : std::uint16_t {
-    None = 0,
-    Table = 1,
-    BinWall = 2,
-    BinFloor = 3,
-    Belt = 4,
-    Floor = 5,
-};
+using core::CollisionKind;
 
 /// The cell's solids, as Cell keeps them (not part of its interface).
 namespace detail {
