@@ -13,6 +13,8 @@
 
 #include <QCoreApplication>
 #include <QEventLoop>
+#include <QJsonDocument>
+#include <QJsonObject>
 
 #include <deltalab/core/delta_kinematics.h>
 #include <deltalab/core/register_map.h>
@@ -39,7 +41,7 @@ constexpr const char* kCheckUsage =
     "deltactl check PROGRAM.ls... [--points FILE.csv] [--lenient-calls] [--summary]";
 constexpr const char* kRunUsage =
     "deltactl run PROGRAM.ls [--points FILE.csv] --host H --port P [--unit U] [--timeout S] "
-    "[--time-limit S] [--report] [--geometry f,e,rf,re] [--limits MIN,MAX]";
+    "[--time-limit S] [--report [--json]] [--geometry f,e,rf,re] [--limits MIN,MAX]";
 
 /// Program files larger than this are refused rather than read into memory. [bytes]
 constexpr std::size_t kMaxProgramBytes = 16u * 1024u * 1024u;
@@ -288,11 +290,29 @@ namespace {
 constexpr int kReportRegisters = core::regs::kInputCollisions - core::regs::kInputPlaced + 1;
 
 /// `run --report`'s last line: "parts: placed N, dropped N, missed N, collisions N", or why
-/// the robot could not say (a robot without the work cell answers exception 02).
-void printPartsReport(std::ostream& out, const QVector<quint16>& values, bool ok,
+/// the robot could not say (a robot without the work cell answers exception 02). With `json`
+/// one object: {"parts":{"placed":N,"dropped":N,"missed":N,"collisions":N}}, or
+/// {"parts":null,"error":"…"}.
+void printPartsReport(std::ostream& out, bool json, const QVector<quint16>& values, bool ok,
                       const std::string& why) {
-    if (!ok || values.size() != kReportRegisters) {
-        out << "parts: unknown (" << (why.empty() ? "no answer" : why) << ")\n";
+    const bool known = ok && values.size() == kReportRegisters;
+    const std::string error = why.empty() ? "no answer" : why;
+    if (json) {
+        QJsonObject line;
+        if (known) {
+            line[QStringLiteral("parts")] = QJsonObject{{QStringLiteral("placed"), values[0]},
+                                                        {QStringLiteral("dropped"), values[1]},
+                                                        {QStringLiteral("missed"), values[2]},
+                                                        {QStringLiteral("collisions"), values[3]}};
+        } else {
+            line[QStringLiteral("parts")] = QJsonValue::Null;
+            line[QStringLiteral("error")] = QString::fromStdString(error);
+        }
+        out << QJsonDocument(line).toJson(QJsonDocument::Compact).toStdString() << "\n";
+        return;
+    }
+    if (!known) {
+        out << "parts: unknown (" << error << ")\n";
         return;
     }
     out << "parts: placed " << values[0] << ", dropped " << values[1] << ", missed " << values[2]
@@ -302,9 +322,14 @@ void printPartsReport(std::ostream& out, const QVector<quint16>& values, bool ok
 } // namespace
 
 int runRun(const Tokens& tokens, std::ostream& out, std::ostream& err) {
-    const CliArgs args(tokens, robotCommandValueOptions({"points", "time-limit"}), {"report"});
+    const CliArgs args(tokens, robotCommandValueOptions({"points", "time-limit"}),
+                       {"report", "json"});
     const auto options = robotCommandOptions(args, 1, "expected one program file", kRunUsage, err);
     if (!options) {
+        return kExitBadInput;
+    }
+    if (args.flag("json") && !args.flag("report")) {
+        err << "error: --json formats the --report line; give both\n" << kRunUsage << "\n";
         return kExitBadInput;
     }
     const LinkOptions* link = &options->link;
@@ -388,7 +413,7 @@ int runRun(const Tokens& tokens, std::ostream& out, std::ostream& err) {
                          if (id != reportRead || reportRead == 0) {
                              return;
                          }
-                         printPartsReport(out, values, ok, why.toStdString());
+                         printPartsReport(out, args.flag("json"), values, ok, why.toStdString());
                          loop.exit(endCode);
                      });
     // A program that never ends (a JMP loop, a WAIT for a signal that never comes) is aborted

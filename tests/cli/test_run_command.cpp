@@ -4,6 +4,8 @@
 
 #include <QElapsedTimer>
 #include <QFile>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QProcess>
 #include <QRegularExpression>
 #include <QSignalSpy>
@@ -64,6 +66,13 @@ protected:
 
     QString write(const QString& name, const QByteArray& content) {
         return deltalab::test::writeFile(dir, name, content);
+    }
+
+    /// A one-move program to (0, 0, −300): 10 mm inside the table scene's table.
+    QString intoTable() {
+        return write(QStringLiteral("into_table.ls"),
+                     "/PROG INTO_TABLE\n/MN\n 1: J P[1] 50% FINE ;\n/POS\nP[1]{\n GP1:\n UF : 0, "
+                     "UT : 0,\n J1 = 73.951 deg, J2 = 73.951 deg, J3 = 73.951 deg\n};\n/END\n");
     }
 
     int connections() {
@@ -145,10 +154,7 @@ TEST_F(DeltactlRun, AMoveIntoTheTableEndsTheProgramAtTheCollisionAndTheReportCou
     // program ends there with what was hit (exit 2: the program's fault), long before the
     // motion timeout, and the report counts the collision.
     ASSERT_NO_FATAL_FAILURE(startRobot({}, {}, {"--scene", "table"}));
-    const QString program =
-        write(QStringLiteral("into_table.ls"),
-              "/PROG INTO_TABLE\n/MN\n 1: J P[1] 50% FINE ;\n/POS\nP[1]{\n GP1:\n UF : 0, UT : 0,\n"
-              " J1 = 73.951 deg, J2 = 73.951 deg, J3 = 73.951 deg\n};\n/END\n");
+    const QString program = intoTable();
     const CommandRun run =
         deltactl(QStringList{"run", program, "--report"} + at(QStringLiteral("20")));
     EXPECT_EQ(run.code, 2) << run.err.toStdString();
@@ -158,6 +164,33 @@ TEST_F(DeltactlRun, AMoveIntoTheTableEndsTheProgramAtTheCollisionAndTheReportCou
     EXPECT_TRUE(
         run.out.endsWith(QStringLiteral("parts: placed 0, dropped 0, missed 0, collisions 1\n")))
         << run.out.toStdString();
+}
+
+TEST_F(DeltactlRun, TheJsonReportIsOneObjectWithTheFourCounters) {
+    ASSERT_NO_FATAL_FAILURE(startRobot({}, {}, {"--scene", "table"}));
+    const QString program = intoTable();
+    const CommandRun run =
+        deltactl(QStringList{"run", program, "--report", "--json"} + at(QStringLiteral("20")));
+    EXPECT_EQ(run.code, 2) << run.err.toStdString();
+    const QStringList outLines = run.out.trimmed().split(QLatin1Char('\n'));
+    QJsonParseError error;
+    const QJsonDocument last = QJsonDocument::fromJson(outLines.last().toUtf8(), &error);
+    ASSERT_EQ(error.error, QJsonParseError::NoError) << run.out.toStdString();
+    const QJsonObject parts = last.object().value(QStringLiteral("parts")).toObject();
+    EXPECT_EQ(parts.value(QStringLiteral("placed")).toInt(-1), 0);
+    EXPECT_EQ(parts.value(QStringLiteral("dropped")).toInt(-1), 0);
+    EXPECT_EQ(parts.value(QStringLiteral("missed")).toInt(-1), 0);
+    EXPECT_EQ(parts.value(QStringLiteral("collisions")).toInt(-1), 1);
+}
+
+TEST_F(DeltactlRun, JsonWithoutReportIsRefusedBeforeTheRobotIsContacted) {
+    ASSERT_NO_FATAL_FAILURE(startRobot());
+    const CommandRun run =
+        deltactl(QStringList{"run", intoTable(), "--json"} + at(QStringLiteral("5")));
+    EXPECT_EQ(run.code, 2);
+    EXPECT_TRUE(run.err.contains(QStringLiteral("--json formats the --report line")))
+        << run.err.toStdString();
+    EXPECT_EQ(connections(), 0);
 }
 
 TEST_F(DeltactlRun, ThesisExampleLoopsOnTheRobotUntilStopped) {
