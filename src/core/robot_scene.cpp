@@ -71,6 +71,85 @@ RobotScene RobotSceneBuilder::scene(const JointAngles& actualDeg,
     return s;
 }
 
+namespace {
+
+using Face = CellFace::Kind;
+
+/// The four vertical faces of a box's edge between z0 and z1 [mm].
+void addSides(std::vector<CellFace>* faces, Face kind, int bin, double x0, double x1, double y0,
+              double y1, double z0, double z1) {
+    const Eigen::Vector2d c[4] = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
+    for (int k = 0; k < 4; ++k) {
+        const Eigen::Vector2d& a = c[k];
+        const Eigen::Vector2d& b = c[(k + 1) % 4];
+        faces->push_back(
+            {kind,
+             bin,
+             {{a.x(), a.y(), z0}, {b.x(), b.y(), z0}, {b.x(), b.y(), z1}, {a.x(), a.y(), z1}}});
+    }
+}
+
+} // namespace
+
+CellView cellView(const CellScene& scene, const CellLiveState& live) {
+    CellView view;
+    const CellTable& t = scene.table;
+    if (t.present) {
+        addSides(&view.faces, Face::TableSide, -1, t.xMinMm, t.xMaxMm, t.yMinMm, t.yMaxMm,
+                 t.topZMm - kCellTableEdgeMm, t.topZMm);
+        view.faces.push_back({Face::TableTop,
+                              -1,
+                              {{t.xMinMm, t.yMinMm, t.topZMm},
+                               {t.xMaxMm, t.yMinMm, t.topZMm},
+                               {t.xMaxMm, t.yMaxMm, t.topZMm},
+                               {t.xMinMm, t.yMaxMm, t.topZMm}}});
+    }
+    const CellBelt& belt = scene.belt;
+    const Eigen::Vector3d start(belt.startXMm, belt.startYMm, belt.topZMm);
+    const Eigen::Vector3d end(belt.endXMm, belt.endYMm, belt.topZMm);
+    const double length = (end - start).norm();
+    if (belt.present && length > 0) {
+        const Eigen::Vector3d u = (end - start) / length;
+        const Eigen::Vector3d across = 0.5 * belt.widthMm * Eigen::Vector3d(-u.y(), u.x(), 0);
+        view.faces.push_back(
+            {Face::Belt, -1, {start - across, end - across, end + across, start + across}});
+        // Bands a third of the pitch wide, where the belt's run has carried them.
+        const double band = kBeltStripePitchMm / 3.0;
+        double s = std::fmod(live.beltTravelMm, kBeltStripePitchMm);
+        if (s < 0) {
+            s += kBeltStripePitchMm;
+        }
+        const Eigen::Vector3d lift(0, 0, 0.2);
+        for (; s < length; s += kBeltStripePitchMm) {
+            const Eigen::Vector3d a = start + s * u + lift;
+            const Eigen::Vector3d b = start + std::min(s + band, length) * u + lift;
+            view.faces.push_back(
+                {Face::BeltStripe, -1, {a - across, b - across, b + across, a + across}});
+        }
+        const Eigen::Vector3d eye = start + std::clamp(belt.eyeAtMm, 0.0, length) * u +
+                                    Eigen::Vector3d(0, 0, 0.5 * belt.partHeightMm);
+        view.photoEyeBeam = Segment3{eye - 1.2 * across, eye + 1.2 * across};
+        view.photoEyeLit = live.photoEyeLit;
+    }
+    for (std::size_t i = 0; i < scene.bins.size(); ++i) {
+        const CellBin& b = scene.bins[i];
+        const double hx = 0.5 * b.widthMm + 0.5 * b.wallMm;
+        const double hy = 0.5 * b.depthMm + 0.5 * b.wallMm;
+        const int bin = static_cast<int>(i);
+        view.faces.push_back({Face::BinFloor,
+                              bin,
+                              {{b.xMm - hx, b.yMm - hy, b.floorZMm},
+                               {b.xMm + hx, b.yMm - hy, b.floorZMm},
+                               {b.xMm + hx, b.yMm + hy, b.floorZMm},
+                               {b.xMm - hx, b.yMm + hy, b.floorZMm}}});
+        addSides(&view.faces, Face::BinWall, bin, b.xMm - hx, b.xMm + hx, b.yMm - hy, b.yMm + hy,
+                 b.floorZMm, b.rimZMm);
+    }
+    view.parts = live.parts;
+    view.collision = live.collision;
+    return view;
+}
+
 std::vector<WorkspaceOutline> workspaceOutlines(const DeltaKinematics& kinematics, int sliceCount,
                                                 double cellMm, int rays) {
     std::vector<WorkspaceOutline> out;

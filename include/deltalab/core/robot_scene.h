@@ -13,6 +13,7 @@
 
 #include <Eigen/Geometry>
 
+#include <deltalab/core/cell_scene.h>
 #include <deltalab/core/delta_kinematics.h>
 
 namespace deltalab::core {
@@ -70,6 +71,60 @@ struct WorkspaceOutline {
     double zMm = 0;                       ///< [mm]
     std::vector<Eigen::Vector3d> polygon; ///< closed (last joins first), counter-clockwise
 };
+
+/// A flat face of the work cell, corners in order [mm].
+struct CellFace {
+    enum class Kind {
+        TableTop,   ///< the table's top surface
+        TableSide,  ///< one of the table top's four edges, kCellTableEdgeMm deep
+        BinFloor,   ///< a bin's inside bottom
+        BinWall,    ///< one of a bin's four walls, from its floor to its rim
+        Belt,       ///< the belt's surface
+        BeltStripe, ///< a band across the belt that moves with it
+    };
+    Kind kind = Kind::TableTop;
+    int bin = -1; ///< BinFloor, BinWall: index into CellScene::bins
+    std::vector<Eigen::Vector3d> corners;
+};
+
+/// A part as drawn: an upright cylinder.
+struct CellPartShape {
+    Eigen::Vector3d top = Eigen::Vector3d::Zero(); ///< centre of its top [mm]
+    double radiusMm = 12;                          ///< [mm]
+    double heightMm = 20;                          ///< [mm]
+    bool held = false;                             ///< in the gripper
+    bool placed = false;                           ///< lying in a bin
+};
+
+/// What the cell's live state adds to its layout.
+struct CellLiveState {
+    std::vector<CellPartShape> parts;
+    /// How far the belt has run [mm]: its stripes are drawn this far along.
+    double beltTravelMm = 0;
+    bool photoEyeLit = false; ///< the photo-eye sees a part
+    /// Where the last collision happened (lowest point of what hit) [mm], while it stops the
+    /// robot.
+    std::optional<Eigen::Vector3d> collision;
+};
+
+/// The work cell at one moment, as drawn: its faces (the layout, the belt's stripes where the
+/// belt has run to), the photo-eye's beam, the parts and the collision marker.
+struct CellView {
+    std::vector<CellFace> faces;
+    /// The photo-eye's beam across the belt, at half a belt part's height above it.
+    std::optional<Segment3> photoEyeBeam;
+    bool photoEyeLit = false;
+    std::vector<CellPartShape> parts;
+    std::optional<Eigen::Vector3d> collision;
+};
+
+/// Depth of the table top's edge faces [mm].
+constexpr double kCellTableEdgeMm = 20.0;
+/// Distance between two stripes of the belt [mm].
+constexpr double kBeltStripePitchMm = 30.0;
+
+/// The cell `scene` with `live` on it. An absent table or belt has no faces.
+CellView cellView(const CellScene& scene, const CellLiveState& live = {});
 
 /// Computes RobotPose and RobotScene values for one geometry. Immutable, cheap to copy.
 class RobotSceneBuilder {
