@@ -8,6 +8,9 @@ set(CMAKE_AUTORCC ON)
 set(CMAKE_AUTOUIC_SEARCH_PATHS ${PROJECT_SOURCE_DIR}/ui)
 
 set(DELTALAB_APP_SOURCES
+    cell_monitor.cpp
+    cell_panel.cpp
+    cell_report.cpp
     code_editor.cpp
     communication_window.cpp
     control_window.cpp
@@ -43,7 +46,7 @@ set(DELTALAB_APP_SOURCES
 add_library(deltalab_app ${DELTALAB_APP_SOURCES} ${PROJECT_SOURCE_DIR}/resources/deltalab.qrc)
 add_library(deltalab::app ALIAS deltalab_app)
 deltalab_public_headers(deltalab_app app
-    app_settings.h code_editor.h communication_window.h control_window.h data_locations.h
+    app_settings.h cell_monitor.h cell_panel.h cell_report.h code_editor.h communication_window.h control_window.h data_locations.h
     dimensions_window.h file_dialogs.h io_lamp.h io_window.h main_window.h monitor_window.h
     point_table_model.h position_window.h programming_window.h robot_choice.h robot_session.h
     robot_view.h robot_view_window.h status_line.h tp_highlighter.h traffic_entry_ring.h
@@ -68,6 +71,7 @@ install(TARGETS deltalab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # `cmake --build build --target update_translations` refreshes it from the sources and forms.
 find_package(Qt6 6.4 REQUIRED COMPONENTS LinguistTools)
 set(DELTALAB_APP_FORMS
+    ${PROJECT_SOURCE_DIR}/ui/cell_panel.ui
     ${PROJECT_SOURCE_DIR}/ui/communication_window.ui
     ${PROJECT_SOURCE_DIR}/ui/control_window.ui
     ${PROJECT_SOURCE_DIR}/ui/dimensions_window.ui

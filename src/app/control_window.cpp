@@ -141,6 +141,8 @@ ControlWindow::ControlWindow(RobotSession& session, QWidget* parent)
             &ControlWindow::onFeedback);
     connect(&m_session.motion(), &link::MotionControl::motionOwnerChanged, this,
             &ControlWindow::onMotionOwnerChanged);
+    connect(&m_session.cell(), &CellMonitor::collisionChanged, this,
+            &ControlWindow::onCollisionChanged);
 
     applyGeometry(m_session.geometry());
 }
@@ -446,6 +448,22 @@ void ControlWindow::onFeedback(const link::RobotFeedback& f) {
     const bool reached = f.hasActuals ? (f.status & core::regs::kStatusReached) != 0 : f.reached;
     m_ui->reachedLamp->setText(reached ? QStringLiteral("● reached") : QStringLiteral("○ moving"));
     m_ui->reachedLamp->setStyleSheet(toneStyle(reached ? Tone::Good : Tone::Pending));
+}
+
+void ControlWindow::onCollisionChanged(bool collided, const QString& reason) {
+    if (collided) {
+        m_collisionText = reason.isEmpty()
+                              ? tr("Stopped by a collision (reading what it hit…)")
+                              : tr("Stopped by a collision: %1. The next target that does not "
+                                   "go deeper moves the robot again")
+                                    .arg(reason);
+        showStatus(m_ui->statusLine, m_collisionText, Tone::Error);
+    } else if (!m_collisionText.isEmpty()) {
+        if (m_ui->statusLine->text() == m_collisionText) {
+            showStatus(m_ui->statusLine, {});
+        }
+        m_collisionText.clear();
+    }
 }
 
 void ControlWindow::onMotionOwnerChanged() {

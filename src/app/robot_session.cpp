@@ -6,6 +6,7 @@
 
 #include <deltalab/app/point_table_model.h>
 #include <deltalab/app/robot_session.h>
+#include <deltalab/sim/scene_presets.h>
 #include <deltalab/sim/virtual_robot_server.h>
 
 namespace deltalab::app {
@@ -114,6 +115,7 @@ void RobotSession::stopEmbeddedServer() {
 
 void RobotSession::connectEmbedded(const link::LinkSettings& base) {
     m_usingEmbedded = true;
+    m_cell.setScene(knownCellScene());
     m_embeddedSettings = base;
     if (m_embedded && m_embeddedPort != 0) {
         link::LinkSettings s = base;
@@ -127,6 +129,7 @@ void RobotSession::connectEmbedded(const link::LinkSettings& base) {
 
 void RobotSession::connectExternal(const link::LinkSettings& settings) {
     m_usingEmbedded = false;
+    m_cell.setScene(knownCellScene());
     if (m_embedded) {
         // The embedded robot stops once the link has left it (its first state change on the
         // way to the new robot): stopped first, it would close the link's connection, which
@@ -148,10 +151,10 @@ void RobotSession::disconnectRobot() {
 
 void RobotSession::setEmbeddedConfig(const sim::SimConfig& config) {
     m_embeddedConfig = config;
+    m_cell.setScene(knownCellScene());
 }
 
-quint64
-RobotSession::setEmbeddedValues(const std::vector<std::pair<std::uint16_t, double>>& values) {
+quint64 RobotSession::postToEmbedded(std::function<std::string(sim::VirtualRobotServer&)> task) {
     if (!m_embedded) {
         return 0;
     }
@@ -162,9 +165,8 @@ RobotSession::setEmbeddedValues(const std::vector<std::pair<std::uint16_t, doubl
     // to a server deleted meanwhile is discarded with it.
     QMetaObject::invokeMethod(
         server,
-        [server, values, id, self] {
-            const QString why = QString::fromStdString(
-                server->registers().setValues(core::regs::Writer::Instructor, values).describe());
+        [server, task = std::move(task), id, self] {
+            const QString why = QString::fromStdString(task(*server));
             QMetaObject::invokeMethod(
                 QCoreApplication::instance(),
                 [self, id, why] {
@@ -176,6 +178,41 @@ RobotSession::setEmbeddedValues(const std::vector<std::pair<std::uint16_t, doubl
         },
         Qt::QueuedConnection);
     return id;
+}
+
+quint64
+RobotSession::setEmbeddedValues(const std::vector<std::pair<std::uint16_t, double>>& values) {
+    return postToEmbedded([values](sim::VirtualRobotServer& server) {
+        return server.registers().setValues(core::regs::Writer::Instructor, values).describe();
+    });
+}
+
+quint64 RobotSession::setEmbeddedScene(const QString& preset) {
+    std::optional<sim::ScenePreset> cell;
+    if (preset.isEmpty()) {
+        const sim::RobotParameters defaults = sim::SimConfig::labDefaults().robot;
+        cell = sim::ScenePreset{defaults.scene, defaults.objects};
+    } else {
+        cell = sim::scenePreset(preset.toStdString());
+    }
+    if (!cell) {
+        return 0;
+    }
+    m_embeddedScene = preset;
+    m_embeddedConfig.robot.scene = cell->scene;
+    m_embeddedConfig.robot.objects = cell->parts;
+    m_cell.setScene(knownCellScene());
+    emit embeddedSceneChanged();
+    return postToEmbedded([cell = *cell](sim::VirtualRobotServer& server) {
+        sim::RobotParameters p = server.registers().model().parameters();
+        p.scene = cell.scene;
+        p.objects = cell.parts;
+        return server.registers().model().setParameters(p).describe();
+    });
+}
+
+core::CellScene RobotSession::knownCellScene() const {
+    return m_usingEmbedded ? m_embeddedConfig.robot.scene : core::CellScene{};
 }
 
 void RobotSession::setGeometry(const core::DeltaGeometry& geometry) {

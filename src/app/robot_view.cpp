@@ -16,8 +16,6 @@ namespace deltalab::app {
 
 namespace {
 
-/// Height of the cylinders drawn for table objects (the config only knows their top) [mm].
-constexpr double kObjectHeightMm = 30.0;
 /// Wheel zoom: distance factor per 1/8° of wheel rotation (one notch = 120 → ×0.89).
 constexpr double kZoomPerWheelUnit = 0.999;
 /// The trail is drawn in this many bands, older ones more transparent.
@@ -39,6 +37,14 @@ const QColor kEnvelope(0x16, 0x8f, 0x86);
 const QColor kObject(0xd9, 0xa4, 0x41);
 const QColor kSensed(0xe0, 0x3a, 0x3a);
 const QColor kText(0x23, 0x2a, 0x33);
+const QColor kTableTop(0xc9, 0xa8, 0x7c);
+const QColor kTableSide(0x9c, 0x7b, 0x52);
+const QColor kBin(0x3f, 0x7f, 0xbf);
+const QColor kBelt(0x3a, 0x3f, 0x46);
+const QColor kBeltStripe(0x6b, 0x72, 0x7c);
+const QColor kEyeLit(0xff, 0x30, 0x30);
+const QColor kEyeDark(0x9a, 0x5a, 0x5a);
+const QColor kCollision(0xd0, 0x10, 0x10);
 
 /// Projects base-frame points [mm] for one viewport and converts lengths at a depth to pixels.
 class Projector {
@@ -321,6 +327,70 @@ void paintGhost(QPainter& painter, const Projector& project, const core::RobotPo
     painter.setBrush(Qt::NoBrush);
 }
 
+QPolygonF projected(const Projector& project, const std::vector<Eigen::Vector3d>& corners) {
+    QPolygonF polygon;
+    for (const Eigen::Vector3d& c : corners) {
+        const core::ScreenPoint s = project(c);
+        if (!s.visible) {
+            return {};
+        }
+        polygon << toPoint(s);
+    }
+    return polygon;
+}
+
+/// The cell's surfaces that everything else stands on (table, belt, bin floors), in the
+/// order core::cellView lists them: behind whatever is on them, as the floor grid is.
+void paintCellSurfaces(QPainter& painter, const Projector& project, const core::CellView& cell) {
+    using Kind = core::CellFace::Kind;
+    for (const core::CellFace& face : cell.faces) {
+        QColor fill;
+        switch (face.kind) {
+        case Kind::TableTop: fill = kTableTop; break;
+        case Kind::TableSide: fill = kTableSide; break;
+        case Kind::Belt: fill = kBelt; break;
+        case Kind::BeltStripe: fill = kBeltStripe; break;
+        case Kind::BinFloor: fill = kBin.lighter(150); break;
+        case Kind::BinWall: continue; // among the parts
+        }
+        const QPolygonF polygon = projected(project, face.corners);
+        painter.setPen(face.kind == Kind::BeltStripe ? Qt::NoPen : QPen(fill.darker(130), 1.0));
+        painter.setBrush(fill);
+        painter.drawPolygon(polygon);
+    }
+    painter.setBrush(Qt::NoBrush);
+}
+
+/// Over everything: the photo-eye's beam (bright while it sees a part) and the collision.
+void paintCellMarks(QPainter& painter, const Projector& project, const core::CellView& cell) {
+    if (cell.photoEyeBeam) {
+        const core::ScreenPoint a = project(cell.photoEyeBeam->a);
+        const core::ScreenPoint b = project(cell.photoEyeBeam->b);
+        if (a.visible && b.visible) {
+            const QColor beam = cell.photoEyeLit ? kEyeLit : kEyeDark;
+            painter.setPen(QPen(beam, cell.photoEyeLit ? 3.0 : 1.5,
+                                cell.photoEyeLit ? Qt::SolidLine : Qt::DashLine, Qt::RoundCap));
+            painter.drawLine(toPoint(a), toPoint(b));
+            painter.setPen(QPen(kMotor, 1.0));
+            painter.setBrush(beam);
+            painter.drawRect(QRectF(toPoint(a) - QPointF(4, 4), QSizeF(8, 8)));
+            painter.drawRect(QRectF(toPoint(b) - QPointF(4, 4), QSizeF(8, 8)));
+            painter.setBrush(Qt::NoBrush);
+        }
+    }
+    if (cell.collision) {
+        const core::ScreenPoint s = project(*cell.collision);
+        if (s.visible) {
+            const QPointF c = toPoint(s);
+            painter.setPen(QPen(kCollision, 2.5, Qt::SolidLine, Qt::RoundCap));
+            painter.drawEllipse(c, 11, 11);
+            painter.drawLine(c + QPointF(-7, -7), c + QPointF(7, 7));
+            painter.drawLine(c + QPointF(-7, 7), c + QPointF(7, -7));
+            painter.drawText(c + QPointF(14, -8), RobotView::tr("collision"));
+        }
+    }
+}
+
 QString angleText(const core::JointAngles& a) {
     return QStringLiteral("θ %1°  %2°  %3°")
         .arg(a[0], 0, 'f', 1)
@@ -407,13 +477,77 @@ void RobotView::setSensor(bool on) {
 
 void RobotView::setTableObjects(const std::vector<sim::TableObject>& objects) {
     const auto same = [](const sim::TableObject& a, const sim::TableObject& b) {
-        return a.name == b.name && a.x == b.x && a.y == b.y && a.z == b.z && a.radius == b.radius;
+        return a.name == b.name && a.x == b.x && a.y == b.y && a.z == b.z && a.radius == b.radius &&
+               a.height == b.height;
     };
     if (std::equal(objects.begin(), objects.end(), m_objects.begin(), m_objects.end(), same)) {
         return; // the link reports its state often; keep the user's camera
     }
     m_objects = objects;
+    core::CellLiveState state = m_cellState;
+    state.parts.clear();
+    for (const sim::TableObject& o : objects) {
+        state.parts.push_back({{o.x, o.y, o.z}, o.radius, o.height, false, false});
+    }
+    setCellState(state);
     applyPreset(m_preset); // the floor moved: frame the robot and its table again
+}
+
+void RobotView::setCellScene(const core::CellScene& scene) {
+    const double before = floorZ();
+    m_cellScene = scene;
+    if (floorZ() != before) {
+        applyPreset(m_preset);
+    } else {
+        scheduleRepaint();
+    }
+}
+
+void RobotView::setCellState(const core::CellLiveState& state) {
+    // The belt's run and the photo-eye come with the feedback, not with the cell's report.
+    const double travel = m_cellState.beltTravelMm;
+    const bool eye = m_cellState.photoEyeLit;
+    m_cellState = state;
+    m_cellState.beltTravelMm = travel;
+    m_cellState.photoEyeLit = eye;
+    m_heldOffsets.assign(state.parts.size(), Eigen::Vector3d::Zero());
+    for (std::size_t i = 0; i < state.parts.size(); ++i) {
+        const core::CellPartShape& part = state.parts[i];
+        if (part.held && m_scene.actual.drawable()) {
+            // The gripper keeps the part where it took it: within its radius of the cup.
+            Eigen::Vector3d d = part.top - m_scene.actual.effector;
+            d.z() = 0;
+            if (d.norm() > part.radiusMm) {
+                d *= part.radiusMm / d.norm();
+            }
+            m_heldOffsets[i] = d;
+        }
+    }
+    scheduleRepaint();
+}
+
+void RobotView::setBeltTravel(double mm) {
+    if (mm != m_cellState.beltTravelMm) {
+        m_cellState.beltTravelMm = mm;
+        scheduleRepaint();
+    }
+}
+
+void RobotView::setPhotoEyeLit(bool lit) {
+    if (lit != m_cellState.photoEyeLit) {
+        m_cellState.photoEyeLit = lit;
+        scheduleRepaint();
+    }
+}
+
+core::CellView RobotView::cellView() const {
+    core::CellLiveState state = m_cellState;
+    for (std::size_t i = 0; i < state.parts.size(); ++i) {
+        if (state.parts[i].held && m_scene.actual.drawable()) {
+            state.parts[i].top = m_scene.actual.effector + m_heldOffsets[i];
+        }
+    }
+    return core::cellView(m_cellScene, state);
 }
 
 void RobotView::setShowEnvelope(bool show) {
@@ -502,9 +636,15 @@ void RobotView::scheduleRepaint() {
 }
 
 double RobotView::floorZ() const {
+    // Below the lowest thing of the cell: its surfaces and the parts where the scene has them.
     double z = 0;
     for (const sim::TableObject& o : m_objects) {
-        z = std::min(z, o.z - kObjectHeightMm);
+        z = std::min(z, o.z - o.height);
+    }
+    for (const core::CellFace& face : core::cellView(m_cellScene).faces) {
+        for (const Eigen::Vector3d& c : face.corners) {
+            z = std::min(z, c.z());
+        }
     }
     if (z < 0) {
         return z;
@@ -581,34 +721,46 @@ void RobotView::paintScene(QPainter& painter, const QSize& size) const {
         }
     }
 
+    const core::CellView cell = cellView();
+    paintCellSurfaces(painter, project, cell);
+
     PartList parts(project);
     // Axes at the base centre: x red, y green, z blue.
     const double axis = 0.15 * g.f;
     parts.line({0, 0, 0}, {axis, 0, 0}, 0.006 * g.f, QColor(0xd6, 0x3a, 0x3a));
     parts.line({0, 0, 0}, {0, axis, 0}, 0.006 * g.f, QColor(0x2f, 0xa3, 0x4a));
     parts.line({0, 0, 0}, {0, 0, axis}, 0.006 * g.f, QColor(0x2f, 0x5f, 0xd6));
-    // Table objects, the one the sensor sees highlighted.
-    std::size_t sensed = m_objects.size();
+    // The cell: parts (the one the sensor sees highlighted) and bin walls among the robot's
+    // parts; its surfaces were painted before.
+    std::size_t sensed = cell.parts.size();
     if (m_sensor && m_scene.actual.drawable()) {
         double best = 1e300;
-        for (std::size_t i = 0; i < m_objects.size(); ++i) {
-            const double d = std::hypot(m_objects[i].x - m_scene.actual.effector.x(),
-                                        m_objects[i].y - m_scene.actual.effector.y());
-            if (d < best) {
-                best = d;
+        for (std::size_t i = 0; i < cell.parts.size(); ++i) {
+            const Eigen::Vector3d d = cell.parts[i].top - m_scene.actual.effector;
+            const double distance = cell.parts[i].held ? 0.0 : std::hypot(d.x(), d.y());
+            if (distance < best) {
+                best = distance;
                 sensed = i;
             }
         }
     }
-    for (std::size_t i = 0; i < m_objects.size(); ++i) {
-        const sim::TableObject& o = m_objects[i];
-        parts.cylinder({o.x, o.y, o.z}, o.radius, kObjectHeightMm, i == sensed ? kSensed : kObject,
-                       (i == sensed ? kSensed : kObject).darker(160));
+    for (std::size_t i = 0; i < cell.parts.size(); ++i) {
+        const core::CellPartShape& part = cell.parts[i];
+        const QColor colour = i == sensed ? kSensed : kObject;
+        parts.cylinder(part.top, part.radiusMm, part.heightMm, colour, colour.darker(160));
+    }
+    for (const core::CellFace& face : cell.faces) {
+        if (face.kind == core::CellFace::Kind::BinWall) {
+            QColor wall = kBin;
+            wall.setAlpha(150);
+            parts.polygon(face.corners, wall, kBin.darker(140));
+        }
     }
     if (m_scene.actual.drawable()) {
         addPose(parts, m_scene.actual, g, m_effectorOn ? kEffectorOn : kEffectorOff);
     }
     parts.paint(painter);
+    paintCellMarks(painter, project, cell);
 
     // Motor numbers, outside each motor.
     if (m_scene.actual.drawable()) {

@@ -52,6 +52,14 @@ RobotViewWindow::RobotViewWindow(RobotSession& session, QWidget* parent)
     });
     connect(&m_session, &RobotSession::embeddedListening, this,
             &RobotViewWindow::refreshTableObjects);
+    connect(&m_session, &RobotSession::embeddedSceneChanged, this,
+            &RobotViewWindow::refreshTableObjects);
+    connect(&m_session.cell(), &CellMonitor::reportChanged, this, &RobotViewWindow::onCellReport);
+    connect(&m_session.cell(), &CellMonitor::collisionChanged, this, [this] {
+        if (const auto& report = m_session.cell().report()) {
+            onCellReport(*report); // the marker comes and goes with the collision stop
+        }
+    });
     refreshTableObjects();
 }
 
@@ -75,6 +83,44 @@ void RobotViewWindow::onFeedback(const link::RobotFeedback& feedback) {
     }
     v.setEffectorOn(feedback.effectorOn);
     v.setSensor(feedback.sensor);
+    const core::CellBelt& belt = m_session.knownCellScene().belt;
+    if (belt.present) {
+        const auto bit = [](const auto& bits, int n) {
+            return n >= 1 && n <= static_cast<int>(bits.size()) && bits[std::size_t(n - 1)];
+        };
+        if (m_lastFeedbackMs >= 0 && bit(feedback.digitalOutputs, belt.runOutput)) {
+            m_beltTravelMm +=
+                belt.speedMmPerS * 1e-3 * double(feedback.timestampMs - m_lastFeedbackMs);
+            v.setBeltTravel(m_beltTravelMm);
+        }
+        v.setPhotoEyeLit(bit(feedback.digitalInputs, belt.eyeInput));
+    }
+    m_lastFeedbackMs = feedback.timestampMs;
+}
+
+void RobotViewWindow::onCellReport(const CellReport& report) {
+    const sim::SimConfig& config = m_session.embeddedConfig();
+    const std::vector<sim::TableObject> objects =
+        m_session.usingEmbedded() ? config.robot.objects : std::vector<sim::TableObject>{};
+    const core::CellBelt& belt = m_session.knownCellScene().belt;
+    core::CellLiveState live;
+    for (std::size_t i = 0; i < report.parts.size(); ++i) {
+        const CellReport::ReportedPart& p = report.parts[i];
+        if (p.state == sim::PartState::Absent) {
+            continue;
+        }
+        core::CellPartShape shape;
+        shape.top = p.top;
+        shape.radiusMm = i < objects.size() ? objects[i].radius : belt.partRadiusMm;
+        shape.heightMm = i < objects.size() ? objects[i].height : belt.partHeightMm;
+        shape.held = p.state == sim::PartState::Held;
+        shape.placed = p.state == sim::PartState::Placed;
+        live.parts.push_back(shape);
+    }
+    if (m_session.cell().collided()) {
+        live.collision = report.lastCollision.where;
+    }
+    view().setCellState(live);
 }
 
 void RobotViewWindow::updateGhost() {
@@ -84,8 +130,12 @@ void RobotViewWindow::updateGhost() {
 }
 
 void RobotViewWindow::refreshTableObjects() {
+    view().setCellScene(m_session.knownCellScene());
     view().setTableObjects(m_session.usingEmbedded() ? m_session.embeddedConfig().robot.objects
                                                      : std::vector<sim::TableObject>{});
+    if (const auto& report = m_session.cell().report()) {
+        onCellReport(*report); // the parts where the robot has them, not where they start
+    }
 }
 
 } // namespace deltalab::app

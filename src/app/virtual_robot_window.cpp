@@ -9,6 +9,7 @@
 #include <QPushButton>
 #include <QTime>
 
+#include <deltalab/app/cell_panel.h>
 #include <deltalab/app/robot_session.h>
 #include <deltalab/app/status_line.h>
 #include <deltalab/app/virtual_robot_window.h>
@@ -124,6 +125,8 @@ VirtualRobotWindow::VirtualRobotWindow(RobotSession& session, QWidget* parent)
     // Reads do not cross a reserved block: a robot without the later ones still shows the rest.
     m_spans = regs::spansOf(shown, 2);
     buildInstructorControls();
+    // The work cell is not a parameter page: its own panel, on its own tab.
+    m_ui->tabs->addTab(new CellPanel(m_session, this), tr("Cell"));
 
     connect(m_ui->reloadButton, &QPushButton::clicked, this, &VirtualRobotWindow::reload);
     connect(m_ui->revertButton, &QPushButton::clicked, this, &VirtualRobotWindow::revert);

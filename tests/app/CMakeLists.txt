@@ -21,6 +21,7 @@ add_executable(deltalab_app_tests
     test_traffic_log_window.cpp
     test_virtual_robot_window.cpp
     test_window_registry.cpp
+    test_work_cell.cpp
     ${PROJECT_SOURCE_DIR}/tests/support/qt_test_main.cpp)
 target_compile_definitions(deltalab_app_tests PRIVATE DELTALAB_TEST_WIDGETS
     DELTALAB_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"

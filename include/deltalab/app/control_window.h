@@ -17,7 +17,9 @@
 /// Every target is checked by the session's kinematics, and refused while the link is down,
 /// before anything is sent: the field turns red, the status line says why, and the last good
 /// target stays. "Target sent" appears only once the robot acknowledged the target, and the
-/// Target line shows what the robot holds, read back from it. GUI thread only.
+/// Target line shows what the robot holds, read back from it. When the robot stops at a
+/// collision (status bit 6) the status line says what it hit and where, from the work cell's
+/// report (RobotSession::cell()), until it moves again. GUI thread only.
 
 #include <array>
 #include <memory>
@@ -103,6 +105,8 @@ private:
     /// Shows the session's last target in both modes without sending it.
     void showLastTarget();
     void onFeedback(const link::RobotFeedback& feedback);
+    /// Status bit 6: the status line says what the robot hit, until it moves again.
+    void onCollisionChanged(bool collided, const QString& reason);
     /// The speed labels say whether the robot takes the speeds (the original block has none).
     void showSpeedSupport(bool sent);
     /// Jogging and the fields are off while a replay or a program moves the robot, with the
@@ -137,6 +141,7 @@ private:
     int m_releasedKey = 0;
     quint64 m_releaseTimestamp = 0;
     int m_jogRemainingMs = 0;
+    QString m_collisionText;       ///< the collision the status line shows, or empty
     bool m_motionLocked = false;   ///< another source moves the robot (onMotionOwnerChanged)
     bool m_staged = false;         ///< the World fields hold a pose not sent (Move sends it)
     QString m_invalidReason;       ///< why a field is red; empty when none is

@@ -9,6 +9,7 @@
 /// queued calls. Nothing here blocks.
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <utility>
@@ -18,6 +19,7 @@
 #include <QObject>
 #include <QThread>
 
+#include <deltalab/app/cell_monitor.h>
 #include <deltalab/core/delta_kinematics.h>
 #include <deltalab/link/motion_control.h>
 #include <deltalab/link/replay_driver.h>
@@ -67,12 +69,26 @@ public:
     /// write, all or nothing. Returns the request id, or 0 (and no signal) when there is no
     /// embedded robot.
     quint64 setEmbeddedValues(const std::vector<std::pair<std::uint16_t, double>>& values);
+    /// Puts the embedded robot in the work cell `preset` (sim::scenePresetNames(), or "" for
+    /// the default cell): its layout and parts replace the robot's, which starts the cell
+    /// afresh; embeddedConfig() takes them at once (so a robot started later has them too)
+    /// and embeddedSceneChanged says so. Returns the request id, or 0 (and no
+    /// embeddedRequestFinished) when there is no embedded robot running, and 0 with nothing
+    /// changed for an unknown name.
+    quint64 setEmbeddedScene(const QString& preset);
+    /// The name setEmbeddedScene() last took ("" for the default cell).
+    const QString& embeddedScene() const { return m_embeddedScene; }
 
     link::RobotLink& link() { return m_link; }
     /// The one owner of motion: every target of every window goes through it, and it says who
     /// moves the robot (motionOwnerChanged) so windows can disable what may not move it now.
     link::MotionControl& motion() { return m_motion; }
     link::ReplayDriver& replay() { return m_replay; }
+    /// The work cell of the robot on the link (read while it has one).
+    CellMonitor& cell() { return m_cell; }
+    /// The cell's layout as far as the pendant knows it: the embedded robot's scene; an
+    /// external robot's is unknown (its registers tell only its parts), so an empty cell.
+    core::CellScene knownCellScene() const;
     PointTableModel& points() { return *m_points; }
 
     // ---- kinematics ----
@@ -123,6 +139,8 @@ signals:
     /// A target was refused before sending; `reason` is one sentence.
     void targetRejected(const QString& reason);
     void embeddedListening(quint16 port);
+    /// embeddedConfig()'s cell (layout and parts) changed: setEmbeddedScene().
+    void embeddedSceneChanged();
     /// An embedded-robot call finished: `error` is empty when it was done, else why not.
     void embeddedRequestFinished(quint64 requestId, const QString& error);
     void errorOccurred(const QString& message);
@@ -132,12 +150,16 @@ private:
     /// it, targetRejected says why).
     void sendJog(const core::JointAngles& anglesDeg, const Eigen::Vector3d& speedsDegPerS,
                  const std::optional<std::string>& unreachable);
+    /// Runs `task` in the embedded robot's thread and queues its answer ("" = done) back as
+    /// embeddedRequestFinished; returns the request id, 0 without an embedded robot.
+    quint64 postToEmbedded(std::function<std::string(sim::VirtualRobotServer&)> task);
     void startEmbeddedServer();
     void stopEmbeddedServer();
 
     link::RobotLink m_link;
     link::MotionControl m_motion{m_link};
     link::ReplayDriver m_replay{m_motion};
+    CellMonitor m_cell{m_link};
     core::DeltaKinematics m_kinematics;
     PointTableModel* m_points = nullptr;
     /// The robot's own pose becomes the last target (and the last one it took): on connect,
@@ -154,6 +176,7 @@ private:
     sim::VirtualRobotServer* m_embedded = nullptr; ///< lives in m_simThread
     quint16 m_embeddedPort = 0;
     sim::SimConfig m_embeddedConfig = sim::SimConfig::labDefaults();
+    QString m_embeddedScene;
     bool m_usingEmbedded = false;
     link::LinkSettings m_embeddedSettings;
     quint64 m_nextEmbeddedRequest = 1;

@@ -4,8 +4,10 @@
 /// on the offscreen platform, in VMs and over remote desktop). It projects the pure scene of
 /// core::RobotSceneBuilder (base, motors, upper arms, parallelogram forearms, effector) with a
 /// core::OrbitCamera and paints it back to front (painter's algorithm on each part's mean
-/// depth), with a translucent ghost of the target pose, the table objects, a bounded trail of
-/// the effector path and, on demand, outlines of a few workspace z slices.
+/// depth), with a translucent ghost of the target pose, the work cell (core::cellView: the
+/// table, bins, the belt with its moving stripes and photo-eye, the parts where the robot
+/// reports them, a held part with the effector, a marker where the robot collided), a bounded
+/// trail of the effector path and, on demand, outlines of a few workspace z slices.
 ///
 /// Mouse: left-drag orbits, right- or middle-drag pans, the wheel zooms, a double click frames
 /// the robot again. It knows no RobotSession: RobotViewWindow feeds it from the link.
@@ -55,7 +57,21 @@ public:
     void setEffectorOn(bool on);
     /// The effector sensor sees an object (the nearest table object is highlighted).
     void setSensor(bool on);
+    /// The parts where the scene starts them (drawn until setCellState() says where they are).
     void setTableObjects(const std::vector<sim::TableObject>& objects);
+    /// The cell's layout (table, bins, belt) [mm]; reframes the view when its lowest surface
+    /// moved.
+    void setCellScene(const core::CellScene& scene);
+    /// The cell's live state: the parts where the robot reports them (a held part is drawn at
+    /// the effector, keeping its offset from it), how far the belt has run, the photo-eye, the
+    /// collision marker.
+    void setCellState(const core::CellLiveState& state);
+    /// How far the belt has run [mm] (its stripes move with it).
+    void setBeltTravel(double mm);
+    /// The photo-eye sees a part.
+    void setPhotoEyeLit(bool lit);
+    /// What the cell looks like now, as drawn (held parts at the effector).
+    core::CellView cellView() const;
 
     const core::RobotScene& scene() const { return m_scene; }
     bool effectorOn() const { return m_effectorOn; }
@@ -115,6 +131,10 @@ private:
     bool m_effectorOn = false;
     bool m_sensor = false;
     std::vector<sim::TableObject> m_objects;
+    core::CellScene m_cellScene;
+    core::CellLiveState m_cellState;
+    /// Held parts' top − the effector when their place was reported (x, y only) [mm].
+    std::vector<Eigen::Vector3d> m_heldOffsets;
 
     struct EnvelopeResult {
         core::DeltaGeometry geometry;
