@@ -1,7 +1,9 @@
 /// deltalab_screenshots: builds the pendant on the embedded robot, puts it in the state of the
 /// user guide's first lab (jogged, three points taught), and writes a PNG of the main window
 /// and of every subwindow, and of the Traffic log and the Virtual robot panel after a Kp is
-/// tuned and a bad mass refused. Run it under Xvfb through scripts/screenshots.sh.
+/// tuned and a bad mass refused; then the Robot view in the table scene (a part carried) and in
+/// the conveyor scene (stopped at its photo-eye), and the Virtual robot's Cell page. Run it under
+/// Xvfb through scripts/screenshots.sh.
 
 #include <clocale>
 #include <cstdio>
@@ -27,6 +29,8 @@
 #include <deltalab/app/point_table_model.h>
 #include <deltalab/app/programming_window.h>
 #include <deltalab/app/robot_session.h>
+#include <deltalab/app/robot_view.h>
+#include <deltalab/app/robot_view_window.h>
 #include <deltalab/app/traffic_log_filter.h>
 #include <deltalab/app/traffic_log_model.h>
 #include <deltalab/app/traffic_log_window.h>
@@ -65,6 +69,19 @@ int main(int argc, char** argv) {
     window.window<deltalab::app::ProgrammingWindow>()->loadFile(
         QStringLiteral("resources/programs/pick_and_place.ls"));
 
+    namespace regs = deltalab::core::regs;
+    QWidget* robotView = window.subWindowOf(window.window<deltalab::app::RobotViewWindow>());
+    bool allSaved = false;
+    // The cell pictures look closer and lower than the default view, at the cell itself.
+    const auto closeUp = [&] {
+        deltalab::app::RobotView& v = window.window<deltalab::app::RobotViewWindow>()->view();
+        deltalab::core::OrbitCamera camera = v.camera();
+        camera.setAngles(30, 22);
+        camera.frame({0, 0, -190}, 250);
+        v.setCamera(camera);
+        v.clearTrail();
+    };
+
     // A short script of what a student does, one step per timer tick, then the pictures.
     using Step = std::function<void()>;
     auto* control = window.window<deltalab::app::ControlWindow>();
@@ -77,34 +94,19 @@ int main(int argc, char** argv) {
              window.subWindowOf(window.window<deltalab::app::MonitorWindow>())->show();
              window.subWindowOf(window.window<deltalab::app::IoWindow>())->show();
          }},
-        {300,
-         [&] {
-             control->spinBox(Mode::Joint, 0)->setValue(20.0);
-         }},
-        {300,
-         [&] {
-             control->spinBox(Mode::Joint, 1)->setValue(35.0);
-         }},
-        {300,
-         [&] {
-             control->spinBox(Mode::Joint, 2)->setValue(50.0);
-         }},
+        {300, [&] { control->spinBox(Mode::Joint, 0)->setValue(20.0); }},
+        {300, [&] { control->spinBox(Mode::Joint, 1)->setValue(35.0); }},
+        {300, [&] { control->spinBox(Mode::Joint, 2)->setValue(50.0); }},
         {300,
          [&] {
              session.points().appendPose(session.lastTarget(), {0, 0, 0});
          }},
-        {300,
-         [&] {
-             control->spinBox(Mode::Joint, 1)->setValue(10.0);
-         }},
+        {300, [&] { control->spinBox(Mode::Joint, 1)->setValue(10.0); }},
         {300,
          [&] {
              session.points().appendPose(session.lastTarget(), {30, 30, 30});
          }},
-        {300,
-         [&] {
-             control->setMode(Mode::World);
-         }},
+        {300, [&] { control->setMode(Mode::World); }},
         {300,
          [&] {
              control->spinBox(Mode::World, 2)->setValue(-260.0);                      // staged…
@@ -117,7 +119,6 @@ int main(int argc, char** argv) {
         {300,
          [&] {
              // A trainee tunes joint 1 (the panel writes the Kp, reads everything back)…
-             namespace regs = deltalab::core::regs;
              virtualRobot.findChild<QTabWidget*>(QStringLiteral("tabs"))->setCurrentIndex(3);
              virtualRobot.editor(regs::kParPid)->setValue(2.5);
              virtualRobot.editor(regs::kParPid + 2)->setValue(30.0);
@@ -160,7 +161,43 @@ int main(int argc, char** argv) {
                                .expandedTo(QSize(640, 460)));
                  ok = save(w, dir + '/' + name.toLower() + QStringLiteral(".png")) && ok;
              }
-             QApplication::exit(ok ? 0 : 1);
+             allSaved = ok;
+             // Lab 2: the table scene, a part picked up and carried towards the bin.
+             session.setEmbeddedScene(QStringLiteral("table"));
+             session.sendWorldTarget({40, -30, -262}, {0, 0, 0});
+             closeUp();
+         }},
+        {1500, [&] { session.link().writeCoil(regs::kCoilEffector, true); }},
+        {500,
+         [&] {
+             session.sendWorldTarget({0, -20, -232}, {0, 0, 0});
+         }},
+        {1500,
+         [&] {
+             allSaved = save(robotView, dir + QStringLiteral("/robot-view-table.png")) && allSaved;
+             // Lab 3: the conveyor, stopped when its photo-eye sees the first part, as
+             // resources/programs/conveyor.ls does, the robot waiting above the eye.
+             session.link().writeCoil(regs::kCoilEffector, false);
+             session.setEmbeddedScene(QStringLiteral("conveyor"));
+             session.sendWorldTarget({30, 30, -245}, {0, 0, 0});
+             closeUp();
+             QObject::connect(&session.link(), &deltalab::link::RobotLink::feedbackReceived,
+                              &window, [&](const deltalab::link::RobotFeedback& f) {
+                                  if (f.digitalInputs[0] && f.digitalOutputs[0]) {
+                                      session.link().writeCoil(regs::kCoilDigitalOutputs, false);
+                                  }
+                              });
+             session.link().writeCoil(regs::kCoilDigitalOutputs, true);
+         }},
+        {3000,
+         [&] {
+             allSaved =
+                 save(robotView, dir + QStringLiteral("/robot-view-conveyor.png")) && allSaved;
+             QWidget* panel = window.subWindowOf(&virtualRobot);
+             auto* tabs = virtualRobot.findChild<QTabWidget*>(QStringLiteral("tabs"));
+             tabs->setCurrentIndex(tabs->count() - 1);
+             allSaved = save(panel, dir + QStringLiteral("/virtual-robot-cell.png")) && allSaved;
+             QApplication::exit(allSaved ? 0 : 1);
          }},
     };
     int at = 0;
