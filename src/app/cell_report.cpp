@@ -23,11 +23,9 @@ std::optional<CellReport> CellReport::decode(const QVector<quint16>& words,
     r.dropped = at(regs::kInputDropped);
     r.missed = at(regs::kInputMissed);
     r.collisions = at(regs::kInputCollisions);
-    r.lastCollision.kind = static_cast<sim::CollisionKind>(at(regs::kInputCollisionKind));
-    r.lastCollision.byPart = at(regs::kInputCollisionByPart) != 0;
-    r.lastCollision.where = point(regs::kInputCollisionPoint);
-    // The registers say what was hit, not how deep: any kind but None was a contact.
-    r.lastCollision.depthMm = r.lastCollision.kind == sim::CollisionKind::None ? 0.0 : 1.0;
+    r.collisionKind = static_cast<core::CollisionKind>(at(regs::kInputCollisionKind));
+    r.collisionByPart = at(regs::kInputCollisionByPart) != 0;
+    r.collisionPoint = point(regs::kInputCollisionPoint);
     r.partCount = at(regs::kInputPartCount);
     r.heldPart = at(regs::kInputHeldPart);
     const int shown = std::min<int>(r.partCount, regs::kCellPartSlots);
@@ -43,7 +41,10 @@ std::optional<CellReport> CellReport::decode(const QVector<quint16>& words,
 }
 
 QString CellReport::collisionReason(const core::CellScene& scene) const {
-    return QString::fromStdString(lastCollision.describe(scene));
+    const std::string bin =
+        scene.bins.size() == 1 ? "bin '" + scene.bins.front().name + "'" : std::string();
+    return QString::fromStdString(
+        core::describeCollision(collisionKind, collisionByPart, collisionPoint.z(), bin));
 }
 
 } // namespace deltalab::app

@@ -118,7 +118,7 @@ void RobotViewWindow::onCellReport(const CellReport& report) {
         live.parts.push_back(shape);
     }
     if (m_session.cell().collided()) {
-        live.collision = report.lastCollision.where;
+        live.collision = report.collisionPoint;
     }
     view().setCellState(live);
 }

@@ -29,8 +29,11 @@ struct CellReport {
     int dropped = 0;
     int missed = 0;
     int collisions = 0;
-    /// The last collision: what it hit, by what, where (bin unknown: the registers do not say).
-    sim::Contact lastCollision;
+    /// The last collision: what it hit, whether the held part hit it (not the effector), and
+    /// the lowest point of what hit [mm]. Which bin, the registers do not say.
+    core::CollisionKind collisionKind = core::CollisionKind::None;
+    bool collisionByPart = false;
+    core::Position collisionPoint = core::Position::Zero();
     int partCount = 0;               ///< parts of the scene, the belt's included
     int heldPart = 0;                ///< number of the part in the gripper, 0 = none
     std::vector<ReportedPart> parts; ///< the first min(partCount, 8)
@@ -39,8 +42,8 @@ struct CellReport {
     /// that block whole.
     static std::optional<CellReport> decode(const QVector<quint16>& words,
                                             core::regs::WordOrder order);
-    /// "effector hit the table at z = -290.0 mm" (bins named from `scene` when it has them);
-    /// "" without a collision.
+    /// "effector hit the table at z = -290.0 mm" (core::describeCollision; a bin is named when
+    /// `scene` has only one); "" without a collision.
     QString collisionReason(const core::CellScene& scene = {}) const;
 };
 
