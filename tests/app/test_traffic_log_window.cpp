@@ -136,10 +136,16 @@ TEST_F(TrafficLogWindowTest, FiltersFindTheRefusedWriteAndCsvHasTheRowsShown) {
 
     // An address keeps the requests that touch it; text is searched in the cells.
     auto* text = child<QLineEdit>(w, "textFilterEdit");
+    // (The work cell's FC04 read of input 100-183 touches those addresses too.)
     QTest::keyClicks(text, QStringLiteral("139-141"));
-    ASSERT_EQ(w.filter().rowCount(), 1);
-    EXPECT_EQ(w.filter().data(w.filter().index(0, 0), TrafficLogModel::AddressRole).toInt(),
-              regs::kParMassPlatform);
+    ASSERT_GE(w.filter().rowCount(), 1);
+    EXPECT_GE(findRow(w.filter(), 16, regs::kParMassPlatform), 0);
+    for (int r = 0; r < w.filter().rowCount(); ++r) {
+        const QModelIndex index = w.filter().index(r, 0);
+        const int first = w.filter().data(index, TrafficLogModel::AddressRole).toInt();
+        const int count = w.filter().data(index, TrafficLogModel::CountRole).toInt();
+        EXPECT_TRUE(first <= 141 && first + count - 1 >= 139) << first << "+" << count;
+    }
     text->clear();
     QTest::keyClicks(text, QStringLiteral("12.500"));
     ASSERT_GE(w.filter().rowCount(), 1);
