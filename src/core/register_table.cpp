@@ -38,6 +38,65 @@ void assign(ModelFaults::StuckSensor& field, double v) {
 using Getter = double (*)(const RobotParameters&);
 using Setter = void (*)(RobotParameters&, double);
 
+std::size_t idx(int i) {
+    return static_cast<std::size_t>(i);
+}
+
+// ---- values kept once per joint: a motor's constant, an arm's mass ----
+
+template <typename P>
+auto& slot(P& p, double MotorParameters::*field, std::size_t k) {
+    return p.motors[k].*field;
+}
+template <typename P>
+auto& slot(P& p, std::array<double, 3> LinkMasses::*field, std::size_t k) {
+    return (p.masses.*field)[k];
+}
+
+template <auto Field, std::size_t K>
+double jointGet(const RobotParameters& p) {
+    return slot(p, Field, K);
+}
+template <auto Field, std::size_t K>
+void jointSet(RobotParameters& p, double v) {
+    slot(p, Field, K) = v;
+}
+/// The every-joint register shows joint 1's value and sets all three.
+template <auto Field>
+void everySet(RobotParameters& p, double v) {
+    for (std::size_t k = 0; k < 3; ++k) {
+        slot(p, Field, k) = v;
+    }
+}
+
+/// The getters and setters of one per-joint value: each joint's, and the every-joint pair.
+struct JointSlots {
+    std::array<std::pair<Getter, Setter>, 3> joint;
+    std::pair<Getter, Setter> every;
+};
+
+template <auto Field>
+JointSlots slots() {
+    return {{{{&jointGet<Field, 0>, &jointSet<Field, 0>},
+              {&jointGet<Field, 1>, &jointSet<Field, 1>},
+              {&jointGet<Field, 2>, &jointSet<Field, 2>}}},
+            {&jointGet<Field, 0>, &everySet<Field>}};
+}
+
+/// A value each joint has its own of, with its every-joint register.
+struct JointValue {
+    std::uint16_t everyJoint; ///< the register that sets all three
+    std::uint16_t firstJoint; ///< joint 1's register; joint k's is `stride` further per joint
+    int stride;
+    const char* name;
+    const char* unit;
+    Limits limits;
+    Page page;
+    int decimals;
+    const char* meaning;
+    JointSlots slots;
+};
+
 /// The fields every row has; the helpers below fill in the rest.
 RegisterInfo row(Table table, std::uint16_t address, Type type, int joint, const char* name,
                  const char* unit, Writer writer, const char* meaning) {
@@ -164,32 +223,59 @@ std::vector<RegisterInfo> buildTable() {
                         set));
         }
     }
-    add(tunable(kParMotorInertia, 0, "J rotor inertia", "kg·m²", Limits::positive(), Page::Motor, 7,
-                "inertia of the motor's rotor (the original UI labels it kg·cm²)",
-                DELTALAB_VALUE(motor.inertia)));
-    add(tunable(kParMotorKm, 0, "Km back-EMF constant", "V·s/rad", Limits::positive(), Page::Motor,
-                4, "motor voltage per motor speed", DELTALAB_VALUE(motor.km)));
-    add(tunable(kParMotorKt, 0, "Kt torque constant", "N·m/A", Limits::positive(), Page::Motor, 4,
-                "motor torque per armature current", DELTALAB_VALUE(motor.kt)));
-    add(tunable(kParMotorL, 0, "L inductance", "H", Limits::positive(), Page::Motor, 6,
-                "winding inductance", DELTALAB_VALUE(motor.inductance)));
-    add(tunable(kParMotorR, 0, "R resistance", "Ω", Limits::positive(), Page::Motor, 3,
-                "winding resistance", DELTALAB_VALUE(motor.resistance)));
-    add(tunable(kParMotorMaxTorque, 0, "Max torque", "N·m", Limits::positive(), Page::Motor, 3,
-                "motor torque limit", DELTALAB_VALUE(motor.maxTorque)));
-    add(tunable(kParMotorVoltage, 0, "Voltage", "V", Limits::positive(), Page::Motor, 2,
-                "nominal supply voltage: the drive saturates at ± this",
-                DELTALAB_VALUE(motor.voltage)));
-    add(tunable(kParMotorFriction, 0, "Bm viscous friction", "N·m/krpm", Limits::atLeast(0),
-                Page::Motor, 5, "viscous friction per motor speed",
-                DELTALAB_VALUE(motor.friction)));
-    add(tunable(kParGearRatio, 0, "Gear ratio", "", Limits::positive(), Page::Motor, 1,
-                "gearbox ratio: motor turns per joint turn", DELTALAB_VALUE(motor.gearRatio)));
-    add(tunable(kParMassUpperArm, 0, "Upper arm (each)", "kg", Limits::atLeast(0), Page::Mass, 3,
-                "mass of each upper arm", DELTALAB_VALUE(masses.upperArm)));
-    add(tunable(kParMassForearm, 0, "Forearm (each)", "kg", Limits::atLeast(0), Page::Mass, 3,
-                "mass of each forearm, half at the knee and half at the wrist",
-                DELTALAB_VALUE(masses.forearm)));
+    // The motors and the arms' masses: one value per joint (each motor its own constants, each
+    // arm its own masses), and for each an every-joint register (the original single motor and
+    // three masses) that sets all three at once.
+    const JointValue jointValues[] = {
+        {kParMotorInertia, motorRegister(1, kParMotorInertia), kParMotorStride, "J rotor inertia",
+         "kg·m²", Limits::positive(), Page::Motor, 7,
+         "inertia of the motor's rotor (the original UI labels it kg·cm²)",
+         slots<&MotorParameters::inertia>()},
+        {kParMotorKm, motorRegister(1, kParMotorKm), kParMotorStride, "Km back-EMF constant",
+         "V·s/rad", Limits::positive(), Page::Motor, 4, "motor voltage per motor speed",
+         slots<&MotorParameters::km>()},
+        {kParMotorKt, motorRegister(1, kParMotorKt), kParMotorStride, "Kt torque constant", "N·m/A",
+         Limits::positive(), Page::Motor, 4, "motor torque per armature current",
+         slots<&MotorParameters::kt>()},
+        {kParMotorL, motorRegister(1, kParMotorL), kParMotorStride, "L inductance", "H",
+         Limits::positive(), Page::Motor, 6, "winding inductance",
+         slots<&MotorParameters::inductance>()},
+        {kParMotorR, motorRegister(1, kParMotorR), kParMotorStride, "R resistance", "Ω",
+         Limits::positive(), Page::Motor, 3, "winding resistance",
+         slots<&MotorParameters::resistance>()},
+        {kParMotorMaxTorque, motorRegister(1, kParMotorMaxTorque), kParMotorStride, "Max torque",
+         "N·m", Limits::positive(), Page::Motor, 3, "motor torque limit",
+         slots<&MotorParameters::maxTorque>()},
+        {kParMotorVoltage, motorRegister(1, kParMotorVoltage), kParMotorStride, "Voltage", "V",
+         Limits::positive(), Page::Motor, 2,
+         "nominal supply voltage: the drive saturates at ± this",
+         slots<&MotorParameters::voltage>()},
+        {kParMotorFriction, motorRegister(1, kParMotorFriction), kParMotorStride,
+         "Bm viscous friction", "N·m/krpm", Limits::atLeast(0), Page::Motor, 5,
+         "viscous friction per motor speed", slots<&MotorParameters::friction>()},
+        {kParGearRatio, motorRegister(1, kParGearRatio), kParMotorStride, "Gear ratio", "",
+         Limits::positive(), Page::Motor, 1, "gearbox ratio: motor turns per joint turn",
+         slots<&MotorParameters::gearRatio>()},
+        {kParMassUpperArm, kParMassUpperArms, 2, "LA upper arm", "kg", Limits::atLeast(0),
+         Page::Mass, 3, "mass of the joint's upper arm", slots<&LinkMasses::upperArm>()},
+        {kParMassForearm, kParMassForearms, 2, "LB forearm", "kg", Limits::atLeast(0), Page::Mass,
+         3, "mass of the joint's forearm, half at its knee and half at the wrist (the platform)",
+         slots<&LinkMasses::forearm>()},
+    };
+    for (const JointValue& v : jointValues) {
+        add(tunable(v.everyJoint, 0, v.name, v.unit, v.limits, Page::None, v.decimals,
+                    v.page == Page::Motor
+                        ? "the same value for the three motors: a write sets every motor's, a "
+                          "read shows motor 1's (each motor's own: holding 210–267)"
+                        : "the same value for the three arms: a write sets every arm's, a read "
+                          "shows arm 1's (each arm's own: holding 270–281)",
+                    v.slots.every.first, v.slots.every.second));
+        for (int k = 0; k < 3; ++k) {
+            add(tunable(at(v.firstJoint, k, v.stride), k + 1, v.name, v.unit, v.limits, v.page,
+                        v.decimals, v.meaning, v.slots.joint[idx(k)].first,
+                        v.slots.joint[idx(k)].second));
+        }
+    }
     add(tunable(kParMassPlatform, 0, "Platform", "kg", Limits::atLeast(0), Page::Mass, 3,
                 "mass of the moving platform with its payload", DELTALAB_VALUE(masses.platform)));
     add(tunable(at(kParGeometry, 0, 2), 0, "f", "mm", Limits::positive(), Page::Geometry, 3,

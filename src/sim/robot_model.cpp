@@ -65,8 +65,8 @@ ParameterCheck RobotModel::setParameters(const RobotParameters& parameters) {
     m_cell.setParameters(m_p);
     // New dimensions put the effector elsewhere at once, moving or not (an instant robot at
     // rest takes no further step that would recompute it).
-    const core::FkResult fk = m_kin.forward(core::JointAngles(
-        jointAngleDeg(m_joints[0]), jointAngleDeg(m_joints[1]), jointAngleDeg(m_joints[2])));
+    const core::FkResult fk =
+        m_kin.forward(core::JointAngles(jointAngleDeg(0), jointAngleDeg(1), jointAngleDeg(2)));
     if (fk.ok()) {
         m_position = fk.position;
     }
@@ -165,7 +165,7 @@ void RobotModel::resetAt(const std::array<double, 3>& anglesDeg) {
         m_target[idx(k)] = a;
         Joint& j = m_joints[idx(k)];
         j = Joint{};
-        j.motorAngle = a * kDegToRad * m_p.motor.gearRatio;
+        j.motorAngle = a * kDegToRad * m_p.motors[idx(k)].gearRatio;
         j.setpoint = a;
         j.measured = a;
     }
@@ -183,8 +183,7 @@ void RobotModel::resetAt(const std::array<double, 3>& anglesDeg) {
 void RobotModel::holdAtRest() {
     // Preload each integrator with the voltage that holds the arm against gravity, so a robot
     // placed at rest stays there instead of sagging while the integrator winds up.
-    const std::array<double, 3> angles = {jointAngleDeg(m_joints[0]), jointAngleDeg(m_joints[1]),
-                                          jointAngleDeg(m_joints[2])};
+    const std::array<double, 3> angles = {jointAngleDeg(0), jointAngleDeg(1), jointAngleDeg(2)};
     const core::FkResult fk = m_kin.forward(core::JointAngles(angles[0], angles[1], angles[2]));
     if (fk.ok()) {
         m_position = fk.position;
@@ -199,17 +198,27 @@ void RobotModel::holdAtRest() {
         j.hasLastError = false;
         // The motor holds against gravity: its torque opposes the gravity torque. The drive's
         // gravity feed-forward supplies it, so the integrator starts empty.
-        m_gravityFeedForwardNm[idx(k)] = -gravity[idx(k)] / m_p.motor.gearRatio;
-        const double holdCurrent = m_gravityFeedForwardNm[idx(k)] / m_p.motor.kt;
-        const double holdVoltage = holdCurrent * m_p.motor.resistance;
+        const MotorParameters& m = m_p.motors[idx(k)];
+        m_gravityFeedForwardNm[idx(k)] = -gravity[idx(k)] / m.gearRatio;
+        const double holdCurrent = m_gravityFeedForwardNm[idx(k)] / m.kt;
+        const double holdVoltage = holdCurrent * m.resistance;
         j.integral = 0;
         j.current = holdCurrent;
         j.voltage = holdVoltage;
     }
 }
 
-double RobotModel::jointAngleDeg(const Joint& j) const {
-    return j.motorAngle / m_p.motor.gearRatio * kRadToDeg;
+double RobotModel::jointAngleDeg(int index) const {
+    return m_joints[idx(index)].motorAngle / m_p.motors[idx(index)].gearRatio * kRadToDeg;
+}
+
+double RobotModel::jointSpeedDegPerS(int index) const {
+    return m_joints[idx(index)].motorSpeed / m_p.motors[idx(index)].gearRatio * kRadToDeg;
+}
+
+double RobotModel::platformLoadKg(double payloadKg) const {
+    const LinkMasses& m = m_p.masses;
+    return m.platform + 0.5 * (m.forearm[0] + m.forearm[1] + m.forearm[2]) + payloadKg;
 }
 
 std::array<double, 3> RobotModel::gravityTorques(const std::array<double, 3>& anglesDeg,
@@ -219,14 +228,15 @@ std::array<double, 3> RobotModel::gravityTorques(const std::array<double, 3>& an
         return torque;
     }
     const double rfM = m_p.geometry.rf * 1e-3;
-    // Upper arm: a rod about its shoulder; half of the forearm sits at the knee.
-    const double arm = (m_p.masses.upperArm * 0.5 + m_p.masses.forearm * 0.5) * kGravity * rfM;
     // Platform (with what it carries) plus the wrist halves of the forearms, through the
     // Jacobian (virtual work): τ = Jᵀ F with ẋ [mm/s] = J θ̇ [deg/s].
-    const double weightN = (m_p.masses.platform + 1.5 * m_p.masses.forearm + payloadKg) * kGravity;
+    const double weightN = platformLoadKg(payloadKg) * kGravity;
     const core::JacobianResult jac =
         m_kin.jacobian(core::JointAngles(anglesDeg[0], anglesDeg[1], anglesDeg[2]));
     for (int k = 0; k < 3; ++k) {
+        // Upper arm k: a rod about its shoulder; half of forearm k sits at its knee.
+        const double arm =
+            (m_p.masses.upperArm[idx(k)] * 0.5 + m_p.masses.forearm[idx(k)] * 0.5) * kGravity * rfM;
         torque[idx(k)] = arm * std::cos(anglesDeg[idx(k)] * kDegToRad);
         if (jac.ok()) {
             m_platformDzDeg[idx(k)] = jac.jacobian(2, k);
@@ -302,7 +312,7 @@ void RobotModel::advanceSetpoint(Joint& j, double target) const {
 
 void RobotModel::control(int index) {
     Joint& j = m_joints[idx(index)];
-    const MotorParameters& m = m_p.motor;
+    const MotorParameters& m = m_p.motors[idx(index)];
     const bool powered = (m_p.driveEnableMask & (1u << static_cast<unsigned>(index))) != 0;
     if (!powered) {
         j.voltage = 0;
@@ -324,7 +334,7 @@ void RobotModel::control(int index) {
     const double motorSpeed = meanSpeed * kDegToRad * m.gearRatio;
     const double motorAccel = j.setpointAccel * kDegToRad * m.gearRatio;
     const double feedForward = m.km * motorSpeed +
-                               m.resistance * totalInertia() * motorAccel / m.kt +
+                               m.resistance * totalInertia(index) * motorAccel / m.kt +
                                m.resistance * m_gravityFeedForwardNm[idx(index)] / m.kt;
     const double newIntegral = j.integral + error * kStepS;
     const double unclamped = g.kp * error + g.ki * newIntegral + g.kd * derivative + feedForward;
@@ -336,25 +346,25 @@ void RobotModel::control(int index) {
     j.voltage = v;
 }
 
-double RobotModel::totalInertia(double payloadKg) const {
-    const MotorParameters& m = m_p.motor;
+double RobotModel::totalInertia(int index, double payloadKg) const {
+    const MotorParameters& m = m_p.motors[idx(index)];
     const double rfM = m_p.geometry.rf * 1e-3;
     // Load inertia about the shoulder: rod upper arm, forearm half at the knee, a third of the
     // platform and the wrist halves at the knee radius (the platform moves about as fast).
-    const double load = (m_p.masses.upperArm / 3.0 + m_p.masses.forearm * 0.5 +
-                         (m_p.masses.platform + 1.5 * m_p.masses.forearm + payloadKg) / 3.0) *
+    const double load = (m_p.masses.upperArm[idx(index)] / 3.0 +
+                         m_p.masses.forearm[idx(index)] * 0.5 + platformLoadKg(payloadKg) / 3.0) *
                         rfM * rfM;
     return m.inertia + load / (m.gearRatio * m.gearRatio);
 }
 
 void RobotModel::integratePlant(const std::array<double, 3>& gravityNm) {
-    const MotorParameters& m = m_p.motor;
     const double h = kStepS / kSubsteps;
-    const double decay = std::exp(-m.resistance * h / m.inductance);
-    const double friction = m.friction / kKrpmToRadPerS;
-    // The plant carries the held part; the drive's feed-forward (control()) does not know it.
-    const double inertia = totalInertia(m_cell.payloadKg());
     for (int k = 0; k < 3; ++k) {
+        const MotorParameters& m = m_p.motors[idx(k)];
+        const double decay = std::exp(-m.resistance * h / m.inductance);
+        const double friction = m.friction / kKrpmToRadPerS;
+        // The plant carries the held part; the drive's feed-forward (control()) does not know it.
+        const double inertia = totalInertia(k, m_cell.payloadKg());
         Joint& j = m_joints[idx(k)];
         const bool powered = (m_p.driveEnableMask & (1u << static_cast<unsigned>(k))) != 0;
         const bool stalled = m_p.faults.stalledJoint == k + 1;
@@ -402,8 +412,9 @@ double RobotModel::nextNoise() {
 }
 
 void RobotModel::measure() {
-    for (Joint& j : m_joints) {
-        j.measured = jointAngleDeg(j);
+    for (int k = 0; k < 3; ++k) {
+        Joint& j = m_joints[idx(k)];
+        j.measured = jointAngleDeg(k);
         if (m_p.faults.encoderNoiseDeg > 0) {
             j.measured += nextNoise();
         }
@@ -413,15 +424,14 @@ void RobotModel::measure() {
 void RobotModel::step() {
     const std::array<Joint, 3> before = m_joints;
     const core::Position beforePosition = m_position;
-    const std::array<double, 3> angles = {jointAngleDeg(m_joints[0]), jointAngleDeg(m_joints[1]),
-                                          jointAngleDeg(m_joints[2])};
+    const std::array<double, 3> angles = {jointAngleDeg(0), jointAngleDeg(1), jointAngleDeg(2)};
     const std::array<double, 3> gravity = gravityTorques(angles, m_cell.payloadKg());
     // The drive's gravity model works from what the encoders say, and knows no payload.
     const std::array<double, 3> sensed = m_p.faults.encoderNoiseDeg > 0 || m_cell.payloadKg() > 0
                                              ? gravityTorques(anglesDeg())
                                              : gravity;
     for (int k = 0; k < 3; ++k) {
-        m_gravityFeedForwardNm[idx(k)] = -sensed[idx(k)] / m_p.motor.gearRatio;
+        m_gravityFeedForwardNm[idx(k)] = -sensed[idx(k)] / m_p.motors[idx(k)].gearRatio;
         advanceSetpoint(m_joints[idx(k)], m_target[idx(k)]);
         control(k);
     }
@@ -436,8 +446,8 @@ void RobotModel::step() {
 
 void RobotModel::stopAtContact(const std::array<Joint, 3>& before,
                                const core::Position& beforePosition) {
-    const core::FkResult fk = m_kin.forward(core::JointAngles(
-        jointAngleDeg(m_joints[0]), jointAngleDeg(m_joints[1]), jointAngleDeg(m_joints[2])));
+    const core::FkResult fk =
+        m_kin.forward(core::JointAngles(jointAngleDeg(0), jointAngleDeg(1), jointAngleDeg(2)));
     if (!fk.ok()) {
         return;
     }
@@ -453,7 +463,7 @@ void RobotModel::stopAtContact(const std::array<Joint, 3>& before,
     // move is never completed; the next accepted target ends the stop.
     m_joints = before;
     for (int k = 0; k < 3; ++k) {
-        m_target[idx(k)] = jointAngleDeg(m_joints[idx(k)]);
+        m_target[idx(k)] = jointAngleDeg(k);
     }
     if (depthBefore <= 0) {
         m_cell.noteCollision(contact);
@@ -480,7 +490,8 @@ void RobotModel::jumpToTarget() {
     const core::Position beforePosition = m_position;
     for (int k = 0; k < 3; ++k) {
         if (m_p.faults.stalledJoint != k + 1) { // a jammed joint stays where it is
-            m_joints[idx(k)].motorAngle = m_target[idx(k)] * kDegToRad * m_p.motor.gearRatio;
+            m_joints[idx(k)].motorAngle =
+                m_target[idx(k)] * kDegToRad * m_p.motors[idx(k)].gearRatio;
         }
     }
     holdAtRest();
@@ -497,8 +508,7 @@ void RobotModel::jumpToTarget() {
 }
 
 void RobotModel::updateOutputsAndReached() {
-    const std::array<double, 3> angles = {jointAngleDeg(m_joints[0]), jointAngleDeg(m_joints[1]),
-                                          jointAngleDeg(m_joints[2])};
+    const std::array<double, 3> angles = {jointAngleDeg(0), jointAngleDeg(1), jointAngleDeg(2)};
     const core::JointAngles a(angles[0], angles[1], angles[2]);
     const core::FkResult fk = m_kin.forward(a);
     if (fk.ok()) {
@@ -509,7 +519,7 @@ void RobotModel::updateOutputsAndReached() {
     bool lagging = false;
     for (int k = 0; k < 3; ++k) {
         const Joint& j = m_joints[idx(k)];
-        const double speed = j.motorSpeed / m_p.motor.gearRatio * kRadToDeg;
+        const double speed = jointSpeedDegPerS(k);
         settled = settled && j.setpoint == m_target[idx(k)] &&
                   std::abs(j.measured - m_target[idx(k)]) <= m_p.motion.toleranceDeg &&
                   std::abs(speed) < m_p.motion.settleSpeedDegPerS;
@@ -544,7 +554,7 @@ void RobotModel::resetScene() {
 bool RobotModel::moving() const {
     for (int k = 0; k < 3; ++k) {
         const Joint& j = m_joints[idx(k)];
-        const double speed = j.motorSpeed / m_p.motor.gearRatio * kRadToDeg;
+        const double speed = jointSpeedDegPerS(k);
         if (j.setpoint != m_target[idx(k)] || std::abs(speed) >= m_p.motion.settleSpeedDegPerS) {
             return true;
         }
@@ -609,13 +619,14 @@ bool RobotModel::digitalInput(int index1) const {
 }
 
 JointState RobotModel::joint(int index0) const {
-    const Joint& j = m_joints[idx(std::clamp(index0, 0, 2))];
+    const int k = std::clamp(index0, 0, 2);
+    const Joint& j = m_joints[idx(k)];
     JointState s;
     s.angleDeg = j.measured;
-    s.trueAngleDeg = jointAngleDeg(j);
-    s.speedDegPerS = j.motorSpeed / m_p.motor.gearRatio * kRadToDeg;
+    s.trueAngleDeg = jointAngleDeg(k);
+    s.speedDegPerS = jointSpeedDegPerS(k);
     s.setpointDeg = j.setpoint;
-    s.targetDeg = m_target[idx(std::clamp(index0, 0, 2))];
+    s.targetDeg = m_target[idx(k)];
     s.voltage = j.voltage;
     s.current = j.current;
     return s;

@@ -108,6 +108,29 @@ public:
         }
     }
 
+    /// `key` as one object for the three joints, or an array of three objects (one per joint):
+    /// `read(object, path, k)` for each joint k (0-based). `one` names the single object in a
+    /// complaint.
+    void perJointObject(const QJsonObject& o, const char* key, const char* one,
+                        const std::function<void(const QJsonObject&, const QString&, int)>& read) {
+        const QJsonValue v = o.value(key);
+        if (v.isArray()) {
+            const QJsonArray a = v.toArray();
+            if (a.size() != 3) {
+                fail(key, QString("expected %1 or an array of 3 of them").arg(one));
+            }
+            for (int k = 0; k < 3 && k < a.size(); ++k) {
+                read(a.at(k).toObject(), QString("%1[%2]").arg(key).arg(k), k);
+            }
+        } else if (v.isObject()) {
+            for (int k = 0; k < 3; ++k) {
+                read(v.toObject(), key, k);
+            }
+        } else if (!v.isUndefined()) {
+            fail(key, "expected an object or an array");
+        }
+    }
+
     QJsonObject object(const QJsonObject& o, const char* key) {
         const QJsonValue v = o.value(key);
         if (!v.isUndefined() && !v.isObject()) {
@@ -337,47 +360,38 @@ void readRobot(Reader& r, const QJsonObject& root, SimConfig* c) {
         }
     }
 
-    const QJsonObject m = r.object(root, "motor");
-    r.checkKeys(m, "motor",
-                {"inertia", "km", "kt", "inductance", "resistance", "maxTorque", "voltage",
-                 "friction", "gearRatio"});
-    r.number(m, "motor", "inertia", &p.motor.inertia);
-    r.number(m, "motor", "km", &p.motor.km);
-    r.number(m, "motor", "kt", &p.motor.kt);
-    r.number(m, "motor", "inductance", &p.motor.inductance);
-    r.number(m, "motor", "resistance", &p.motor.resistance);
-    r.number(m, "motor", "maxTorque", &p.motor.maxTorque);
-    r.number(m, "motor", "voltage", &p.motor.voltage);
-    r.number(m, "motor", "friction", &p.motor.friction);
-    r.number(m, "motor", "gearRatio", &p.motor.gearRatio);
+    // "motor": one object for every joint's motor, or an array of three, one per joint.
+    auto readMotor = [&](const QJsonObject& o, const QString& path, int k) {
+        MotorParameters* motor = &p.motors[idx(k)];
+        r.checkKeys(o, path,
+                    {"inertia", "km", "kt", "inductance", "resistance", "maxTorque", "voltage",
+                     "friction", "gearRatio"});
+        r.number(o, path, "inertia", &motor->inertia);
+        r.number(o, path, "km", &motor->km);
+        r.number(o, path, "kt", &motor->kt);
+        r.number(o, path, "inductance", &motor->inductance);
+        r.number(o, path, "resistance", &motor->resistance);
+        r.number(o, path, "maxTorque", &motor->maxTorque);
+        r.number(o, path, "voltage", &motor->voltage);
+        r.number(o, path, "friction", &motor->friction);
+        r.number(o, path, "gearRatio", &motor->gearRatio);
+    };
+    r.perJointObject(root, "motor", "one motor's object", readMotor);
 
-    auto readGains = [&](const QJsonObject& o, const QString& path, PidGains* gains) {
+    auto readGains = [&](const QJsonObject& o, const QString& path, int k) {
+        PidGains* gains = &p.pid[idx(k)];
         r.checkKeys(o, path, {"kp", "ki", "kd"});
         r.number(o, path, "kp", &gains->kp);
         r.number(o, path, "ki", &gains->ki);
         r.number(o, path, "kd", &gains->kd);
     };
-    const QJsonValue pid = root.value("pid");
-    if (pid.isArray()) {
-        const QJsonArray a = pid.toArray();
-        if (a.size() != 3) {
-            r.fail("pid", "expected {\"kp\",\"ki\",\"kd\"} or an array of 3 of them");
-        }
-        for (int k = 0; k < 3 && k < a.size(); ++k) {
-            readGains(a.at(k).toObject(), QString("pid[%1]").arg(k), &p.pid[idx(k)]);
-        }
-    } else if (pid.isObject()) {
-        PidGains gains = p.pid[0];
-        readGains(pid.toObject(), "pid", &gains);
-        p.pid = {gains, gains, gains};
-    } else if (!pid.isUndefined()) {
-        r.fail("pid", "expected an object or an array");
-    }
+    r.perJointObject(root, "pid", "{\"kp\",\"ki\",\"kd\"}", readGains);
 
     const QJsonObject masses = r.object(root, "masses");
     r.checkKeys(masses, "masses", {"upperArm", "forearm", "platform"});
-    r.number(masses, "masses", "upperArm", &p.masses.upperArm);
-    r.number(masses, "masses", "forearm", &p.masses.forearm);
+    r.perJoint(masses, "masses", "upperArm",
+               [&](int k, double v) { p.masses.upperArm[idx(k)] = v; });
+    r.perJoint(masses, "masses", "forearm", [&](int k, double v) { p.masses.forearm[idx(k)] = v; });
     r.number(masses, "masses", "platform", &p.masses.platform);
 
     const QJsonObject motion = r.object(root, "motion");

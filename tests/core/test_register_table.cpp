@@ -249,14 +249,14 @@ TEST(RegisterTable, ValidationUsesTheRowsRanges) {
     RobotParameters p;
     EXPECT_TRUE(validateParameters(p).ok()) << validateParameters(p).describe();
     EXPECT_EQ(validateParameters(p).describe(), "");
-    p.motor.kt = 0;
-    EXPECT_NE(
-        validateParameters(p).describe().find("Kt torque constant [N·m/A] must be > 0 (got 0)"),
-        std::string::npos)
+    p.motors[1].kt = 0;
+    EXPECT_NE(validateParameters(p).describe().find(
+                  "Kt torque constant, joint 2 [N·m/A] must be > 0 (got 0)"),
+              std::string::npos)
         << validateParameters(p).describe();
     EXPECT_EQ(validateParameters(p).error, ParameterError::OutOfRange);
     ASSERT_NE(validateParameters(p).row, nullptr);
-    EXPECT_EQ(validateParameters(p).row->address, kParMotorKt);
+    EXPECT_EQ(validateParameters(p).row->address, motorRegister(2, kParMotorKt));
     p = RobotParameters{};
     p.driveEnableMask = 9;
     EXPECT_NE(validateParameters(p).describe().find("Drive powered must be 0–7"),

@@ -10,6 +10,7 @@ set(DELTALAB_PYTHON3 /usr/bin/python3)
 
 add_executable(deltalab_sim_model_tests
     test_robot_model.cpp
+    test_robot_motors.cpp
     test_cell.cpp
     test_modbus_protocol.cpp
     test_robot_registers.cpp)

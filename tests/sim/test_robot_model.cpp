@@ -116,10 +116,12 @@ double gravityTorqueFromEnergy(const RobotParameters& p, const std::array<double
     auto energy = [&](std::array<double, 3> a) {
         const auto fk = kin.forward({a[0], a[1], a[2]});
         EXPECT_TRUE(fk.ok());
-        double u = (p.masses.platform + 1.5 * p.masses.forearm) * g * fk.position.z() * 1e-3;
-        for (double t : a) {
-            const double drop = std::sin(t * M_PI / 180.0) * p.geometry.rf * 1e-3; // knee
-            u -= p.masses.upperArm * g * drop / 2 + p.masses.forearm / 2 * g * drop;
+        const auto& la = p.masses.upperArm;
+        const auto& lb = p.masses.forearm;
+        double u = (p.masses.platform + (lb[0] + lb[1] + lb[2]) / 2) * g * fk.position.z() * 1e-3;
+        for (std::size_t j = 0; j < 3; ++j) {
+            const double drop = std::sin(a[j] * M_PI / 180.0) * p.geometry.rf * 1e-3; // knee
+            u -= la[j] * g * drop / 2 + lb[j] / 2 * g * drop;
         }
         return u;
     };
@@ -156,7 +158,8 @@ TEST(RobotModel, HoldingCurrentBalancesGravityFromEnergy) {
     const RobotParameters& p = model.parameters();
     for (int k = 0; k < 3; ++k) {
         const double tau = gravityTorqueFromEnergy(p, {20, 35, 50}, k);
-        const double expectedCurrent = -tau / p.motor.gearRatio / p.motor.kt;
+        const auto& m = p.motors[static_cast<std::size_t>(k)];
+        const double expectedCurrent = -tau / m.gearRatio / m.kt;
         EXPECT_NEAR(model.joint(k).current, expectedCurrent, std::abs(expectedCurrent) * 0.01)
             << "joint " << k + 1;
     }

@@ -250,7 +250,7 @@ TEST(RobotRegisters, ParameterBlockReadsDefaultsAndTakesNewGains) {
     EXPECT_EQ(call(robot, writeFloats(regs::kParGeometry, {-5.f})), (Bytes{0x90, 0x03}));
     EXPECT_EQ(readRegs(robot, 0x04, regs::kInputReason, 1)[0],
               static_cast<std::uint16_t>(regs::RejectReason::BadParameter));
-    EXPECT_DOUBLE_EQ(robot.model().parameters().motor.resistance, 2.3);
+    EXPECT_DOUBLE_EQ(robot.model().parameters().motors[0].resistance, 2.3);
     // Found by fuzz/fuzz_modbus_frames: a settle time of 1.8e28 s overflowed the step count.
     EXPECT_EQ(call(robot, writeFloats(regs::kParSettleTime, {1.8e28f})), (Bytes{0x90, 0x03}));
     EXPECT_EQ(call(robot, writeFloats(regs::kParSettleTime, {61.f})), (Bytes{0x90, 0x03}));
@@ -382,6 +382,64 @@ TEST(RobotRegisters, TheCellBlockShowsThePartsAndCoil11ResetsThem) {
     EXPECT_EQ(cell()[regs::kInputDropped - regs::kInputCell], 0);
     EXPECT_EQ(slot()[6], 1) << "waiting again";
     EXPECT_EQ(readRegs(robot, 0x04, regs::kInputStatus, 1)[0] & regs::kStatusCollision, 0);
+}
+
+// ---- each motor's and arm's own registers ----
+
+TEST(RobotRegisters, EachMotorsConstantsRoundTrip) {
+    RobotRegisters robot;
+    const std::uint16_t kt2 = regs::motorRegister(2, regs::kParMotorKt);
+    EXPECT_EQ(kt2, 234); // 210 + 20 + 4
+    ASSERT_EQ(call(robot, writeFloats(kt2, {0.05f}))[0], 0x10);
+    const auto& p = robot.model().parameters();
+    EXPECT_FLOAT_EQ(static_cast<float>(p.motors[1].kt), 0.05f);
+    EXPECT_DOUBLE_EQ(p.motors[0].kt, 0.115) << "motor 1 untouched";
+    EXPECT_DOUBLE_EQ(p.motors[2].kt, 0.115) << "motor 3 untouched";
+    EXPECT_FLOAT_EQ(floatAt(readRegs(robot, 0x03, kt2, 2), 0), 0.05f);
+    // Motor 3's whole block in one write: J … gear ratio.
+    const std::uint16_t m3 = regs::motorRegister(3, regs::kParMotorInertia);
+    ASSERT_EQ(
+        call(robot, writeFloats(m3, {1e-4f, 0.2f, 0.2f, 1e-3f, 3.f, 2.f, 12.f, 0.001f, 50.f}))[0],
+        0x10);
+    EXPECT_FLOAT_EQ(static_cast<float>(p.motors[2].voltage), 12.f);
+    EXPECT_FLOAT_EQ(static_cast<float>(p.motors[2].gearRatio), 50.f);
+    const auto block = readRegs(robot, 0x03, m3, 18);
+    EXPECT_FLOAT_EQ(floatAt(block, 12), 12.f);
+    // A value out of range is refused whole, as for every parameter.
+    EXPECT_EQ(call(robot, writeFloats(regs::motorRegister(1, regs::kParMotorR), {0.f})),
+              (Bytes{0x90, 0x03}));
+    EXPECT_DOUBLE_EQ(p.motors[0].resistance, 2.3);
+}
+
+TEST(RobotRegisters, TheSharedMotorRegisterSetsEveryMotor) {
+    RobotRegisters robot;
+    ASSERT_EQ(call(robot, writeFloats(regs::kParMotorVoltage, {8.f}))[0], 0x10);
+    for (const auto& m : robot.model().parameters().motors) {
+        EXPECT_FLOAT_EQ(static_cast<float>(m.voltage), 8.f);
+    }
+    ASSERT_EQ(call(robot, writeFloats(regs::motorRegister(1, regs::kParMotorVoltage), {7.f}))[0],
+              0x10);
+    EXPECT_FLOAT_EQ(floatAt(readRegs(robot, 0x03, regs::kParMotorVoltage, 2), 0), 7.f)
+        << "the shared register shows motor 1's";
+    EXPECT_FLOAT_EQ(
+        floatAt(readRegs(robot, 0x03, regs::motorRegister(2, regs::kParMotorVoltage), 2), 0), 8.f);
+}
+
+TEST(RobotRegisters, SevenMassesRoundTrip) {
+    RobotRegisters robot;
+    ASSERT_EQ(
+        call(robot, writeFloats(regs::kParMassUpperArms, {1.f, 2.f, 3.f, 0.4f, 0.5f, 0.6f}))[0],
+        0x10);
+    const auto& m = robot.model().parameters().masses;
+    EXPECT_FLOAT_EQ(static_cast<float>(m.upperArm[1]), 2.f);
+    EXPECT_FLOAT_EQ(static_cast<float>(m.forearm[2]), 0.6f);
+    EXPECT_DOUBLE_EQ(m.platform, 1.0);
+    const auto back = readRegs(robot, 0x03, regs::kParMassUpperArms, 12);
+    EXPECT_FLOAT_EQ(floatAt(back, 4), 3.f);
+    EXPECT_FLOAT_EQ(floatAt(back, 6), 0.4f);
+    ASSERT_EQ(call(robot, writeFloats(regs::kParMassForearm, {1.25f}))[0], 0x10);
+    EXPECT_DOUBLE_EQ(m.forearm[0], 1.25);
+    EXPECT_DOUBLE_EQ(m.forearm[2], 1.25);
 }
 
 } // namespace

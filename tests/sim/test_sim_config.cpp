@@ -60,6 +60,36 @@ TEST(SimConfig, FileOverridesOnlyTheKeysItHas) {
     EXPECT_EQ(c.robot.faults.seed, 7u);
 }
 
+TEST(SimConfig, OneMotorAndOneMassAreEveryJoints) {
+    const auto r = parseSimConfig(R"({"motor": {"kt": 0.2, "voltage": 12},
+                                      "masses": {"upperArm": 1.5, "forearm": 0.5}})",
+                                  "test.json");
+    ASSERT_TRUE(r.ok()) << r.error.toStdString();
+    for (std::size_t k = 0; k < 3; ++k) {
+        EXPECT_DOUBLE_EQ(r.config.robot.motors[k].kt, 0.2) << "motor " << k + 1;
+        EXPECT_DOUBLE_EQ(r.config.robot.motors[k].voltage, 12.0);
+        EXPECT_DOUBLE_EQ(r.config.robot.motors[k].km, 0.115) << "untouched";
+        EXPECT_DOUBLE_EQ(r.config.robot.masses.upperArm[k], 1.5);
+        EXPECT_DOUBLE_EQ(r.config.robot.masses.forearm[k], 0.5);
+    }
+}
+
+TEST(SimConfig, EachMotorAndArmItsOwn) {
+    const auto r = parseSimConfig(R"({"motor": [{}, {"voltage": 6, "gearRatio": 50}, {"kt": 0.1}],
+                                      "masses": {"upperArm": [1, 2, 3], "forearm": [0.4, 0.5, 0.6]}})",
+                                  "test.json");
+    ASSERT_TRUE(r.ok()) << r.error.toStdString();
+    const auto& p = r.config.robot;
+    EXPECT_DOUBLE_EQ(p.motors[0].voltage, 10.0);
+    EXPECT_DOUBLE_EQ(p.motors[1].voltage, 6.0);
+    EXPECT_DOUBLE_EQ(p.motors[1].gearRatio, 50.0);
+    EXPECT_DOUBLE_EQ(p.motors[2].gearRatio, 100.0);
+    EXPECT_DOUBLE_EQ(p.motors[2].kt, 0.1);
+    EXPECT_DOUBLE_EQ(p.masses.upperArm[2], 3.0);
+    EXPECT_DOUBLE_EQ(p.masses.forearm[0], 0.4);
+    EXPECT_DOUBLE_EQ(p.masses.platform, 1.0);
+}
+
 TEST(SimConfig, SceneStartsFromAPresetAndTakesTheFilesChanges) {
     const auto r = parseSimConfig(R"({"scene": {
         "preset": "table", "floor": -500,
@@ -126,6 +156,13 @@ INSTANTIATE_TEST_SUITE_P(
                   "faults.exceptionFraction"},
         BadConfig{"BadStall", R"({"faults": {"stallMotor": 4}})", "faults.stallMotor"},
         BadConfig{"BadPidArray", R"({"pid": [{"kp": 1}]})", "pid"},
+        BadConfig{"BadMotorArray", R"({"motor": [{"kt": 1}, {}]})",
+                  "motor: expected one motor's object or an array of 3 of them"},
+        BadConfig{"MotorKeyTypo", R"({"motor": [{}, {"volts": 6}, {}]})",
+                  "motor[1].volts: unknown key"},
+        BadConfig{"BadMotorValue", R"({"motor": [{}, {"voltage": 0}, {}]})", "Voltage, joint 2"},
+        BadConfig{"BadMassArray", R"({"masses": {"forearm": [1, 2]}})",
+                  "masses.forearm: expected a number or an array of 3 numbers"},
         BadConfig{"NegativeIdleTimeout", R"({"server": {"idleTimeoutMs": -1}})",
                   "server.idleTimeoutMs: expected a whole number from 0 to 86400000"},
         BadConfig{"FractionalIdleTimeout", R"({"server": {"idleTimeoutMs": 1.5}})",

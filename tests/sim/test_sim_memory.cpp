@@ -27,10 +27,10 @@ namespace regs = deltalab::core::regs;
 using namespace deltalab::test;
 using Clock = std::chrono::steady_clock;
 
-/// FC03 of the whole parameter block: a 12-byte request for a 213-byte reply, the most a
-/// request here can ask for, so a non-reading client piles up replies as fast as it can.
+/// FC03 of the parameter block 100–201 (up to the time factor): a 12-byte request for a
+/// 213-byte reply, so a non-reading client piles up replies as fast as it can.
 std::vector<std::uint8_t> parameterReadFrame(std::uint16_t transaction) {
-    const unsigned count = regs::kHoldParametersEnd - regs::kHoldParameters;
+    const unsigned count = regs::kParTimeFactor + 2 - regs::kHoldParameters;
     return {static_cast<std::uint8_t>(transaction >> 8),
             static_cast<std::uint8_t>(transaction & 0xFF),
             0,

@@ -46,8 +46,10 @@ constexpr std::uint16_t kHoldParameters = 100;
 // ---- the virtual robot's parameter block (holding 100…201) ----
 // Floats take two registers (word order as above); a write must cover whole floats.
 // Per-joint groups repeat with the given stride for joints 1, 2, 3.
-constexpr std::uint16_t kParPid = 100;            ///< Kp [V/deg], Ki [V/(deg·s)], Kd [V·s/deg]
-constexpr std::uint16_t kParPidStride = 6;        ///< joint k's gains at kParPid + 6·(k−1)
+constexpr std::uint16_t kParPid = 100;     ///< Kp [V/deg], Ki [V/(deg·s)], Kd [V·s/deg]
+constexpr std::uint16_t kParPidStride = 6; ///< joint k's gains at kParPid + 6·(k−1)
+// 118–140: one value for every motor / arm (a write sets all three; a read shows joint 1's);
+// each motor's and arm's own values are in the per-joint block from kParMotors.
 constexpr std::uint16_t kParMotorInertia = 118;   ///< J rotor inertia [kg·m²]
 constexpr std::uint16_t kParMotorKm = 120;        ///< back-EMF constant [V·s/rad]
 constexpr std::uint16_t kParMotorKt = 122;        ///< torque constant [N·m/A]
@@ -57,8 +59,8 @@ constexpr std::uint16_t kParMotorMaxTorque = 128; ///< motor torque limit [N·m]
 constexpr std::uint16_t kParMotorVoltage = 130;   ///< nominal (supply) voltage [V]
 constexpr std::uint16_t kParMotorFriction = 132;  ///< viscous friction Bm [N·m/krpm]
 constexpr std::uint16_t kParGearRatio = 134;      ///< gearbox ratio (motor turns per joint turn)
-constexpr std::uint16_t kParMassUpperArm = 136;   ///< each upper arm [kg]
-constexpr std::uint16_t kParMassForearm = 138;    ///< each forearm (parallelogram) [kg]
+constexpr std::uint16_t kParMassUpperArm = 136;   ///< every upper arm [kg]
+constexpr std::uint16_t kParMassForearm = 138;    ///< every forearm (parallelogram) [kg]
 constexpr std::uint16_t kParMassPlatform = 140;   ///< platform + payload [kg]
 constexpr std::uint16_t kParGeometry = 142;       ///< f, e, rf, re [mm], float ×4
 constexpr std::uint16_t kParLimits = 150;         ///< min, max [deg] per joint
@@ -80,10 +82,23 @@ constexpr std::uint16_t kParFaultStuckSensor = 195;       ///< uint16 0 off, 1 s
 constexpr std::uint16_t kParFaultEncoderNoise = 196;      ///< float noise amplitude [deg]
 /// float time factor of the simulation: 1 real time, >1 faster, 0 instant. Read-only.
 constexpr std::uint16_t kParTimeFactor = 200;
-/// First of the read-only parameters (faults, time factor).
+/// First of the read-only parameters (faults, time factor: 190–201).
 constexpr std::uint16_t kParReadOnlyBegin = 190;
+/// Each motor's own constants: motor k's from kParMotors + kParMotorStride·(k−1), in the order
+/// of the every-motor registers 118–135 (J, Km, Kt, L, R, max torque, voltage, Bm, gear ratio).
+constexpr std::uint16_t kParMotors = 210;
+constexpr std::uint16_t kParMotorStride = 20;
+/// Each arm's masses [kg], float ×3: upper arms LA1–LA3, forearms LB1–LB3.
+constexpr std::uint16_t kParMassUpperArms = 270;
+constexpr std::uint16_t kParMassForearms = 276;
 /// One past the last parameter register.
-constexpr std::uint16_t kHoldParametersEnd = 202;
+constexpr std::uint16_t kHoldParametersEnd = 282;
+
+/// Joint `joint`'s (1–3) own copy of the every-motor register `everyMotor` (118–135).
+constexpr std::uint16_t motorRegister(int joint, std::uint16_t everyMotor) {
+    return static_cast<std::uint16_t>(kParMotors + kParMotorStride * (joint - 1) +
+                                      (everyMotor - kParMotorInertia));
+}
 
 // ---- coils (FC01 read, FC05/FC15 write) ----
 constexpr std::uint16_t kCoilEffector = 0;     ///< RO[1], RW

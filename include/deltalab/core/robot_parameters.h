@@ -37,11 +37,13 @@ struct PidGains {
     double kd = 0.02; ///< [V·s/deg]
 };
 
-/// Link masses [kg]; the forearm's mass is split between its knee and its wrist.
+/// Link masses [kg], per arm: upper arm k is LAk, forearm k is LBk. A forearm's mass is split
+/// between its knee (joint k's load alone) and its wrist (on the platform, which every joint
+/// carries).
 struct LinkMasses {
-    double upperArm = 1.0; ///< each of the three upper arms [kg]
-    double forearm = 1.0;  ///< each of the three forearms [kg]
-    double platform = 1.0; ///< moving platform with its payload [kg]
+    std::array<double, 3> upperArm{1.0, 1.0, 1.0}; ///< LA1–LA3 [kg]
+    std::array<double, 3> forearm{1.0, 1.0, 1.0};  ///< LB1–LB3 [kg]
+    double platform = 1.0;                         ///< moving platform with its payload [kg]
 };
 
 /// How moves are shaped and when a move counts as reached.
@@ -78,7 +80,8 @@ struct ModelFaults {
 
 struct RobotParameters {
     DeltaGeometry geometry = DeltaGeometry::labRobot();
-    MotorParameters motor;
+    /// Joint k's motor is motors[k − 1]; all three are the lab robot's motor by default.
+    std::array<MotorParameters, 3> motors{};
     std::array<PidGains, 3> pid{};
     LinkMasses masses;
     MotionParameters motion;

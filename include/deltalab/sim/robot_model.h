@@ -139,7 +139,12 @@ private:
         double profileAccel = 0; ///< this move's acceleration limit [deg/s²]
     };
 
-    double jointAngleDeg(const Joint& j) const;
+    /// Joint `index` (0-based) from its motor's shaft, through its own gear [deg], [deg/s].
+    double jointAngleDeg(int index) const;
+    double jointSpeedDegPerS(int index) const;
+    /// What the platform carries: itself, the wrist halves of the three forearms and
+    /// `payloadKg` [kg].
+    double platformLoadKg(double payloadKg) const;
     /// Gravity torque on each joint at these angles [N·m], positive pulling the arm down, with
     /// `payloadKg` [kg] on the platform.
     std::array<double, 3> gravityTorques(const std::array<double, 3>& anglesDeg,
@@ -147,8 +152,9 @@ private:
     void planProfiles();
     void advanceSetpoint(Joint& j, double target) const;
     void control(int index);
-    /// Rotor + load seen at the motor, with `payloadKg` [kg] on the platform [kg·m²].
-    double totalInertia(double payloadKg = 0) const;
+    /// Rotor + load seen at joint `index`'s motor, with `payloadKg` [kg] on the platform
+    /// [kg·m²].
+    double totalInertia(int index, double payloadKg = 0) const;
     /// After a step from `before`: when it took the effector or the held part deeper into the
     /// cell, the step is undone and the robot stops there (a collision).
     void stopAtContact(const std::array<Joint, 3>& before, const core::Position& beforePosition);
