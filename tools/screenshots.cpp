@@ -119,7 +119,8 @@ int main(int argc, char** argv) {
         {300,
          [&] {
              // A trainee tunes joint 1 (the panel writes the Kp, reads everything back)…
-             virtualRobot.findChild<QTabWidget*>(QStringLiteral("tabs"))->setCurrentIndex(3);
+             virtualRobot.findChild<QTabWidget*>(QStringLiteral("tabs"))
+                 ->setCurrentWidget(virtualRobot.findChild<QWidget*>(QStringLiteral("pidPage")));
              virtualRobot.editor(regs::kParPid)->setValue(2.5);
              virtualRobot.editor(regs::kParPid + 2)->setValue(30.0);
              virtualRobot.apply();

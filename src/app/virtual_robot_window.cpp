@@ -111,15 +111,16 @@ VirtualRobotWindow::VirtualRobotWindow(RobotSession& session, QWidget* parent)
     : QWidget(parent)
     , m_session(session)
     , m_ui(setUpForm<::Ui::VirtualRobotWindow>(this)) {
-    const std::pair<regs::Page, QGridLayout*> pages[] = {
-        {regs::Page::Status, m_ui->statusGrid}, {regs::Page::Mass, m_ui->massGrid},
-        {regs::Page::Motor, m_ui->motorGrid},   {regs::Page::Pid, m_ui->pidGrid},
-        {regs::Page::Faults, m_ui->faultsGrid},
+    // Each motor has a tab of its own, as in the original lab's panel.
+    const PageGrid pages[] = {
+        {regs::Page::Status, m_ui->statusGrid, 0}, {regs::Page::Mass, m_ui->massGrid, 0},
+        {regs::Page::Motor, m_ui->motor1Grid, 1},  {regs::Page::Motor, m_ui->motor2Grid, 2},
+        {regs::Page::Motor, m_ui->motor3Grid, 3},  {regs::Page::Pid, m_ui->pidGrid, 0},
+        {regs::Page::Faults, m_ui->faultsGrid, 0},
     };
     std::vector<const regs::RegisterInfo*> shown;
-    for (const auto& [page, grid] : pages) {
-        buildPage(page, grid);
-        const auto rows = regs::rowsOf(page);
+    for (const PageGrid& p : pages) {
+        const auto rows = buildPage(p);
         shown.insert(shown.end(), rows.begin(), rows.end());
     }
     // Reads do not cross a reserved block: a robot without the later ones still shows the rest.
@@ -147,8 +148,14 @@ VirtualRobotWindow::~VirtualRobotWindow() = default;
 
 // ---- the pages, from the register table ----
 
-void VirtualRobotWindow::buildPage(regs::Page page, QGridLayout* grid) {
-    const std::vector<const regs::RegisterInfo*> rows = regs::rowsOf(page);
+std::vector<const regs::RegisterInfo*> VirtualRobotWindow::buildPage(const PageGrid& p) {
+    QGridLayout* grid = p.grid;
+    std::vector<const regs::RegisterInfo*> rows;
+    for (const regs::RegisterInfo* r : regs::rowsOf(p.page)) {
+        if (p.joint == 0 || r->joint == p.joint) {
+            rows.push_back(r);
+        }
+    }
     auto editable = [](const regs::RegisterInfo* r) { return r->writable(regs::Writer::Student); };
     int gridRow = 0;
     // What the robot reports (or an instructor sets) first, then the editors.
@@ -157,9 +164,11 @@ void VirtualRobotWindow::buildPage(regs::Page page, QGridLayout* grid) {
             addReadOnly(grid, gridRow++, *r);
         }
     }
-    const bool perJoint = std::any_of(rows.begin(), rows.end(), [&](const regs::RegisterInfo* r) {
-        return editable(r) && (r->joint != 0 || r->type == regs::Type::Bits);
-    });
+    // One joint's page (a motor's) has one column; the others a column per joint.
+    const bool perJoint =
+        p.joint == 0 && std::any_of(rows.begin(), rows.end(), [&](const regs::RegisterInfo* r) {
+            return editable(r) && (r->joint != 0 || r->type == regs::Type::Bits);
+        });
     if (perJoint) {
         addHeaderRow(grid, gridRow++);
     }
@@ -178,9 +187,10 @@ void VirtualRobotWindow::buildPage(regs::Page page, QGridLayout* grid) {
             addLabels(grid, at, *r);
             ++gridRow;
         }
-        addEditor(grid, at, kValueColumn + std::max(r->joint, 1) - 1, *r);
+        addEditor(grid, at, perJoint ? kValueColumn + std::max(r->joint, 1) - 1 : kValueColumn, *r);
     }
     grid->setColumnStretch(kUnitColumn + 1, 1);
+    return rows;
 }
 
 void VirtualRobotWindow::addEditor(QGridLayout* grid, int row, int column,
@@ -652,7 +662,8 @@ void VirtualRobotWindow::setAvailability(Availability availability, const QStrin
 
 void VirtualRobotWindow::updateControls() {
     const bool available = m_availability == Availability::Available;
-    for (QWidget* page : {m_ui->statusPage, m_ui->massPage, m_ui->motorPage, m_ui->pidPage}) {
+    for (QWidget* page : {m_ui->statusPage, m_ui->massPage, m_ui->motor1Page, m_ui->motor2Page,
+                          m_ui->motor3Page, m_ui->pidPage}) {
         page->setEnabled(available);
     }
     bool anyRefused = false;

@@ -5,6 +5,7 @@
 /// pymodbus peer (original block, or registers that are not ours) it says it is unavailable.
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <vector>
@@ -137,9 +138,12 @@ TEST_F(VirtualRobotWindowTest, ReadsTheSimsDefaultParameters) {
         EXPECT_DOUBLE_EQ(w.editor(base + 2)->value(), g.ki);
         EXPECT_DOUBLE_EQ(w.editor(base + 4)->value(), g.kd);
     }
-    EXPECT_DOUBLE_EQ(w.editor(regs::kParMotorKt)->value(), defaults.motor.kt);
-    EXPECT_DOUBLE_EQ(w.editor(regs::kParMotorInertia)->value(), defaults.motor.inertia);
-    EXPECT_DOUBLE_EQ(w.editor(regs::kParGearRatio)->value(), defaults.motor.gearRatio);
+    EXPECT_DOUBLE_EQ(w.editor(regs::motorRegister(1, regs::kParMotorKt))->value(),
+                     defaults.motors[0].kt);
+    EXPECT_DOUBLE_EQ(w.editor(regs::motorRegister(2, regs::kParMotorInertia))->value(),
+                     defaults.motors[1].inertia);
+    EXPECT_DOUBLE_EQ(w.editor(regs::motorRegister(3, regs::kParGearRatio))->value(),
+                     defaults.motors[2].gearRatio);
     EXPECT_DOUBLE_EQ(w.editor(regs::kParMassPlatform)->value(), defaults.masses.platform);
     EXPECT_DOUBLE_EQ(w.editor(regs::kParAcceleration)->value(),
                      defaults.motion.accelerationDegPerS2[0]);
@@ -152,6 +156,54 @@ TEST_F(VirtualRobotWindowTest, ReadsTheSimsDefaultParameters) {
     // Nothing edited: nothing to apply.
     EXPECT_EQ(w.changedCount(), 0);
     EXPECT_FALSE(child<QPushButton>(w, "applyButton")->isEnabled());
+}
+
+TEST_F(VirtualRobotWindowTest, EachMotorHasItsOwnTabAndMotorTwosVoltageReachesOnlyJointTwo) {
+    ASSERT_TRUE(test::connectFastEmbedded(session));
+    VirtualRobotWindow w(session);
+    w.show();
+    ASSERT_EVENTUALLY(w.availability() == Availability::Available, 5000);
+    auto* tabs = child<QTabWidget>(w, "tabs");
+    ASSERT_NE(tabs, nullptr);
+    QStringList titles;
+    for (int i = 0; i < tabs->count(); ++i) {
+        titles << tabs->tabText(i);
+    }
+    for (int k = 1; k <= 3; ++k) {
+        EXPECT_TRUE(titles.contains(QStringLiteral("Motor %1").arg(k)))
+            << titles.join(", ").toStdString();
+        // The motor's nine constants, and no other motor's.
+        auto* page = w.findChild<QWidget*>(QStringLiteral("motor%1Page").arg(k));
+        ASSERT_NE(page, nullptr);
+        const auto spins = page->findChildren<QDoubleSpinBox*>();
+        EXPECT_EQ(spins.size(), 9) << "motor " << k;
+        for (const QDoubleSpinBox* spin : spins) {
+            const int address = spin->objectName().mid(3).toInt();
+            EXPECT_GE(address, regs::motorRegister(k, regs::kParMotorInertia));
+            EXPECT_LE(address, regs::motorRegister(k, regs::kParGearRatio));
+        }
+        EXPECT_NE(page->findChild<QDoubleSpinBox*>(
+                      QStringLiteral("par%1").arg(regs::motorRegister(k, regs::kParMotorVoltage))),
+                  nullptr);
+    }
+    // The masses: LA1–LA3, LB1–LB3 and the platform.
+    EXPECT_EQ(child<QWidget>(w, "massPage")->findChildren<QDoubleSpinBox*>().size(), 7);
+
+    tabs->setCurrentWidget(child<QWidget>(w, "motor2Page"));
+    type(w.editor(regs::motorRegister(2, regs::kParMotorVoltage)), 6.0);
+    EXPECT_EQ(w.changedCount(), 1);
+    applyAndWait(w);
+    std::array<double, 3> volts{};
+    QMetaObject::invokeMethod(
+        session.embeddedServer(),
+        [&] {
+            const auto& motors = session.embeddedServer()->registers().model().parameters().motors;
+            volts = {motors[0].voltage, motors[1].voltage, motors[2].voltage};
+        },
+        Qt::BlockingQueuedConnection);
+    EXPECT_DOUBLE_EQ(volts[0], 10.0);
+    EXPECT_DOUBLE_EQ(volts[1], 6.0);
+    EXPECT_DOUBLE_EQ(volts[2], 10.0);
 }
 
 TEST_F(VirtualRobotWindowTest, KpAppliedThroughThePanelChangesTheStepResponse) {
@@ -172,7 +224,8 @@ TEST_F(VirtualRobotWindowTest, KpAppliedThroughThePanelChangesTheStepResponse) {
     measureStep(session, &stiff);
     ASSERT_FALSE(HasFatalFailure());
 
-    w.findChild<QTabWidget*>(QStringLiteral("tabs"))->setCurrentIndex(3); // PID
+    w.findChild<QTabWidget*>(QStringLiteral("tabs"))
+        ->setCurrentWidget(w.findChild<QWidget*>(QStringLiteral("pidPage")));
     type(w.editor(regs::kParPid), 1.0);
     applyAndWait(w);
     EXPECT_TRUE(w.statusText().startsWith(QStringLiteral("Applied 1 parameter")))
@@ -210,11 +263,11 @@ TEST_F(VirtualRobotWindowTest, RefusedValueStaysRedWithTheReason) {
 
     QDoubleSpinBox* platform = w.editor(regs::kParMassPlatform);
     type(platform, -2.0);
-    type(w.editor(regs::kParMassForearm), 1.5);
+    type(w.editor(regs::kParMassForearms + 2), 1.5); // LB2
     applyAndWait(w);
 
     // The forearm is accepted, the negative mass refused: the robot kept its value.
-    EXPECT_FLOAT_EQ(static_cast<float>(*w.robotValue(regs::kParMassForearm)), 1.5f);
+    EXPECT_FLOAT_EQ(static_cast<float>(*w.robotValue(regs::kParMassForearms + 2)), 1.5f);
     EXPECT_FLOAT_EQ(static_cast<float>(*w.robotValue(regs::kParMassPlatform)), 1.0f);
     EXPECT_TRUE(w.statusText().contains(QStringLiteral("1 of 2 refused")))
         << w.statusText().toStdString();

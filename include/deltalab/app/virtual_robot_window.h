@@ -3,7 +3,8 @@
 /// VirtualRobotWindow: the virtual robot's lab panel, for the embedded robot or any deltasim,
 /// through the parameter registers (docs/register-map.md) — tabs as in the original lab:
 /// Status (time factor, reached tolerance and settling, default speeds, accelerations, drive
-/// and gravity enable), Mass, Motor, PID (Kp, Ki, Kd per joint), and Faults.
+/// and gravity enable), Mass (LA1–LA3, LB1–LB3, the platform), Motor 1, Motor 2 and Motor 3
+/// (each joint's own motor and gearbox), PID (Kp, Ki, Kd per joint), and Faults.
 ///
 /// The pages are generated from the register table (core/register_table.h): every row of a
 /// page becomes a field — an editor for what a student may write (a spin box for a float,
@@ -130,7 +131,15 @@ private:
         QDoubleSpinBox* spin = nullptr; ///< otherwise
     };
 
-    void buildPage(core::regs::Page page, QGridLayout* grid);
+    /// A page of the register table in a tab's grid; `joint` 1–3 keeps only that joint's rows
+    /// (a motor's tab), 0 all of them.
+    struct PageGrid {
+        core::regs::Page page;
+        QGridLayout* grid;
+        int joint;
+    };
+    /// Builds the fields of a page; returns the rows it shows.
+    std::vector<const core::regs::RegisterInfo*> buildPage(const PageGrid& p);
     void addEditor(QGridLayout* grid, int row, int column, const core::regs::RegisterInfo& info);
     void addReadOnly(QGridLayout* grid, int row, const core::regs::RegisterInfo& info);
     void buildInstructorControls();
