@@ -2,6 +2,89 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="en" sourcelanguage="en">
 <context>
+    <name>ClassroomWindow</name>
+    <message>
+        <source>Classroom</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open roster…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A CSV file of the class&apos;s robots: name,host,port per robot, or host,first port,count; an optional fourth column is the instructor port (or an offset such as +100)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No roster</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sort:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The order of the tiles: the roster&apos;s, or the robots that need you first (faulted, unreachable, held)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Roster order</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Faulted first</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Only idle for more than</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Show only the robots that have not moved for longer than this</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> min</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Select all</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Select every robot shown (again: select none)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The fault Inject sets on the selected robots, through their instructor ports</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Inject</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Set the chosen fault on the selected robots</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Clear faults</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Put every fault of the selected robots back to none (holding 190–197)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>HOLD all</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Stop every robot of the class where it is (coil 10 through each instructor port)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>CommunicationWindow</name>
     <message>
         <source>Communication</source>
@@ -55,6 +138,46 @@
         <source>Disconnected</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>The virtual robot built into DeltaLab: it runs in the pendant on 127.0.0.1 and a free port, so no server is needed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A robot reached over Modbus TCP at the IP address and port below: a lab server (deltasim), a PLC or another Modbus server</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>IP address of the external robot (for example 192.0.2.10, or ::1 for IPv6); no host names</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>TCP port of the external robot: 502 is Modbus&apos;s own port, deltasim listens on 1502 and up</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Modbus unit id (slave address, 0–255) the robot answers to; a lab server&apos;s robots answer 1. DeltaLab&apos;s server answers a wrong id with exception 0B</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>How often the pendant reads the robot&apos;s state [ms]: lower updates the lamps and plots faster and loads the network more</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>How long a request may go unanswered before it counts as lost [ms]; after several in a row the link reconnects</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>How a 32-bit float is split over two 16-bit registers. DeltaLab&apos;s robots use ABCD (high word first); some PLCs use another order, and a wrong one shows as impossible positions</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Connect with the settings above (they are remembered for the next start)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Close the connection to the robot</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>ControlWindow</name>
@@ -103,23 +226,11 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Vel1 [°/s]</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Y [mm]</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Vel2 [°/s]</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Z [mm]</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Vel3 [°/s]</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -159,11 +270,167 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Append the current target to the Position table</source>
+        <source>Keys: Q/A, W/S, E/D jog axis 1, 2, 3 while held (click here first)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Keys: Q/A, W/S, E/D jog axis 1, 2, 3 while held (click here first)</source>
+        <source>α1: angle of motor 1 [°], 0 = upper arm horizontal, positive swings it down</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>−</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Hold to jog α1 down by the jog step every 50 ms; release to stop</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Angle of motor 1 [°]; Enter sends it at once</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>+</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Hold to jog α1 up by the jog step every 50 ms; release to stop</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Speed limit of motor 1 for this move [°/s]; 0 = the robot&apos;s default. Sent with the target (not by a robot with only the original register block)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>α2: angle of motor 2 [°], 0 = upper arm horizontal, positive swings it down</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Hold to jog α2 down by the jog step every 50 ms; release to stop</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Angle of motor 2 [°]; Enter sends it at once</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Hold to jog α2 up by the jog step every 50 ms; release to stop</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Speed limit of motor 2 for this move [°/s]; 0 = the robot&apos;s default. Sent with the target (not by a robot with only the original register block)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>α3: angle of motor 3 [°], 0 = upper arm horizontal, positive swings it down</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Hold to jog α3 down by the jog step every 50 ms; release to stop</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Angle of motor 3 [°]; Enter sends it at once</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Hold to jog α3 up by the jog step every 50 ms; release to stop</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Speed limit of motor 3 for this move [°/s]; 0 = the robot&apos;s default. Sent with the target (not by a robot with only the original register block)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Where the effector is for these angles (forward kinematics) [mm]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>X: effector x in the base frame [mm] (origin at the base centre, z up)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Hold to jog X down by the jog step every 50 ms; release to stop</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Effector x [mm]: stages the target; Move (or Enter) sends it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Hold to jog X up by the jog step every 50 ms; release to stop</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Y: effector y in the base frame [mm] (origin at the base centre, z up)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Hold to jog Y down by the jog step every 50 ms; release to stop</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Effector y [mm]: stages the target; Move (or Enter) sends it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Hold to jog Y up by the jog step every 50 ms; release to stop</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Z: effector z in the base frame [mm] (origin at the base centre, z up)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Hold to jog Z down by the jog step every 50 ms; release to stop</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Effector z [mm]: stages the target; Move (or Enter) sends it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Hold to jog Z up by the jog step every 50 ms; release to stop</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The motor angles the inverse kinematics finds for the staged x, y, z [°], shown before Move sends them</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Move</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Send the staged x, y, z to the robot (Enter in a field does the same); an unreachable pose is refused with the reason</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Target [°]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The target the robot acknowledged, read back from it (holding registers 0–5)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>How far one jog step goes: degrees in Joint mode, millimetres in World mode (a held key or button steps every 50 ms)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Jog speed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Jog speed override [%]: each jog step is this share of the jog step, so 50 % jogs at half the speed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> %</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Append the last target sent to the Position table as the next P[n], with the speeds of the current tab</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -356,6 +623,22 @@
         <source>No robot connected.</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>What the robot reports about itself: coils 0–2 and the status bits of input register 18</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Robot outputs RO[1..8] (coils 0 and 3–9); RO[1] switches the effector (gripper or vacuum). A program sets them with RO[n]=ON/OFF</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Digital outputs DO[1..16] (coils 16–31). A program sets them with DO[n]=ON/OFF</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Digital inputs DI[1..16] (discrete inputs 0–15), read only. On the virtual robot DI[n] is wired back from DO[n] by default (a loopback plug)</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>MainWindow</name>
@@ -466,6 +749,18 @@
         <source>Waiting for the robot…</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>How much of the recording the plots show [s]; the last 60 s are kept whatever is shown</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Forget every recorded sample and start the plots again</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The latest sample: target and actual joint angles θ1 / θ2 / θ3 [°] and joint speeds ω1 / ω2 / ω3 [°/s]</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>QObject</name>
@@ -487,6 +782,17 @@
     </message>
     <message>
         <source>Joint %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>RobotChoice</name>
+    <message>
+        <source>the embedded virtual robot</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the external robot at %1:%2</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -615,6 +921,132 @@
         <source>Apply</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Apply to the embedded robot</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sets these now. The connection faults (drop, delay, exceptions) are fixed when the robot starts.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Faults are read-only over Modbus, so that a pendant cannot switch an exercise off. Set them when the robot starts: deltasim --drop-after N --delay-ms MS --exception-rate F --exception-code C --stall-motor K --encoder-noise DEG --stuck-sensor on|off, or the &quot;faults&quot; section of deltasim --config FILE.json (docs/register-map.md).</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>deltalab::app::ClassroomTile</name>
+    <message>
+        <source>%1 s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 min</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 h %2 min</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Select this robot for Inject and Clear faults</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Click to watch this robot in a read-only pendant</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>connecting</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>connected</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unreachable: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>held</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>moving</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>reached</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>stopped</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>FAULT</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no fault</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>last motion %1 ago</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>deltalab::app::ClassroomWindow</name>
+    <message>
+        <source>Open a roster</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Rosters (*.csv *.txt);;All files (*)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 — %2, observer port %3, instructor port %4. Click to watch it in a read-only pendant</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Watching %1 in a read-only pendant (%2:%3)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot start a pendant to watch %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: %2 robots, each polled every %3 ms</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: sent to %2 robots…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Clear faults</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>HOLD</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: done on %2 robots</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: done on %2, failed on %3 (%4)</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>deltalab::app::CommunicationWindow</name>
@@ -631,15 +1063,39 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>&apos;%1&apos; is not an IPv4 address (for example 192.0.2.10)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>the port must be 1…65535</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Not connected: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is not an IP address (for example 192.0.2.10 or ::1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> to %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 — %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the embedded virtual robot on %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the robot at %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>, at %1.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -662,10 +1118,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Target sent</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Not sent: %1</source>
         <translation type="unfinished"></translation>
     </message>
@@ -675,6 +1127,66 @@
     </message>
     <message>
         <source>Saved the target as %1 (row %2 of Position)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Not sent: the link went down before the robot acknowledged the target (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>α1 — α2 — α3 — (no solution)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Staged, not sent: press Move (or Enter) to send it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sending the target: waiting for the robot to acknowledge it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Target sent: the robot acknowledged it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The robot refused the target: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not read back: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>V%1 [°/s]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>V%1 [°/s], not sent</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Speed limit of motor %1 for this move [°/s]; 0 = the robot&apos;s default. Sent with the target</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This robot has only the original register block, which has no speed registers: it moves at its own speed and this value is not sent (Save as P[n] still stores it)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: jogging is off until it ends</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the red field was not sent (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the staged x, y, z were not sent (Move sends them)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Saved the last target sent as %1 (row %2 of Position): %3</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -862,6 +1374,22 @@ Open them from the Programming and Position windows.</source>
         <source>&lt;b&gt;DeltaLab %1&lt;/b&gt; — a teaching pendant for a delta robot.&lt;br&gt;Jog in Joint and World mode, teach and replay points, write TP-style programs, and drive any robot that speaks the DeltaLab Modbus TCP register map; the virtual robot is built in.&lt;br&gt;&lt;br&gt;Built with Qt %2, running on Qt %3.</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>HOLD</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>HOLD (Esc): stop the robot where it is, and the replay or program that moves it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Robot</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>■ held</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>deltalab::app::MonitorWindow</name>
@@ -965,6 +1493,21 @@ Open them from the Programming and Position windows.</source>
     </message>
     <message>
         <source>Exported the plot to %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>deltalab::app::PointTableModel</name>
+    <message>
+        <source>%1: a point&apos;s name is one line of text, not empty; it keeps its name.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 %2: &quot;%3&quot; is not a number; the cell keeps %4.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 %2: a speed is not negative; the cell keeps %3.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1216,6 +1759,33 @@ Open them from the Programming and Position windows.</source>
         <source>Replay %1</source>
         <translation type="unfinished"></translation>
     </message>
+    <message numerus="yes">
+        <source>; skipped %n empty row(s)</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The last session&apos;s point file %1 is no longer there: the table is empty.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Could not reopen the last session&apos;s point file: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reopened the last session&apos;s point file: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> in the original tool&apos;s format (labels become P[1], P[2], …)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Not sent: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>deltalab::app::ProgrammingWindow</name>
@@ -1401,11 +1971,42 @@ Open them from the Programming and Position windows.</source>
         <source>%1 (modified)</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>note: </source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source> · %n note(s)</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>deltalab::app::RobotSession</name>
     <message>
         <source>Embedded robot: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>HOLD not sent: not connected to a robot</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>HOLD: the robot stops where it is</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>HOLD: this robot has no HOLD coil; its pose was sent as the target</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not connected to a robot</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not connected to a robot (%1)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1566,6 +2167,10 @@ Open them from the Programming and Position windows.</source>
         <source>This robot reports no actual angles (original register map): showing the target</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Show:</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>deltalab::app::TrafficLogModel</name>
@@ -1718,135 +2323,7 @@ Open them from the Programming and Position windows.</source>
 <context>
     <name>deltalab::app::VirtualRobotWindow</name>
     <message>
-        <source>Time factor</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Simulated seconds per real second: 1 real time, more is faster, 0 instant (no dynamics). Read-only: deltasim --speed F or --instant.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>on</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Drive powered</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>drive enable</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Gravity</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>gravity</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1, joint %2</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Drop the connection</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>The robot closes a connection instead of answering request N+1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Reply delay</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Every reply leaves this much later</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Exceptions</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>This share of requests is answered with an exception</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Exception code</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>The exception sent instead of an answer</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Stalled motor</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>A jammed joint does not move</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Stuck sensor</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>The effector sensor ignores the objects on the table</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Encoder noise</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Uniform noise on every measured angle</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Faults are read-only over Modbus (holding 190–196), so that a pendant cannot switch an exercise off. Set them when the robot starts: deltasim --drop-after N --delay-ms MS --exception-rate F --exception-code C --stall-motor K --encoder-noise DEG --stuck-sensor on|off, or the &quot;faults&quot; section of deltasim --config FILE.json (docs/register-map.md).</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>none</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>joint 1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>joint 2</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>joint 3</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>no</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>stuck off</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>stuck on</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Apply to the embedded robot</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Sets these three now. The connection faults (drop, delay, exceptions) are fixed when the robot starts.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Encoder noise ±</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1866,15 +2343,7 @@ Open them from the Programming and Position windows.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Unavailable: this robot has no virtual-robot parameters at holding 100–181 (%1). The panel works with the embedded robot and any deltasim.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>short answer</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Unavailable: holding 118–135 (the motor constants) read as zero, so registers 100… of this robot are not a DeltaLab parameter block.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1891,42 +2360,6 @@ Open them from the Programming and Position windows.</source>
     </message>
     <message>
         <source>— (not reported: %1)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>instant (no dynamics)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>1 (real time)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1 × real time</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>never</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>after %1 requests</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1 ms</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1 ‰ of requests</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>joint %1 jammed</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>± %1 deg</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1973,6 +2406,21 @@ Open them from the Programming and Position windows.</source>
     </message>
     <message>
         <source>Apply</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Unavailable: this robot has no virtual-robot parameters at holding %1–%2 (%3). The panel works with the embedded robot and any deltasim.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Unavailable: the motor constants read as zero, so registers 100… of this robot are not a DeltaLab parameter block.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>main</name>
+    <message>
+        <source>Connecting to %1, the robot of the last session (Communication to change it)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -11,6 +11,9 @@ set(DELTALAB_APP_SOURCES
     cell_monitor.cpp
     cell_panel.cpp
     cell_report.cpp
+    classroom_roster.cpp
+    classroom_tile.cpp
+    classroom_window.cpp
     code_editor.cpp
     communication_window.cpp
     control_window.cpp
@@ -46,7 +49,9 @@ set(DELTALAB_APP_SOURCES
 add_library(deltalab_app ${DELTALAB_APP_SOURCES} ${PROJECT_SOURCE_DIR}/resources/deltalab.qrc)
 add_library(deltalab::app ALIAS deltalab_app)
 deltalab_public_headers(deltalab_app app
-    app_settings.h cell_monitor.h cell_panel.h cell_report.h code_editor.h communication_window.h control_window.h data_locations.h
+    app_settings.h cell_monitor.h cell_panel.h cell_report.h classroom_roster.h
+    classroom_tile.h classroom_window.h code_editor.h communication_window.h control_window.h
+    data_locations.h
     dimensions_window.h file_dialogs.h io_lamp.h io_window.h main_window.h monitor_window.h
     point_table_model.h position_window.h programming_window.h robot_choice.h robot_session.h
     robot_view.h robot_view_window.h status_line.h tp_highlighter.h traffic_entry_ring.h
@@ -72,6 +77,7 @@ install(TARGETS deltalab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 find_package(Qt6 6.4 REQUIRED COMPONENTS LinguistTools)
 set(DELTALAB_APP_FORMS
     ${PROJECT_SOURCE_DIR}/ui/cell_panel.ui
+    ${PROJECT_SOURCE_DIR}/ui/classroom_window.ui
     ${PROJECT_SOURCE_DIR}/ui/communication_window.ui
     ${PROJECT_SOURCE_DIR}/ui/control_window.ui
     ${PROJECT_SOURCE_DIR}/ui/dimensions_window.ui

@@ -1,5 +1,5 @@
 /// deltalab — the pendant GUI (docs/design.md §8): deltalab [--host H --port P | --embedded]
-///                                              [--print-ready]
+///                                              [--classroom ROSTER] [--print-ready]
 /// --help and --version are answered before the GUI exists, so they work without a display
 /// (the man page is made from them at build time).
 
@@ -14,10 +14,13 @@
 #include <QEvent>
 #include <QHostAddress>
 #include <QIcon>
+#include <QMdiSubWindow>
 #include <QSettings>
 #include <QWidget>
 
 #include <deltalab/app/app_settings.h>
+#include <deltalab/app/classroom_roster.h>
+#include <deltalab/app/classroom_window.h>
 #include <deltalab/app/data_locations.h>
 #include <deltalab/app/main_window.h>
 #include <deltalab/app/robot_choice.h>
@@ -51,6 +54,13 @@ struct PendantOptions {
                        "has painted and the robot is connected (for start-up benchmarks and "
                        "install checks).")};
 
+    QCommandLineOption classroom{
+        QStringLiteral("classroom"),
+        QStringLiteral("Open the Classroom dashboard on the robots of this roster (a CSV file: "
+                       "name,host,port per robot, or host,first port,count; see the user "
+                       "guide)."),
+        QStringLiteral("ROSTER")};
+
     QCommandLineOption help{{QStringLiteral("h"), QStringLiteral("help")},
                             QStringLiteral("Print this help and exit (needs no display).")};
     QCommandLineOption version{{QStringLiteral("v"), QStringLiteral("version")},
@@ -63,7 +73,7 @@ struct PendantOptions {
                            "Without options it connects to the robot of the last session's\n"
                            "Connect (Communication window), and on the first start to its own\n"
                            "virtual robot; it reopens the last point file."));
-        parser.addOptions({host, port, embedded, printReady, help, version});
+        parser.addOptions({host, port, embedded, printReady, classroom, help, version});
     }
 };
 
@@ -73,7 +83,8 @@ QString helpText(const QCommandLineParser& parser) {
     const qsizetype firstLineEnd = text.indexOf(QLatin1Char('\n'));
     text.replace(
         0, firstLineEnd,
-        QStringLiteral("Usage: deltalab [--host H [--port P] | --embedded] [--print-ready]"));
+        QStringLiteral("Usage: deltalab [--host H [--port P] | --embedded] [--classroom ROSTER] "
+                       "[--print-ready]"));
     return text;
 }
 
@@ -165,6 +176,16 @@ int main(int argc, char** argv) {
     options.addTo(parser);
     parser.process(app);
 
+    // A bad roster is a bad command line: said before any window opens.
+    std::optional<deltalab::app::RosterResult> roster;
+    if (parser.isSet(options.classroom)) {
+        roster = deltalab::app::loadRoster(parser.value(options.classroom));
+        if (!roster->ok()) {
+            std::fprintf(stderr, "error: %s\n", roster->error.toUtf8().constData());
+            return 2;
+        }
+    }
+
     deltalab::app::RobotSession session;
     std::optional<deltalab::app::RobotChoice> startedOn;
     if (parser.isSet(options.host) && !parser.isSet(options.embedded)) {
@@ -193,6 +214,12 @@ int main(int argc, char** argv) {
                             .arg(startedOn->describe()));
     }
     window.reopenLastPointFile();
+    if (roster) {
+        auto* classroom = window.window<deltalab::app::ClassroomWindow>();
+        classroom->setRoster(roster->robots,
+                             QDir::toNativeSeparators(parser.value(options.classroom)));
+        window.subWindowOf(classroom)->showMaximized();
+    }
     if (parser.isSet(options.printReady)) {
         std::printf("deltalab examples %s\ndeltalab user guide %s\n",
                     QDir::toNativeSeparators(data.examplesDir()).toUtf8().constData(),

@@ -1,6 +1,7 @@
 #include <QHeaderView>
 #include <QTableView>
 
+#include <deltalab/app/classroom_window.h>
 #include <deltalab/app/communication_window.h>
 #include <deltalab/app/control_window.h>
 #include <deltalab/app/dimensions_window.h>
@@ -61,6 +62,7 @@ const std::vector<WindowKind>& windowRegistry() {
         {"IoWindow", &create<IoWindow>, P::Hidden, G::Diagnostics},
         {"TrafficLogWindow", &create<TrafficLogWindow>, P::Hidden, G::Diagnostics},
         {"VirtualRobotWindow", &create<VirtualRobotWindow>, P::Hidden, G::Diagnostics},
+        {"ClassroomWindow", &create<ClassroomWindow>, P::Hidden, G::Instructor},
     };
     return kinds;
 }

@@ -58,17 +58,16 @@ QString exceptionText(int code) {
     return name.isEmpty() ? QStringLiteral("exception %1").arg(code) : name;
 }
 
-/// "exception 02 (illegal data address)".
 /// "04", "0B".
 QString hexCode(int code) {
     return QStringLiteral("%1").arg(code, 2, 16, QLatin1Char('0')).toUpper();
 }
 
-QString exceptionSentence(int code) {
+} // namespace
+
+QString modbusExceptionSentence(int code) {
     return QStringLiteral("exception %1 (%2)").arg(hexCode(code), exceptionText(code));
 }
-
-} // namespace
 
 QString modbusExceptionName(int code) {
     switch (code) {
@@ -784,7 +783,8 @@ QString RobotLinkWorker::describeFailure(const InFlight& f, QModbusReply* reply,
                 .arg(m_settings.unitId)
                 .arg(hexCode(code), exceptionText(code));
         }
-        return QStringLiteral("the robot answered %1 to %2").arg(exceptionSentence(code), what);
+        return QStringLiteral("the robot answered %1 to %2")
+            .arg(modbusExceptionSentence(code), what);
     }
     if (timedOut) {
         const int waitedMs = m_settings.timeoutMs * (m_settings.retries + 1);
@@ -837,7 +837,8 @@ void RobotLinkWorker::handleRequestFailure(const InFlight& f, QModbusReply* repl
         }
         if (exception) {
             // Illegal function or address: no input registers, the original lab robot's map.
-            detectedOriginal(QStringLiteral("no input registers: %1").arg(exceptionSentence(code)));
+            detectedOriginal(
+                QStringLiteral("no input registers: %1").arg(modbusExceptionSentence(code)));
             return;
         }
         break;
@@ -849,7 +850,7 @@ void RobotLinkWorker::handleRequestFailure(const InFlight& f, QModbusReply* repl
                 m_poseReadable = false;
                 announceConnected(QStringLiteral("original register block (%1); holding 0–5 not "
                                                  "readable (%2): the pose it holds is unknown")
-                                      .arg(m_originalWhy, exceptionSentence(code)));
+                                      .arg(m_originalWhy, modbusExceptionSentence(code)));
                 return;
             }
             if (!timedOut) {
@@ -886,7 +887,7 @@ void RobotLinkWorker::handleRequestFailure(const InFlight& f, QModbusReply* repl
             if (trustInputs()) {
                 announceConnected(QStringLiteral("DeltaLab register map; its dimensions are not "
                                                  "readable (%1): its x, y, z are not checked")
-                                      .arg(exceptionSentence(code)));
+                                      .arg(modbusExceptionSentence(code)));
             }
             return;
         }
@@ -922,8 +923,8 @@ void RobotLinkWorker::handleRequestFailure(const InFlight& f, QModbusReply* repl
             return;
         }
         if (exception) {
-            emit coilWritten(f.command->address, f.command->on, false, exceptionSentence(code),
-                             f.command->id);
+            emit coilWritten(f.command->address, f.command->on, false,
+                             modbusExceptionSentence(code), f.command->id);
             return;
         }
         // Unknown whether it landed: sent again before anything issued after it, unless a newer

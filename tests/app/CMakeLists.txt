@@ -1,6 +1,7 @@
 # GUI tests: the real widgets driven with QTest on the offscreen platform (the test main sets
 # QT_QPA_PLATFORM=offscreen when no display is set), against the embedded virtual robot.
 add_executable(deltalab_app_tests
+    test_classroom_window.cpp
     test_communication_window.cpp
     test_control_window.cpp
     test_dimensions_window.cpp

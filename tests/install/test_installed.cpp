@@ -66,7 +66,8 @@ TEST(Installed, PendantHelpWorksWithoutADisplay) {
                                       {QStringLiteral("--help")}, 30000, withoutDisplay());
     EXPECT_EQ(run.code, 0) << run.err.toStdString();
     EXPECT_TRUE(run.out.startsWith(
-        QStringLiteral("Usage: deltalab [--host H [--port P] | --embedded] [--print-ready]\n")))
+        QStringLiteral("Usage: deltalab [--host H [--port P] | --embedded] [--classroom ROSTER] "
+                       "[--print-ready]\n")))
         << run.out.toStdString();
     for (const char* option : {"--host <H>", "--port <P>", "--embedded", "--print-ready"}) {
         EXPECT_TRUE(run.out.contains(QLatin1String(option))) << option;

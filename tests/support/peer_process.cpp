@@ -30,15 +30,31 @@ bool PeerProcess::start(const QString& program, const QStringList& args,
     }
     static const QRegularExpression kListening(
         QStringLiteral("listening on [0-9a-fA-F:.]+:(\\d+)"));
+    waitForOutput(
+        [this](const QString& output) {
+            const auto match = kListening.match(output);
+            if (match.hasMatch()) {
+                m_port = static_cast<quint16>(match.captured(1).toUInt());
+            }
+            return match.hasMatch();
+        },
+        timeout);
+    return m_port != 0;
+}
+
+void PeerProcess::waitForOutput(const std::function<bool(const QString&)>& done,
+                                std::chrono::milliseconds timeout) {
+    m_output += QString::fromLocal8Bit(m_process.readAll());
+    if (done(m_output)) {
+        return;
+    }
     QEventLoop loop;
     QTimer deadline;
     deadline.setSingleShot(true);
     QObject::connect(&deadline, &QTimer::timeout, &loop, &QEventLoop::quit);
     QObject::connect(&m_process, &QProcess::readyRead, &loop, [&] {
         m_output += QString::fromLocal8Bit(m_process.readAll());
-        const auto match = kListening.match(m_output);
-        if (match.hasMatch()) {
-            m_port = static_cast<quint16>(match.captured(1).toUInt());
+        if (done(m_output)) {
             loop.quit();
         }
     });
@@ -46,7 +62,24 @@ bool PeerProcess::start(const QString& program, const QStringList& args,
     deadline.start(static_cast<int>(timeout.count()));
     loop.exec();
     QObject::disconnect(&m_process, nullptr, &loop, nullptr);
-    return m_port != 0;
+}
+
+std::vector<quint16> PeerProcess::waitForPorts(const QString& kind, int count,
+                                               std::chrono::milliseconds timeout) {
+    const QRegularExpression line(
+        QStringLiteral("^deltasim %1 on [0-9a-fA-F:.]+:(\\d+)$").arg(kind),
+        QRegularExpression::MultilineOption);
+    std::vector<quint16> ports;
+    waitForOutput(
+        [&](const QString& output) {
+            ports.clear();
+            for (auto it = line.globalMatch(output); it.hasNext();) {
+                ports.push_back(static_cast<quint16>(it.next().captured(1).toUInt()));
+            }
+            return static_cast<int>(ports.size()) >= count;
+        },
+        timeout);
+    return ports;
 }
 
 void PeerProcess::kill() {

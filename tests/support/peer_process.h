@@ -5,7 +5,9 @@
 /// without sleeping. Children are killed when the helper goes out of scope.
 
 #include <chrono>
+#include <functional>
 #include <optional>
+#include <vector>
 
 #include <QProcess>
 #include <QProcessEnvironment>
@@ -34,6 +36,11 @@ public:
     }
     /// The port from the "listening on" line, 0 before it.
     quint16 port() const { return m_port; }
+    /// Waits (event loop running) until the output holds `count` lines "deltasim KIND on
+    /// ADDR:PORT" (KIND: listening, observer, instructor) and returns their ports in order;
+    /// fewer on timeout or exit.
+    std::vector<quint16> waitForPorts(const QString& kind, int count,
+                                      std::chrono::milliseconds timeout = std::chrono::seconds(15));
     /// SIGKILL and reap.
     void kill();
     bool running() const;
@@ -43,6 +50,11 @@ public:
     QString log();
 
 private:
+    /// Runs the event loop, reading the child's output, until `done(output)` or `timeout`
+    /// or the child's exit.
+    void waitForOutput(const std::function<bool(const QString&)>& done,
+                       std::chrono::milliseconds timeout);
+
     QProcess m_process;
     QString m_output;
     quint16 m_port = 0;

@@ -30,6 +30,7 @@ enum class DefaultPlace {
 enum class MenuGroup {
     Pendant,     ///< jog, teach, connect, describe, program, view
     Diagnostics, ///< what the robot and the wire did, and the virtual robot's panel
+    Instructor,  ///< the class: the Classroom dashboard
 };
 
 /// One kind of subwindow. The shortcut comes from the order: the first ten entries get

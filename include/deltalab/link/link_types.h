@@ -64,6 +64,8 @@ QString attemptReason(const LinkSettings& settings);
 
 /// The Modbus name of an exception code ("illegal data value" for 3); empty for an unknown code.
 QString modbusExceptionName(int code);
+/// "exception 02 (illegal data address)"; "exception 7F (exception 127)" for an unknown code.
+QString modbusExceptionSentence(int code);
 
 /// What the server offers, detected on connect.
 enum class MapSupport {
