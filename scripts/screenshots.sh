@@ -7,12 +7,84 @@
 #                                     openbox window manager at 1280x800 and 1600x1000, the
 #                                     whole screen captured (pendant-WxH.png), with the example
 #                                     point list reopened as the last session's file
-# Both need Xvfb; --openbox also openbox, xdotool and ImageMagick's import.
+#   scripts/screenshots.sh --classroom
+#                                     the Classroom dashboard over a deltasim of 30 robots, a
+#                                     few of them moving, faulted and held: the pendant's
+#                                     first-start window on a 1600x1000 Xvfb screen with openbox
+#                                     (classroom-30.png)
+# All need Xvfb; --openbox and --classroom also openbox, xdotool and ImageMagick's import;
+# --classroom also python3-pymodbus (the instructor's writes).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 mode=${1:-widgets}
 ./scripts/deps.sh
 cmake --preset default >/dev/null
+if [[ $mode == --classroom ]]; then
+    # The Classroom dashboard over a lab of 30 robots: two of them moving, one with a jammed
+    # joint that its student's move makes lag (FAULT), one held from the instructor's desk.
+    cmake --build --preset default -j2 --target deltalab deltasim deltactl
+    work=$(mktemp -d)
+    pids=()
+    cleanup() {
+        for pid in "${pids[@]}"; do kill "$pid" 2>/dev/null || true; done
+        rm -rf "$work"
+    }
+    trap cleanup EXIT
+    ./build/src/sim/deltasim --port 0 --observer-port 0 --instructor-port 0 --robots 30 \
+        >"$work/lab.txt" 2>&1 &
+    pids+=($!)
+    for _ in $(seq 100); do [[ $(grep -c '^deltasim instructor' "$work/lab.txt") == 30 ]] && break; sleep 0.1; done
+    ports() { sed -n "s/^deltasim $1 on 127.0.0.1:\([0-9]*\)$/\1/p" "$work/lab.txt"; }
+    mapfile -t robot < <(ports listening)
+    mapfile -t observer < <(ports observer)
+    mapfile -t instructor < <(ports instructor)
+    names=(Ada Ben Chloé David Emma Finn Grace Hugo Ines Jonas Kim Lea Max Nora Omar Paula Quentin
+           Rosa Sam Tara Uwe Vera Will Xenia Yusuf Zoe Anton Bea Carl Dana)
+    {
+        echo "name,host,port,instructor"
+        for i in $(seq 0 29); do
+            echo "${names[$i]},127.0.0.1,${observer[$i]},${instructor[$i]}"
+        done
+    } >"$work/class.csv"
+    display=55
+    while [[ -e /tmp/.X11-unix/X$display || -e /tmp/.X$display-lock ]]; do display=$((display + 1)); done
+    Xvfb ":$display" -screen 0 1600x1000x24 -nolisten tcp &
+    pids+=($!)
+    for _ in $(seq 50); do [[ -e /tmp/.X11-unix/X$display ]] && break; sleep 0.1; done
+    DISPLAY=":$display" openbox &
+    pids+=($!)
+    mkdir -p "$work/config"
+    XDG_CONFIG_HOME=$work/config DISPLAY=":$display" QT_QPA_PLATFORM=xcb \
+        ./build/src/app/deltalab --embedded --classroom "$work/class.csv" --print-ready \
+        >"$work/out.txt" 2>"$work/err.txt" &
+    pids+=($!)
+    for _ in $(seq 300); do grep -q '^deltalab ready' "$work/out.txt" && break; sleep 0.1; done
+    grep -q '^deltalab ready' "$work/out.txt" || { cat "$work/err.txt"; exit 1; }
+    # The instructor's desk: joint 1 of Finn's robot jammed, then Kim's robot held mid-move.
+    /usr/bin/python3 - "${instructor[5]}" <<'PY'
+import sys
+from pymodbus.client import ModbusTcpClient
+c = ModbusTcpClient("127.0.0.1", port=int(sys.argv[1]), timeout=3)
+c.connect(); c.write_register(194, 1, slave=1); c.close()
+PY
+    ./build/src/cli/deltactl move 60 20 20 --host 127.0.0.1 --port "${robot[5]}" --timeout 1 \
+        >/dev/null 2>&1 || true
+    ./build/src/cli/deltactl move 30 30 30 --host 127.0.0.1 --port "${robot[2]}" >/dev/null
+    ./build/src/cli/deltactl move 80 80 80 --host 127.0.0.1 --port "${robot[10]}" --timeout 1 \
+        >/dev/null 2>&1 &
+    sleep 0.5
+    /usr/bin/python3 - "${instructor[10]}" <<'PY'
+import sys
+from pymodbus.client import ModbusTcpClient
+c = ModbusTcpClient("127.0.0.1", port=int(sys.argv[1]), timeout=3)
+c.connect(); c.write_coil(10, True, slave=1); c.close()
+PY
+    ./build/src/cli/deltactl move 10 50 25 --host 127.0.0.1 --port "${robot[20]}" >/dev/null &
+    sleep 1.2
+    DISPLAY=":$display" import -window root docs/screenshots/classroom-30.png
+    echo "wrote docs/screenshots/classroom-30.png"
+    exit 0
+fi
 if [[ $mode != --openbox ]]; then
     cmake --build --preset default -j2 --target deltalab_screenshots
     xvfb-run -a -s "-screen 0 1400x900x24" ./build/tools/deltalab_screenshots docs/screenshots

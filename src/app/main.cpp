@@ -14,7 +14,6 @@
 #include <QEvent>
 #include <QHostAddress>
 #include <QIcon>
-#include <QMdiSubWindow>
 #include <QSettings>
 #include <QWidget>
 
@@ -218,7 +217,10 @@ int main(int argc, char** argv) {
         auto* classroom = window.window<deltalab::app::ClassroomWindow>();
         classroom->setRoster(roster->robots,
                              QDir::toNativeSeparators(parser.value(options.classroom)));
-        window.subWindowOf(classroom)->showMaximized();
+        // Queued: after the first arrangement, which the window queues for itself.
+        QMetaObject::invokeMethod(
+            &window, [&window, classroom] { window.showMaximizedAlone(classroom); },
+            Qt::QueuedConnection);
     }
     if (parser.isSet(options.printReady)) {
         std::printf("deltalab examples %s\ndeltalab user guide %s\n",

@@ -300,6 +300,13 @@ void MainWindow::resizeEvent(QResizeEvent* event) {
     }
 }
 
+void MainWindow::showMaximizedAlone(const QWidget* content) {
+    if (QMdiSubWindow* w = subWindowOf(content)) {
+        m_defaultRects.clear();
+        w->showMaximized();
+    }
+}
+
 void MainWindow::reflowIfDefault() {
     m_reflowQueued = false;
     const bool untouched =

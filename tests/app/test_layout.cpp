@@ -20,6 +20,7 @@
 #include <gtest/gtest.h>
 
 #include <deltalab/app/app_settings.h>
+#include <deltalab/app/classroom_window.h>
 #include <deltalab/app/communication_window.h>
 #include <deltalab/app/control_window.h>
 #include <deltalab/app/main_window.h>
@@ -144,6 +145,28 @@ TEST(Layout, TheDefaultArrangementFollowsTheMainWindowUntilArrangedByHand) {
     runEventRounds(kSettleRounds);
     EXPECT_EQ(position->geometry(), QRect(700, 100, 500, 400));
     EXPECT_EQ(control->geometry(), controlBefore);
+}
+
+TEST(Layout, AWindowShownMaximizedAloneStaysWhenTheMainWindowIsResized) {
+    RobotSession session;
+    MainWindow window(session);
+    window.resize(1280, 800);
+    window.show();
+    runEventRounds(kSettleRounds); // the first start's own layout is applied
+    window.resetLayout();
+    auto* classroom = window.window<ClassroomWindow>();
+    QMdiSubWindow* sub = window.subWindowOf(classroom);
+    EXPECT_FALSE(sub->isVisible()) << "hidden in the default arrangement";
+    window.showMaximizedAlone(classroom); // deltalab --classroom
+    runEventRounds(kSettleRounds);
+    EXPECT_TRUE(sub->isVisible() && sub->isMaximized());
+    // A window manager maximises the pendant: the arrangement does not re-flow over it.
+    window.resize(1600, 1000);
+    auto* area = window.findChild<QMdiArea*>();
+    ASSERT_EVENTUALLY(area->viewport()->width() > 1500, 5000);
+    runEventRounds(kSettleRounds);
+    EXPECT_TRUE(sub->isVisible() && sub->isMaximized());
+    EXPECT_EQ(sub->width(), area->viewport()->width());
 }
 
 TEST(Layout, TheFirstStartFitsTheScreen) {

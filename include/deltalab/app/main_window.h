@@ -70,6 +70,11 @@ public:
     }
     /// The MDI subwindow holding `content`, or nullptr.
     QMdiSubWindow* subWindowOf(const QWidget* content) const;
+    /// Shows `content`'s subwindow maximized, and keeps the arrangement as it is from then on
+    /// (it no longer follows the main window's size), as after the user arranged it by hand:
+    /// `deltalab --classroom` opens with the Classroom window filling the pendant. Call it once
+    /// the window is shown and its first arrangement made (queued after the constructor).
+    void showMaximizedAlone(const QWidget* content);
     /// At start: the Position window reopens the last session's point file; the status bar
     /// says what happened (PositionWindow::reopenLastFile).
     void reopenLastPointFile();
