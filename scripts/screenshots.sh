@@ -19,17 +19,43 @@ cd "$(dirname "$0")/.."
 mode=${1:-widgets}
 ./scripts/deps.sh
 cmake --preset default >/dev/null
+if [[ $mode != --openbox && $mode != --classroom ]]; then
+    cmake --build --preset default -j2 --target deltalab_screenshots
+    xvfb-run -a -s "-screen 0 1400x900x24" ./build/tools/deltalab_screenshots docs/screenshots
+    exit 0
+fi
+
+work=$(mktemp -d)
+pids=()
+cleanup() {
+    for pid in "${pids[@]}"; do kill "$pid" 2>/dev/null || true; done
+    rm -rf "$work"
+}
+trap cleanup EXIT
+# startX WxH: an Xvfb screen of that size on a display number nobody else uses, with openbox;
+# sets $display.
+display=55
+startX() {
+    while [[ -e /tmp/.X11-unix/X$display || -e /tmp/.X$display-lock ]]; do display=$((display + 1)); done
+    Xvfb ":$display" -screen 0 "$1x24" -nolisten tcp &
+    pids+=($!)
+    for _ in $(seq 50); do [[ -e /tmp/.X11-unix/X$display ]] && break; sleep 0.1; done
+    DISPLAY=":$display" openbox &
+    pids+=($!)
+}
 if [[ $mode == --classroom ]]; then
     # The Classroom dashboard over a lab of 30 robots: two of them moving, one with a jammed
     # joint that its student's move makes lag (FAULT), one held from the instructor's desk.
     cmake --build --preset default -j2 --target deltalab deltasim deltactl
-    work=$(mktemp -d)
-    pids=()
-    cleanup() {
-        for pid in "${pids[@]}"; do kill "$pid" 2>/dev/null || true; done
-        rm -rf "$work"
+    # instructorWrite PORT CALL: one pymodbus write (CALL on the client c) to an instructor port.
+    instructorWrite() {
+        /usr/bin/python3 - "$1" "$2" <<'PY'
+import sys
+from pymodbus.client import ModbusTcpClient
+c = ModbusTcpClient("127.0.0.1", port=int(sys.argv[1]), timeout=3)
+c.connect(); eval(sys.argv[2]); c.close()
+PY
     }
-    trap cleanup EXIT
     ./build/src/sim/deltasim --port 0 --observer-port 0 --instructor-port 0 --robots 30 \
         >"$work/lab.txt" 2>&1 &
     pids+=($!)
@@ -46,13 +72,7 @@ if [[ $mode == --classroom ]]; then
             echo "${names[$i]},127.0.0.1,${observer[$i]},${instructor[$i]}"
         done
     } >"$work/class.csv"
-    display=55
-    while [[ -e /tmp/.X11-unix/X$display || -e /tmp/.X$display-lock ]]; do display=$((display + 1)); done
-    Xvfb ":$display" -screen 0 1600x1000x24 -nolisten tcp &
-    pids+=($!)
-    for _ in $(seq 50); do [[ -e /tmp/.X11-unix/X$display ]] && break; sleep 0.1; done
-    DISPLAY=":$display" openbox &
-    pids+=($!)
+    startX 1600x1000
     mkdir -p "$work/config"
     XDG_CONFIG_HOME=$work/config DISPLAY=":$display" QT_QPA_PLATFORM=xcb \
         ./build/src/app/deltalab --embedded --classroom "$work/class.csv" --print-ready \
@@ -61,48 +81,23 @@ if [[ $mode == --classroom ]]; then
     for _ in $(seq 300); do grep -q '^deltalab ready' "$work/out.txt" && break; sleep 0.1; done
     grep -q '^deltalab ready' "$work/out.txt" || { cat "$work/err.txt"; exit 1; }
     # The instructor's desk: joint 1 of Finn's robot jammed, then Kim's robot held mid-move.
-    /usr/bin/python3 - "${instructor[5]}" <<'PY'
-import sys
-from pymodbus.client import ModbusTcpClient
-c = ModbusTcpClient("127.0.0.1", port=int(sys.argv[1]), timeout=3)
-c.connect(); c.write_register(194, 1, slave=1); c.close()
-PY
+    instructorWrite "${instructor[5]}" "c.write_register(194, 1, slave=1)" # stall motor 1
     ./build/src/cli/deltactl move 60 20 20 --host 127.0.0.1 --port "${robot[5]}" --timeout 1 \
         >/dev/null 2>&1 || true
     ./build/src/cli/deltactl move 30 30 30 --host 127.0.0.1 --port "${robot[2]}" >/dev/null
     ./build/src/cli/deltactl move 80 80 80 --host 127.0.0.1 --port "${robot[10]}" --timeout 1 \
         >/dev/null 2>&1 &
+    pids+=($!)
     sleep 0.5
-    /usr/bin/python3 - "${instructor[10]}" <<'PY'
-import sys
-from pymodbus.client import ModbusTcpClient
-c = ModbusTcpClient("127.0.0.1", port=int(sys.argv[1]), timeout=3)
-c.connect(); c.write_coil(10, True, slave=1); c.close()
-PY
+    instructorWrite "${instructor[10]}" "c.write_coil(10, True, slave=1)" # HOLD
     ./build/src/cli/deltactl move 10 50 25 --host 127.0.0.1 --port "${robot[20]}" >/dev/null &
+    pids+=($!)
     sleep 1.2
     DISPLAY=":$display" import -window root docs/screenshots/classroom-30.png
     echo "wrote docs/screenshots/classroom-30.png"
     exit 0
 fi
-if [[ $mode != --openbox ]]; then
-    cmake --build --preset default -j2 --target deltalab_screenshots
-    xvfb-run -a -s "-screen 0 1400x900x24" ./build/tools/deltalab_screenshots docs/screenshots
-    exit 0
-fi
-
 cmake --build --preset default -j2 --target deltalab
-work=$(mktemp -d)
-pids=()
-cleanup() {
-    for pid in "${pids[@]}"; do kill "$pid" 2>/dev/null || true; done
-    rm -rf "$work"
-}
-trap cleanup EXIT
-
-# One X server at a time, on a display number nobody else uses.
-display=55
-while [[ -e /tmp/.X11-unix/X$display || -e /tmp/.X$display-lock ]]; do display=$((display + 1)); done
 for size in 1280x800 1600x1000; do
     home=$work/$size
     mkdir -p "$home/config/DeltaLab"
@@ -111,11 +106,7 @@ for size in 1280x800 1600x1000; do
     cp resources/programs/thesis_points.csv "$home/Documents/lab1.csv"
     printf '[position]\nlastFile=%s\n' "$home/Documents/lab1.csv" \
         >"$home/config/DeltaLab/DeltaLab.conf"
-    Xvfb ":$display" -screen 0 "${size}x24" -nolisten tcp &
-    pids+=($!)
-    for _ in $(seq 50); do [[ -e /tmp/.X11-unix/X$display ]] && break; sleep 0.1; done
-    DISPLAY=":$display" openbox &
-    pids+=($!)
+    startX "$size"
     sleep 1
     HOME=$home XDG_CONFIG_HOME=$home/config DISPLAY=":$display" QT_QPA_PLATFORM=xcb \
         ./build/src/app/deltalab --print-ready >"$work/out-$size.txt" 2>"$work/err-$size.txt" &
@@ -131,6 +122,5 @@ for size in 1280x800 1600x1000; do
     kill "$pendant"
     for pid in "${pids[@]}"; do kill "$pid" 2>/dev/null || true; done
     pids=()
-    display=$((display + 1))
     sleep 1
 done

@@ -115,13 +115,21 @@ TEST(Layout, NoScrollBarLoopAtAnyPointCountOrScreenSize) {
     }
 }
 
-TEST(Layout, TheDefaultArrangementFollowsTheMainWindowUntilArrangedByHand) {
+/// A pendant shown at 1280x800 after its first start's layout, in the default arrangement.
+struct DefaultArrangement {
     RobotSession session;
-    MainWindow window(session);
-    window.resize(1280, 800);
-    window.show();
-    runEventRounds(kSettleRounds); // the first start's own layout is applied
-    window.resetLayout();
+    MainWindow window{session};
+    DefaultArrangement() {
+        window.resize(1280, 800);
+        window.show();
+        runEventRounds(kSettleRounds); // the first start's own layout is applied
+        window.resetLayout();
+    }
+};
+
+TEST(Layout, TheDefaultArrangementFollowsTheMainWindowUntilArrangedByHand) {
+    DefaultArrangement pendant;
+    MainWindow& window = pendant.window;
     QMdiSubWindow* control = window.subWindowOf(window.window<ControlWindow>());
     QMdiSubWindow* position = window.subWindowOf(window.window<PositionWindow>());
     auto* area = window.findChild<QMdiArea*>();
@@ -148,12 +156,8 @@ TEST(Layout, TheDefaultArrangementFollowsTheMainWindowUntilArrangedByHand) {
 }
 
 TEST(Layout, AWindowShownMaximizedAloneStaysWhenTheMainWindowIsResized) {
-    RobotSession session;
-    MainWindow window(session);
-    window.resize(1280, 800);
-    window.show();
-    runEventRounds(kSettleRounds); // the first start's own layout is applied
-    window.resetLayout();
+    DefaultArrangement pendant;
+    MainWindow& window = pendant.window;
     auto* classroom = window.window<ClassroomWindow>();
     QMdiSubWindow* sub = window.subWindowOf(classroom);
     EXPECT_FALSE(sub->isVisible()) << "hidden in the default arrangement";
