@@ -37,6 +37,15 @@ void assign(ModelFaults::StuckSensor& field, double v) {
 
 using Getter = double (*)(const RobotParameters&);
 using Setter = void (*)(RobotParameters&, double);
+using JointFields = std::array<std::pair<Getter, Setter>, 3>;
+
+/// Joint k's getter and setter of `p.array[k] member`, k = 0, 1, 2 (`member` may be empty).
+// clang-format off
+#define DELTALAB_PER_JOINT(array, member)                                                          \
+    JointFields{{{DELTALAB_VALUE(array[0] member)},                                                \
+                 {DELTALAB_VALUE(array[1] member)},                                                \
+                 {DELTALAB_VALUE(array[2] member)}}}
+// clang-format on
 
 std::size_t idx(int i) {
     return static_cast<std::size_t>(i);
@@ -71,7 +80,7 @@ void everySet(RobotParameters& p, double v) {
 
 /// The getters and setters of one per-joint value: each joint's, and the every-joint pair.
 struct JointSlots {
-    std::array<std::pair<Getter, Setter>, 3> joint;
+    JointFields joint;
     std::pair<Getter, Setter> every;
 };
 
@@ -100,17 +109,8 @@ struct JointValue {
 /// The fields every row has; the helpers below fill in the rest.
 RegisterInfo row(Table table, std::uint16_t address, Type type, int joint, const char* name,
                  const char* unit, Writer writer, const char* meaning) {
-    RegisterInfo r;
-    r.table = table;
-    r.address = address;
-    r.type = type;
-    r.joint = joint;
-    r.name = name;
-    r.unit = unit;
-    r.writer = writer;
-    r.defaultValue = kNoDefault;
-    r.meaning = meaning;
-    return r;
+    // RegisterInfo's fields in their order, up to the meaning; the rest keep their defaults.
+    return {table, address, type, 1, joint, name, unit, writer, Limits{}, kNoDefault, meaning};
 }
 
 /// A register that is part of a command (the move block): written by the student, served by
@@ -178,6 +178,15 @@ std::vector<RegisterInfo> buildTable() {
     using T = Table;
     std::vector<RegisterInfo> rows;
     auto add = [&rows](const RegisterInfo& r) { rows.push_back(r); };
+    // A float row per joint, joint k's at base + k·stride.
+    auto addPerJoint = [&add](std::uint16_t base, int stride, const char* name, const char* unit,
+                              Limits limits, Page page, int decimals, const char* meaning,
+                              const JointFields& fields) {
+        for (int k = 0; k < 3; ++k) {
+            add(tunable(at(base, k, stride), k + 1, name, unit, limits, page, decimals, meaning,
+                        fields[idx(k)].first, fields[idx(k)].second));
+        }
+    };
 
     // ---- holding: the move block 0–13 ----
     const char* const targetName[] = {"θ1 target", "θ2 target", "θ3 target"};
@@ -210,14 +219,11 @@ std::vector<RegisterInfo> buildTable() {
         {"Ki", "V/(deg·s)", 3, "integral gain of the joint's position loop"},
         {"Kd", "V·s/deg", 4, "derivative gain of the joint's position loop"},
     };
-    const std::pair<Getter, Setter> gainFields[3][3] = {
-        {{DELTALAB_VALUE(pid[0].kp)}, {DELTALAB_VALUE(pid[0].ki)}, {DELTALAB_VALUE(pid[0].kd)}},
-        {{DELTALAB_VALUE(pid[1].kp)}, {DELTALAB_VALUE(pid[1].ki)}, {DELTALAB_VALUE(pid[1].kd)}},
-        {{DELTALAB_VALUE(pid[2].kp)}, {DELTALAB_VALUE(pid[2].ki)}, {DELTALAB_VALUE(pid[2].kd)}},
-    };
+    const JointFields gainFields[3] = {DELTALAB_PER_JOINT(pid, .kp), DELTALAB_PER_JOINT(pid, .ki),
+                                       DELTALAB_PER_JOINT(pid, .kd)};
     for (int k = 0; k < 3; ++k) {
         for (int g = 0; g < 3; ++g) {
-            const auto& [get, set] = gainFields[k][g];
+            const auto& [get, set] = gainFields[g][idx(k)];
             add(tunable(at(kParPid, k * 3 + g, 2), k + 1, gains[g].name, gains[g].unit,
                         Limits::atLeast(0), Page::Pid, gains[g].decimals, gains[g].meaning, get,
                         set));
@@ -270,11 +276,8 @@ std::vector<RegisterInfo> buildTable() {
                         : "the same value for the three arms: a write sets every arm's, a read "
                           "shows arm 1's (each arm's own: holding 270–281)",
                     v.slots.every.first, v.slots.every.second));
-        for (int k = 0; k < 3; ++k) {
-            add(tunable(at(v.firstJoint, k, v.stride), k + 1, v.name, v.unit, v.limits, v.page,
-                        v.decimals, v.meaning, v.slots.joint[idx(k)].first,
-                        v.slots.joint[idx(k)].second));
-        }
+        addPerJoint(v.firstJoint, v.stride, v.name, v.unit, v.limits, v.page, v.decimals, v.meaning,
+                    v.slots.joint);
     }
     add(tunable(kParMassPlatform, 0, "Platform", "kg", Limits::atLeast(0), Page::Mass, 3,
                 "mass of the moving platform with its payload", DELTALAB_VALUE(masses.platform)));
@@ -286,19 +289,16 @@ std::vector<RegisterInfo> buildTable() {
                 "upper-arm length", DELTALAB_VALUE(geometry.rf)));
     add(tunable(at(kParGeometry, 3, 2), 0, "re", "mm", Limits::positive(), Page::Geometry, 3,
                 "forearm length", DELTALAB_VALUE(geometry.re)));
-    const std::pair<Getter, Setter> limitFields[3][2] = {
-        {{DELTALAB_VALUE(geometry.limits[0].minDeg)}, {DELTALAB_VALUE(geometry.limits[0].maxDeg)}},
-        {{DELTALAB_VALUE(geometry.limits[1].minDeg)}, {DELTALAB_VALUE(geometry.limits[1].maxDeg)}},
-        {{DELTALAB_VALUE(geometry.limits[2].minDeg)}, {DELTALAB_VALUE(geometry.limits[2].maxDeg)}},
-    };
+    const JointFields limitMin = DELTALAB_PER_JOINT(geometry.limits, .minDeg);
+    const JointFields limitMax = DELTALAB_PER_JOINT(geometry.limits, .maxDeg);
     for (int k = 0; k < 3; ++k) {
         add(tunable(at(kParLimits, k, kParLimitsStride), k + 1, "min", "deg",
                     Limits::between(-180, 180), Page::Geometry, 3,
-                    "lower limit of the joint (below the max)", limitFields[k][0].first,
-                    limitFields[k][0].second));
+                    "lower limit of the joint (below the max)", limitMin[idx(k)].first,
+                    limitMin[idx(k)].second));
         add(tunable(at(kParLimits, k, kParLimitsStride) + 2, k + 1, "max", "deg",
                     Limits::between(-180, 180), Page::Geometry, 3, "upper limit of the joint",
-                    limitFields[k][1].first, limitFields[k][1].second));
+                    limitMax[idx(k)].first, limitMax[idx(k)].second));
     }
     add(tunable(kParTolerance, 0, "Reached tolerance", "deg", Limits::positive(), Page::Status, 3,
                 "every joint this close to its target counts as reached",
@@ -308,26 +308,12 @@ std::vector<RegisterInfo> buildTable() {
                 DELTALAB_VALUE(motion.settleSpeedDegPerS)));
     add(tunable(kParSettleTime, 0, "Settle time", "s", Limits::between(0, 60), Page::Status, 3,
                 "…for this long", DELTALAB_VALUE(motion.settleTimeS)));
-    const std::pair<Getter, Setter> speedFields[3] = {
-        {DELTALAB_VALUE(motion.defaultSpeedDegPerS[0])},
-        {DELTALAB_VALUE(motion.defaultSpeedDegPerS[1])},
-        {DELTALAB_VALUE(motion.defaultSpeedDegPerS[2])},
-    };
-    for (int k = 0; k < 3; ++k) {
-        add(tunable(at(kParDefaultSpeed, k, 2), k + 1, "Default speed", "deg/s", Limits::positive(),
-                    Page::Status, 2, "joint speed of a move sent with speed 0 (holding 6–11)",
-                    speedFields[k].first, speedFields[k].second));
-    }
-    const std::pair<Getter, Setter> accelFields[3] = {
-        {DELTALAB_VALUE(motion.accelerationDegPerS2[0])},
-        {DELTALAB_VALUE(motion.accelerationDegPerS2[1])},
-        {DELTALAB_VALUE(motion.accelerationDegPerS2[2])},
-    };
-    for (int k = 0; k < 3; ++k) {
-        add(tunable(at(kParAcceleration, k, 2), k + 1, "Acceleration", "deg/s²", Limits::positive(),
-                    Page::Status, 1, "acceleration limit of the move profile", accelFields[k].first,
-                    accelFields[k].second));
-    }
+    addPerJoint(kParDefaultSpeed, 2, "Default speed", "deg/s", Limits::positive(), Page::Status, 2,
+                "joint speed of a move sent with speed 0 (holding 6–11)",
+                DELTALAB_PER_JOINT(motion.defaultSpeedDegPerS, ));
+    addPerJoint(kParAcceleration, 2, "Acceleration", "deg/s²", Limits::positive(), Page::Status, 1,
+                "acceleration limit of the move profile",
+                DELTALAB_PER_JOINT(motion.accelerationDegPerS2, ));
     add(parameter(kParDriveEnable, Type::Bits, 0, "Drive powered", "", Writer::Anyone,
                   Limits::between(0, 7), Page::Status, 0,
                   "bit k−1 = joint k's drive powered; an unpowered arm falls",
@@ -340,29 +326,36 @@ std::vector<RegisterInfo> buildTable() {
     // Faults: the instructor's. deltasim's flags and config file set them, and so does a write
     // on the instructor port; on the robot's port they are read-only, so that a trainee's
     // pendant cannot switch an exercise off.
-    auto transport = [](std::uint16_t address, const char* name, const char* unit, Limits limits,
-                        double defaultValue, const char* meaning) {
+    // The connection's faults, kept by the server rather than the model.
+    struct TransportFault {
+        std::uint16_t address;
+        const char* name;
+        const char* unit;
+        Limits limits;
+        double defaultValue;
+        const char* meaning;
+        const char* zeroMeans; ///< what 0 means, if it is not a number (nullptr: a number)
+    };
+    const TransportFault transportFaults[] = {
+        {kParFaultDropAfter, "Drop the connection", "requests", Limits::between(0, 65535), 0,
+         "the robot closes a connection instead of answering request N+1", "never"},
+        {kParFaultDelayMs, "Reply delay", "ms", Limits::between(0, 60000), 0,
+         "every reply leaves this much later", nullptr},
+        {kParFaultExceptionPermille, "Exceptions", "‰", Limits::between(0, 1000), 0,
+         "this share of requests is answered with an exception", "none"},
+        {kParFaultExceptionCode, "Exception code", "", Limits::between(1, 255), 4,
+         "the exception sent instead of an answer", nullptr},
+    };
+    for (const TransportFault& f : transportFaults) {
         RegisterInfo r =
-            reading(T::HoldingRegisters, address, Type::UInt16, 1, 0, name, unit, meaning);
+            reading(T::HoldingRegisters, f.address, Type::UInt16, 1, 0, f.name, f.unit, f.meaning);
         r.writer = Writer::Instructor;
-        r.limits = limits;
-        r.defaultValue = defaultValue;
+        r.limits = f.limits;
+        r.defaultValue = f.defaultValue;
         r.page = Page::Faults;
         r.decimals = 0;
-        return r;
-    };
-    add(withChoices(transport(kParFaultDropAfter, "Drop the connection", "requests",
-                              Limits::between(0, 65535), 0,
-                              "the robot closes a connection instead of answering request N+1"),
-                    nullptr, "never"));
-    add(transport(kParFaultDelayMs, "Reply delay", "ms", Limits::between(0, 60000), 0,
-                  "every reply leaves this much later"));
-    add(withChoices(transport(kParFaultExceptionPermille, "Exceptions", "‰",
-                              Limits::between(0, 1000), 0,
-                              "this share of requests is answered with an exception"),
-                    nullptr, "none"));
-    add(transport(kParFaultExceptionCode, "Exception code", "", Limits::between(1, 255), 4,
-                  "the exception sent instead of an answer"));
+        add(withChoices(r, nullptr, f.zeroMeans));
+    }
     add(withChoices(parameter(kParFaultStalledMotor, Type::UInt16, 0, "Stalled motor", "",
                               Writer::Instructor, Limits::between(0, 3), Page::Faults, 0,
                               "a jammed joint does not move", DELTALAB_VALUE(faults.stalledJoint)),
@@ -513,6 +506,7 @@ std::vector<RegisterInfo> buildTable() {
     return rows;
 }
 
+#undef DELTALAB_PER_JOINT
 #undef DELTALAB_VALUE
 
 const char* tableKey(Table table) {

@@ -35,6 +35,16 @@ bool inRange(std::uint16_t address, std::size_t count, unsigned begin, unsigned 
     return address >= begin && address + count <= end;
 }
 
+/// `count` words of `image` from its word `first` (the request's address less the image's
+/// base), into `out`; the caller has checked the span.
+template <std::size_t N>
+ExceptionCode servedFrom(const std::array<std::uint16_t, N>& image, std::size_t first,
+                         std::uint16_t count, std::vector<std::uint16_t>* out) {
+    out->assign(image.begin() + static_cast<std::ptrdiff_t>(first),
+                image.begin() + static_cast<std::ptrdiff_t>(first + count));
+    return ExceptionCode::None;
+}
+
 } // namespace
 
 RobotRegisters::RobotRegisters(const RobotParameters& parameters, regs::WordOrder order)
@@ -136,11 +146,7 @@ ExceptionCode RobotRegisters::readHoldingRegisters(std::uint16_t address, std::u
         return ExceptionCode::None;
     }
     if (inRange(address, count, regs::kHoldParameters, regs::kHoldParametersEnd)) {
-        const auto image = parameterImage();
-        const std::size_t first = address - regs::kHoldParameters;
-        out->assign(image.begin() + static_cast<std::ptrdiff_t>(first),
-                    image.begin() + static_cast<std::ptrdiff_t>(first + count));
-        return ExceptionCode::None;
+        return servedFrom(parameterImage(), address - regs::kHoldParameters, count, out);
     }
     return ExceptionCode::IllegalDataAddress;
 }
@@ -148,11 +154,7 @@ ExceptionCode RobotRegisters::readHoldingRegisters(std::uint16_t address, std::u
 ExceptionCode RobotRegisters::readInputRegisters(std::uint16_t address, std::uint16_t count,
                                                  std::vector<std::uint16_t>* out) {
     if (inRange(address, count, regs::kInputCell, regs::kInputCellEnd)) {
-        const auto image = cellImage();
-        const std::size_t first = address - regs::kInputCell;
-        out->assign(image.begin() + static_cast<std::ptrdiff_t>(first),
-                    image.begin() + static_cast<std::ptrdiff_t>(first + count));
-        return ExceptionCode::None;
+        return servedFrom(cellImage(), address - regs::kInputCell, count, out);
     }
     if (!inRange(address, count, 0, regs::kInputCount)) {
         return ExceptionCode::IllegalDataAddress;

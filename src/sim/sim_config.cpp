@@ -1,5 +1,6 @@
 #include <cmath>
 #include <functional>
+#include <initializer_list>
 
 #include <QFile>
 #include <QJsonArray>
@@ -53,6 +54,16 @@ public:
             return;
         }
         *out = v.toDouble();
+    }
+
+    /// number() for each key, into the out at the same place (as many outs as keys).
+    void numbers(const QJsonObject& o, const QString& path, std::initializer_list<const char*> keys,
+                 std::initializer_list<double*> outs) {
+        Q_ASSERT(keys.size() == outs.size());
+        auto out = outs.begin();
+        for (const char* key : keys) {
+            number(o, path, key, *out++);
+        }
     }
 
     void integer(const QJsonObject& o, const QString& path, const char* key, int* out, int lo,
@@ -215,12 +226,8 @@ void readParts(Reader& r, const QJsonValue& value, const QString& path,
                 r.fail(at + "." + key, "missing");
             }
         }
-        r.number(o, at, "x", &t.x);
-        r.number(o, at, "y", &t.y);
-        r.number(o, at, "z", &t.z);
-        r.number(o, at, "radius", &t.radius);
-        r.number(o, at, "height", &t.height);
-        r.number(o, at, "mass", &t.massKg);
+        r.numbers(o, at, {"x", "y", "z", "radius", "height", "mass"},
+                  {&t.x, &t.y, &t.z, &t.radius, &t.height, &t.massKg});
         out->push_back(t);
     }
 }
@@ -270,11 +277,9 @@ void readScene(Reader& r, const QJsonObject& root, RobotParameters* p) {
     if (o.contains("table")) {
         const QJsonObject t = presentOrNone(r, o, "table", &s.table.present);
         r.checkKeys(t, "scene.table", {"xMin", "xMax", "yMin", "yMax", "top"});
-        r.number(t, "scene.table", "xMin", &s.table.xMinMm);
-        r.number(t, "scene.table", "xMax", &s.table.xMaxMm);
-        r.number(t, "scene.table", "yMin", &s.table.yMinMm);
-        r.number(t, "scene.table", "yMax", &s.table.yMaxMm);
-        r.number(t, "scene.table", "top", &s.table.topZMm);
+        r.numbers(
+            t, "scene.table", {"xMin", "xMax", "yMin", "yMax", "top"},
+            {&s.table.xMinMm, &s.table.xMaxMm, &s.table.yMinMm, &s.table.yMaxMm, &s.table.topZMm});
     }
     if (o.contains("bins")) {
         if (!o.value("bins").isArray()) {
@@ -288,13 +293,9 @@ void readScene(Reader& r, const QJsonObject& root, RobotParameters* p) {
             r.checkKeys(b, at, {"name", "x", "y", "width", "depth", "floor", "rim", "wall"});
             core::CellBin bin;
             bin.name = b.value("name").toString(QString("bin %1").arg(i + 1)).toStdString();
-            r.number(b, at, "x", &bin.xMm);
-            r.number(b, at, "y", &bin.yMm);
-            r.number(b, at, "width", &bin.widthMm);
-            r.number(b, at, "depth", &bin.depthMm);
-            r.number(b, at, "floor", &bin.floorZMm);
-            r.number(b, at, "rim", &bin.rimZMm);
-            r.number(b, at, "wall", &bin.wallMm);
+            r.numbers(b, at, {"x", "y", "width", "depth", "floor", "rim", "wall"},
+                      {&bin.xMm, &bin.yMm, &bin.widthMm, &bin.depthMm, &bin.floorZMm, &bin.rimZMm,
+                       &bin.wallMm});
             s.bins.push_back(bin);
         }
     }
