@@ -76,19 +76,10 @@ install(TARGETS deltalab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # `cmake --build build --target update_translations` refreshes it from the sources and forms.
 find_package(Qt6 6.4 REQUIRED COMPONENTS LinguistTools)
 set(DELTALAB_APP_FORMS
-    ${PROJECT_SOURCE_DIR}/ui/cell_panel.ui
-    ${PROJECT_SOURCE_DIR}/ui/classroom_window.ui
-    ${PROJECT_SOURCE_DIR}/ui/communication_window.ui
-    ${PROJECT_SOURCE_DIR}/ui/control_window.ui
-    ${PROJECT_SOURCE_DIR}/ui/dimensions_window.ui
-    ${PROJECT_SOURCE_DIR}/ui/io_window.ui
-    ${PROJECT_SOURCE_DIR}/ui/main_window.ui
-    ${PROJECT_SOURCE_DIR}/ui/monitor_window.ui
-    ${PROJECT_SOURCE_DIR}/ui/position_window.ui
-    ${PROJECT_SOURCE_DIR}/ui/programming_window.ui
-    ${PROJECT_SOURCE_DIR}/ui/robot_view_window.ui
-    ${PROJECT_SOURCE_DIR}/ui/traffic_log_window.ui
-    ${PROJECT_SOURCE_DIR}/ui/virtual_robot_window.ui)
+    cell_panel.ui classroom_window.ui communication_window.ui control_window.ui
+    dimensions_window.ui io_window.ui main_window.ui monitor_window.ui position_window.ui
+    programming_window.ui robot_view_window.ui traffic_log_window.ui virtual_robot_window.ui)
+list(TRANSFORM DELTALAB_APP_FORMS PREPEND ${PROJECT_SOURCE_DIR}/ui/)
 set(DELTALAB_TS_FILES ${PROJECT_SOURCE_DIR}/translations/deltalab_en.ts)
 set_source_files_properties(${DELTALAB_TS_FILES}
     PROPERTIES OUTPUT_LOCATION ${DELTALAB_BUILD_TRANSLATIONS_DIR})
