@@ -6,6 +6,7 @@
 #include <array>
 
 #include <QAbstractButton>
+#include <QDir>
 #include <QLabel>
 #include <QStringList>
 #include <QTest>
@@ -17,6 +18,13 @@ namespace deltalab::test {
 
 /// Starts the session's embedded robot `timeFactor` times faster than real time and waits
 /// until the link is connected; false on timeout.
+/// resources/programs of the source tree, from the test data folder's absolute path (__FILE__
+/// is relative when the compiler launcher rewrites paths, as ccache's base_dir does).
+inline QString programsDir() {
+    return QDir(QStringLiteral(DELTALAB_TEST_DATA_DIR "/../../../resources/programs"))
+        .absolutePath();
+}
+
 inline bool connectFastEmbedded(app::RobotSession& session, double timeFactor = 20.0) {
     sim::SimConfig config = sim::SimConfig::labDefaults();
     config.timeFactor = timeFactor;

@@ -27,13 +27,6 @@ namespace {
 
 using core::tp::RunState;
 
-/// resources/programs of the source tree, from the test data folder's absolute path (__FILE__
-/// is relative when the compiler launcher rewrites paths, as ccache's base_dir does).
-QString programsDir() {
-    return QDir(QStringLiteral(DELTALAB_TEST_DATA_DIR "/../../../resources/programs"))
-        .absolutePath();
-}
-
 class ProgrammingWindowTest : public ::testing::Test {
 protected:
     void SetUp() override {
@@ -47,7 +40,7 @@ protected:
     }
 
     void open(const QString& name) {
-        openAnswer = QDir(programsDir()).absoluteFilePath(name);
+        openAnswer = QDir(test::programsDir()).absoluteFilePath(name);
         click("openButton");
         ASSERT_EQ(window->currentFile(), QFileInfo(openAnswer).absoluteFilePath())
             << window->statusText().toStdString();

@@ -1,20 +1,26 @@
 /// The work cell in the pendant: what core::cellView lays out, the Robot view drawing the
 /// embedded robot's cell where its registers put the parts, the Virtual robot window's Cell
-/// page (scene, reset, counters) and the Control window explaining a collision.
+/// page (scene, reset, counters), the Control window explaining a collision, and the lab
+/// programs run to END by the Programming window's ProgramDriver on the table and the conveyor.
 
 #include <QComboBox>
+#include <QDir>
 #include <QGroupBox>
 #include <QLabel>
 #include <QPushButton>
+#include <QSignalSpy>
 #include <QTest>
 #include <gtest/gtest.h>
 
+#include <deltalab/app/cell_monitor.h>
 #include <deltalab/app/cell_panel.h>
 #include <deltalab/app/control_window.h>
+#include <deltalab/app/programming_window.h>
 #include <deltalab/app/robot_session.h>
 #include <deltalab/app/robot_view.h>
 #include <deltalab/app/robot_view_window.h>
 #include <deltalab/core/robot_scene.h>
+#include <deltalab/link/program_driver.h>
 #include <deltalab/sim/scene_presets.h>
 
 #include "../support/qt_gtest.h"
@@ -238,6 +244,62 @@ TEST_F(WorkCellTest, TheControlWindowSaysWhatTheRobotHit) {
     ASSERT_TRUE(moveTo(session, {5, -20, -250}));
     EXPECT_TRUE(QTest::qWaitFor([&] { return !status->text().contains("hit the table"); }, 5000));
     EXPECT_FALSE(view.view().cellView().collision);
+}
+
+/// Opens resources/programs/`name` in a Programming window, runs it and waits for the end;
+/// the window's status line then, or why it did not get there.
+QString runLabProgram(RobotSession& session, const QString& name, int timeoutMs) {
+    ProgrammingWindow window(session);
+    const QString file = QDir(test::programsDir()).absoluteFilePath(name);
+    window.setOpenFileChooser(
+        [&](QWidget*, const QString&, const QString&, const QString&) { return file; });
+    window.show();
+    QTest::mouseClick(window.findChild<QPushButton*>(QStringLiteral("openButton")), Qt::LeftButton);
+    if (!window.problemTexts().isEmpty()) {
+        return window.problemTexts().join(QLatin1Char('\n'));
+    }
+    QTest::mouseClick(window.findChild<QPushButton*>(QStringLiteral("runButton")), Qt::LeftButton);
+    using core::tp::RunState;
+    const bool ended = QTest::qWaitFor(
+        [&] {
+            const RunState s = window.driver().runner().state();
+            return s == RunState::Finished || s == RunState::Failed || s == RunState::Aborted;
+        },
+        timeoutMs);
+    return ended ? window.statusText() : QStringLiteral("still running: ") + window.statusText();
+}
+
+/// The counters a second report after the program's end (the cell is read five times a
+/// second): "placed P, dropped D, missed M, collisions C".
+QString countersAfter(RobotSession& session) {
+    QSignalSpy reports(&session.cell(), &CellMonitor::reportChanged);
+    const auto& r = session.cell().report();
+    if (!QTest::qWaitFor([&] { return reports.count() >= 2; }, 5000) || !r) {
+        return QStringLiteral("no report");
+    }
+    return QStringLiteral("placed %1, dropped %2, missed %3, collisions %4")
+        .arg(r->placed)
+        .arg(r->dropped)
+        .arg(r->missed)
+        .arg(r->collisions);
+}
+
+TEST_F(WorkCellTest, ThePendantsProgramDriverPutsTheTablesThreePartsIntoTheBin) {
+    // pick_and_place.ls through the GUI's ProgramDriver, with the real dynamics on a clock
+    // four times real time: what `deltactl run --report` prints, the pendant's counters show.
+    ASSERT_TRUE(connectInScene(session, "table", 4.0));
+    const QString status = runLabProgram(session, QStringLiteral("pick_and_place.ls"), 60000);
+    EXPECT_TRUE(status.startsWith(QStringLiteral("END reached"))) << status.toStdString();
+    EXPECT_EQ(countersAfter(session),
+              QStringLiteral("placed 3, dropped 0, missed 0, collisions 0"));
+}
+
+TEST_F(WorkCellTest, ThePendantsProgramDriverPicksTheConveyorsPartsAndMissesNone) {
+    ASSERT_TRUE(connectInScene(session, "conveyor", 2.0));
+    const QString status = runLabProgram(session, QStringLiteral("conveyor.ls"), 90000);
+    EXPECT_TRUE(status.startsWith(QStringLiteral("END reached"))) << status.toStdString();
+    EXPECT_EQ(countersAfter(session),
+              QStringLiteral("placed 3, dropped 0, missed 0, collisions 0"));
 }
 
 } // namespace
