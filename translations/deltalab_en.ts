@@ -2,6 +2,65 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="en" sourcelanguage="en">
 <context>
+    <name>CellPanel</name>
+    <message>
+        <source>Work cell</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Scene:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The work cell the embedded robot stands in (deltasim --scene for another robot); choosing one starts it afresh</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Every part back where the scene has it, the belt empty, the counters 0 (coil 11)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reset scene</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Parts (input 100–103)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Placed in a bin:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>–</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Dropped:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Missed (off the belt):</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Collisions:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Belt</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Speed:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Part interval:</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>ClassroomWindow</name>
     <message>
         <source>Classroom</source>
@@ -870,18 +929,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Each of the three upper arms and forearms has this mass; the forearm&apos;s is split between its knee and its wrist. Gravity pulls on them when it is enabled (Status).</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Motor</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>The same DC motor and gearbox drive every joint (one set of registers).</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>PID</source>
         <translation type="unfinished"></translation>
     </message>
@@ -931,6 +978,85 @@
     </message>
     <message>
         <source>Faults are read-only over Modbus, so that a pendant cannot switch an exercise off. Set them when the robot starts: deltasim --drop-after N --delay-ms MS --exception-rate F --exception-code C --stall-motor K --encoder-noise DEG --stuck-sensor on|off, or the &quot;faults&quot; section of deltasim --config FILE.json (docs/register-map.md).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Each arm has its own upper arm (LA) and forearm (LB); a forearm&apos;s is split between its knee and its wrist. Gravity pulls on them when it is enabled (Status).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Motor 1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The DC motor and gearbox of joint 1. Each joint has its own: make one weaker and watch its joint lag in Monitor.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Motor 2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The DC motor and gearbox of joint 2. Each joint has its own: make one weaker and watch its joint lag in Monitor.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Motor 3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The DC motor and gearbox of joint 3. Each joint has its own: make one weaker and watch its joint lag in Monitor.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>deltalab::app::CellPanel</name>
+    <message>
+        <source>default (one part)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Scene reset: every part is back where the scene has it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Scene not reset: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The robot is in the new scene</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Scene not changed: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This robot has no work cell (map version 3)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Scene %1 is used when the embedded robot starts</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>default</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 mm/s while DO[%2] is on</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 s of running, %2 parts in all; photo-eye on DI[%3]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The work cell the embedded robot stands in; choosing one starts it afresh</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>An external robot&apos;s scene is its own (deltasim --scene)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1187,6 +1313,14 @@
     </message>
     <message>
         <source>Saved the last target sent as %1 (row %2 of Position): %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Stopped by a collision (reading what it hit…)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Stopped by a collision: %1. The next target that does not go deeper moves the robot again</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -2068,6 +2202,10 @@ Open them from the Programming and Position windows.</source>
         <source>orthographic</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>collision</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>deltalab::app::RobotViewWindow</name>
@@ -2414,6 +2552,10 @@ Open them from the Programming and Position windows.</source>
     </message>
     <message>
         <source>Unavailable: the motor constants read as zero, so registers 100… of this robot are not a DeltaLab parameter block.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cell</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
