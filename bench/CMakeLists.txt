@@ -1,5 +1,6 @@
 # One folder per benchmark binary (bench/<name>/CMakeLists.txt); bench/support holds what
 # they share.
+add_subdirectory(classroom)
 add_subdirectory(kinematics)
 add_subdirectory(lab)
 add_subdirectory(link)

@@ -64,6 +64,8 @@ public:
     const TileState& state(int robot) const { return m_states.at(static_cast<std::size_t>(robot)); }
     /// The status line's text.
     QString statusText() const;
+    /// The watch over the roster's robots (for a measurement to count its readings).
+    const link::LabWatch& watch() const { return m_watch; }
 
     void setWatchLauncher(WatchLauncher launcher) { m_launcher = std::move(launcher); }
     void setFileChooser(FileChooser chooser) { m_chooseFile = std::move(chooser); }
