@@ -51,6 +51,7 @@
 #include <deltalab/link/lab_watch.h>
 
 #include "../support/event_loop_wait.h"
+#include "../support/fixed_run.h"
 #include "peer_process.h"
 
 namespace {
@@ -58,6 +59,13 @@ namespace {
 namespace regs = deltalab::core::regs;
 using deltalab::app::ClassroomTile;
 using deltalab::app::ClassroomWindow;
+using deltalab::bench::cpuSeconds;
+using deltalab::bench::intIn;
+using deltalab::bench::loadAverage;
+using deltalab::bench::Option;
+using deltalab::bench::parseCounts;
+using deltalab::bench::parseOptions;
+using deltalab::bench::takeRunOption;
 using deltalab::link::LabWatch;
 using deltalab::link::WatchReading;
 using deltalab::link::WatchState;
@@ -69,12 +77,9 @@ constexpr int kStartLimitMs = 20000;
 struct Options {
     std::vector<int> robots = {0, 8, 60};
     int movers = 4;
-    int warmupS = 5;
-    int seconds = 20;
-    int rounds = 1;
+    deltalab::bench::RunOptions run{5, 20, 1, {}};
     int width = 1600;
     int height = 1000;
-    QString json;
 };
 
 struct Percentiles {
@@ -113,26 +118,6 @@ Percentiles percentiles(std::vector<qint64> v) {
     p.p99 = at(0.99);
     p.max = static_cast<double>(v.back()) / 1e6;
     return p;
-}
-
-QByteArray procFile(const QString& path) {
-    QFile f(path);
-    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
-}
-
-double loadAverage() {
-    return procFile("/proc/loadavg").split(' ').value(0).toDouble();
-}
-
-/// utime + stime of a process [s].
-double cpuSeconds(qint64 pid) {
-    const QByteArray text = procFile(QString("/proc/%1/stat").arg(pid));
-    const QList<QByteArray> fields = text.mid(text.lastIndexOf(')') + 2).split(' ');
-    if (fields.size() < 13) {
-        return 0;
-    }
-    const double ticks = fields.at(11).toDouble() + fields.at(12).toDouble(); // utime, stime
-    return ticks / static_cast<double>(::sysconf(_SC_CLK_TCK));
 }
 
 QVector<quint16> targetWords(float a, float b, float c) {
@@ -282,7 +267,7 @@ RunResult runOnce(const Options& o, int robots) {
 
     // The ticks: warm-up, then the window.
     std::vector<qint64> gaps, frames;
-    const std::size_t expected = static_cast<std::size_t>(o.seconds) * 1000 / kTickMs + 16;
+    const std::size_t expected = static_cast<std::size_t>(o.run.seconds) * 1000 / kTickMs + 16;
     gaps.reserve(expected);
     frames.reserve(expected);
     QElapsedTimer clock;
@@ -314,14 +299,14 @@ RunResult runOnce(const Options& o, int robots) {
                static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec) / 1e6;
     };
     QEventLoop loop;
-    QTimer::singleShot(o.warmupS * 1000, &loop, [&] {
+    QTimer::singleShot(o.run.warmupS * 1000, &loop, [&] {
         result.loadBefore = loadAverage();
         sim0 = simPid > 0 ? cpuSeconds(simPid) : 0;
         self0 = selfCpu();
         wall0 = clock.nsecsElapsed();
         lastTick = -1;
         measuring = true;
-        QTimer::singleShot(o.seconds * 1000, &loop, [&] {
+        QTimer::singleShot(o.run.seconds * 1000, &loop, [&] {
             measuring = false;
             const double seconds = static_cast<double>(clock.nsecsElapsed() - wall0) / 1e9;
             result.windowS = seconds;
@@ -349,29 +334,14 @@ RunResult runOnce(const Options& o, int robots) {
     return result;
 }
 
-std::vector<int> parseList(const QString& text, bool* ok) {
-    std::vector<int> out;
-    *ok = true;
-    for (const QString& part : text.split(',', Qt::SkipEmptyParts)) {
-        bool good = false;
-        const int v = part.trimmed().toInt(&good);
-        *ok = *ok && good && v >= 0 && v <= 1000;
-        out.push_back(v);
-    }
-    *ok = *ok && !out.empty();
-    return out;
-}
-
-void usage() {
-    std::fputs("usage: deltalab_classroom_load [--robots 0,8,60] [--movers 4] [--seconds S]\n"
-               "                              [--warmup S] [--rounds R] [--size 1600x1000]\n"
-               "                              [--json FILE]\n"
-               "  --robots   robot counts, one run each per round (0 = an empty roster)\n"
-               "  --movers   robots driven between two poses during the run (default 4)\n"
-               "  --seconds  measuring window per run (default 20), after --warmup (default 5)\n"
-               "  --rounds   repeat every count, interleaved in a shuffled order (default 1)\n",
-               stdout);
-}
+constexpr const char* kUsage =
+    "usage: deltalab_classroom_load [--robots 0,8,60] [--movers 4] [--seconds S]\n"
+    "                              [--warmup S] [--rounds R] [--size 1600x1000]\n"
+    "                              [--json FILE]\n"
+    "  --robots   robot counts, one run each per round (0 = an empty roster)\n"
+    "  --movers   robots driven between two poses during the run (default 4)\n"
+    "  --seconds  measuring window per run (default 20), after --warmup (default 5)\n"
+    "  --rounds   repeat every count, interleaved in a shuffled order (default 1)\n";
 
 } // namespace
 
@@ -381,54 +351,29 @@ int main(int argc, char* argv[]) {
     }
     QApplication app(argc, argv);
     Options o;
-    const QStringList a = QCoreApplication::arguments();
-    for (qsizetype i = 1; i < a.size(); ++i) {
-        const QString name = a.at(i);
-        if (name == "--help" || name == "-h") {
-            usage();
-            return 0;
-        }
-        if (i + 1 >= a.size()) {
-            std::fprintf(stderr, "%s needs a value\n", name.toUtf8().constData());
-            return 2;
-        }
-        const QString value = a.at(++i);
+    auto take = [&o](const QString& name, const QString& value) {
         bool ok = true;
         if (name == "--robots") {
-            o.robots = parseList(value, &ok);
+            o.robots = parseCounts(value, &ok);
+            ok = ok && *std::max_element(o.robots.begin(), o.robots.end()) <= 1000;
         } else if (name == "--movers") {
-            o.movers = value.toInt(&ok);
-            ok = ok && o.movers >= 0 && o.movers <= 1000;
-        } else if (name == "--seconds") {
-            o.seconds = value.toInt(&ok);
-            ok = ok && o.seconds > 0 && o.seconds <= 3600;
-        } else if (name == "--warmup") {
-            o.warmupS = value.toInt(&ok);
-            ok = ok && o.warmupS >= 0 && o.warmupS <= 600;
-        } else if (name == "--rounds") {
-            o.rounds = value.toInt(&ok);
-            ok = ok && o.rounds > 0 && o.rounds <= 100;
+            ok = intIn(value, 0, 1000, &o.movers);
         } else if (name == "--size") {
             const QStringList wh = value.split('x');
-            bool okW = false, okH = false;
-            o.width = wh.value(0).toInt(&okW);
-            o.height = wh.value(1).toInt(&okH);
-            ok = wh.size() == 2 && okW && okH && o.width >= 200 && o.height >= 200;
-        } else if (name == "--json") {
-            o.json = value;
+            ok = wh.size() == 2 && intIn(wh[0], 200, 10000, &o.width) &&
+                 intIn(wh[1], 200, 10000, &o.height);
         } else {
-            std::fprintf(stderr, "unknown argument %s (see --help)\n", name.toUtf8().constData());
-            return 2;
+            return takeRunOption(name, value, &o.run);
         }
-        if (!ok) {
-            std::fprintf(stderr, "%s %s: bad value\n", name.toUtf8().constData(),
-                         value.toUtf8().constData());
-            return 2;
-        }
+        return ok ? Option::Taken : Option::Bad;
+    };
+    const int exitCode = parseOptions(QCoreApplication::arguments().mid(1), kUsage, take);
+    if (exitCode >= 0) {
+        return exitCode;
     }
 
     std::vector<std::pair<int, int>> plan; // (round, robots)
-    for (int round = 0; round < o.rounds; ++round) {
+    for (int round = 0; round < o.run.rounds; ++round) {
         std::vector<int> counts = o.robots;
         std::shuffle(counts.begin(), counts.end(),
                      std::mt19937(2026u + static_cast<unsigned>(round)));
@@ -459,7 +404,7 @@ int main(int argc, char* argv[]) {
         std::fflush(stdout);
         results.push_back(r);
     }
-    if (!o.json.isEmpty()) {
+    if (!o.run.json.isEmpty()) {
         std::string text = "[\n";
         for (std::size_t i = 0; i < results.size(); ++i) {
             const RunResult& r = results[i];
@@ -479,11 +424,8 @@ int main(int argc, char* argv[]) {
             text += line;
         }
         text += "]\n";
-        QFile out(o.json);
-        if (!out.open(QIODevice::WriteOnly | QIODevice::Truncate) ||
-            out.write(text.data(), static_cast<qint64>(text.size())) !=
-                static_cast<qint64>(text.size())) {
-            std::fprintf(stderr, "cannot write %s\n", o.json.toUtf8().constData());
+        if (!deltalab::bench::writeWhole(o.run.json, text)) {
+            std::fprintf(stderr, "cannot write %s\n", o.run.json.toUtf8().constData());
             return 3;
         }
     }

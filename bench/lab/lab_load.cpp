@@ -44,9 +44,20 @@
 
 #include <deltalab/core/register_map.h>
 
+#include "../support/fixed_run.h"
+
 namespace {
 
 namespace regs = deltalab::core::regs;
+using deltalab::bench::cpuSeconds;
+using deltalab::bench::intIn;
+using deltalab::bench::loadAverage;
+using deltalab::bench::Option;
+using deltalab::bench::parseCounts;
+using deltalab::bench::parseOptions;
+using deltalab::bench::procFile;
+using deltalab::bench::takeRunOption;
+using deltalab::bench::writeWhole;
 using Clock = std::chrono::steady_clock;
 
 constexpr auto kPeriod = std::chrono::milliseconds(50);
@@ -56,10 +67,7 @@ struct Options {
     std::vector<int> robots = {30, 100, 256};
     /// deltasim's --threads per variant; 0 = its default (as many as the machine has cores).
     std::vector<int> threads = {0, 1};
-    int warmupS = 3;
-    int seconds = 20;
-    int rounds = 1;
-    QString json;
+    deltalab::bench::RunOptions run{3, 20, 1, {}};
 };
 
 /// What one client saw in the measuring window.
@@ -88,28 +96,6 @@ struct RunResult {
     double windowS = 0;
     std::string failure; ///< non-empty when the run could not be made
 };
-
-/// The text of a /proc file (empty when it cannot be read).
-QByteArray procFile(const QString& path) {
-    QFile f(path);
-    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
-}
-
-double loadAverage() {
-    return procFile("/proc/loadavg").split(' ').value(0).toDouble();
-}
-
-/// utime + stime of a process [s].
-double cpuSeconds(qint64 pid) {
-    const QByteArray text = procFile(QString("/proc/%1/stat").arg(pid));
-    // The fields after the ")" that closes the command name, from field 3 (state) on.
-    const QList<QByteArray> fields = text.mid(text.lastIndexOf(')') + 2).split(' ');
-    if (fields.size() < 13) {
-        return 0;
-    }
-    const double ticks = fields.at(11).toDouble() + fields.at(12).toDouble(); // utime, stime
-    return ticks / static_cast<double>(::sysconf(_SC_CLK_TCK));
-}
 
 double rssMiB(qint64 pid) {
     static const QRegularExpression kVmRss(QStringLiteral("^VmRSS:\\s+(\\d+) kB"),
@@ -258,8 +244,8 @@ RunResult runOnce(const Options& o, int robots, int threads) {
     result.loadBefore = loadAverage();
 
     const Clock::time_point start = Clock::now() + std::chrono::milliseconds(500);
-    const Clock::time_point measureFrom = start + std::chrono::seconds(o.warmupS);
-    const Clock::time_point end = measureFrom + std::chrono::seconds(o.seconds);
+    const Clock::time_point measureFrom = start + std::chrono::seconds(o.run.warmupS);
+    const Clock::time_point end = measureFrom + std::chrono::seconds(o.run.seconds);
     std::vector<ClientResult> clients(static_cast<std::size_t>(robots));
     std::vector<std::thread> workers;
     workers.reserve(clients.size());
@@ -313,29 +299,12 @@ RunResult runOnce(const Options& o, int robots, int threads) {
     return result;
 }
 
-std::vector<int> parseList(const QString& text, bool* ok) {
-    std::vector<int> out;
-    *ok = true;
-    for (const QString& part : text.split(',', Qt::SkipEmptyParts)) {
-        bool good = false;
-        const int v = part.trimmed().toInt(&good);
-        if (!good || v < 0) {
-            *ok = false;
-        }
-        out.push_back(v);
-    }
-    *ok = *ok && !out.empty();
-    return out;
-}
-
-void usage() {
-    std::fputs("usage: deltalab_lab_load [--deltasim PATH] [--robots 30,100,256] [--threads 0,1]\n"
-               "                         [--seconds S] [--warmup S] [--rounds R] [--json FILE]\n"
-               "  --threads   deltasim --threads per variant; 0 = its default (one per core)\n"
-               "  --seconds   measuring window per run (default 20), after --warmup (default 3)\n"
-               "  --rounds    repeat every (robots, threads) pair, interleaved (default 1)\n",
-               stdout);
-}
+constexpr const char* kUsage =
+    "usage: deltalab_lab_load [--deltasim PATH] [--robots 30,100,256] [--threads 0,1]\n"
+    "                         [--seconds S] [--warmup S] [--rounds R] [--json FILE]\n"
+    "  --threads   deltasim --threads per variant; 0 = its default (one per core)\n"
+    "  --seconds   measuring window per run (default 20), after --warmup (default 3)\n"
+    "  --rounds    repeat every (robots, threads) pair, interleaved (default 1)\n";
 
 std::string threadsName(int threads) {
     return threads == 0 ? std::string("default") : std::to_string(threads);
@@ -346,45 +315,22 @@ std::string threadsName(int threads) {
 int main(int argc, char* argv[]) {
     QCoreApplication app(argc, argv);
     Options o;
-    const QStringList a = QCoreApplication::arguments();
-    for (qsizetype i = 1; i < a.size(); ++i) {
-        const QString name = a.at(i);
-        if (name == "--help" || name == "-h") {
-            usage();
-            return 0;
-        }
-        if (i + 1 >= a.size()) {
-            std::fprintf(stderr, "%s needs a value\n", name.toUtf8().constData());
-            return 2;
-        }
-        const QString value = a.at(++i);
+    auto take = [&o](const QString& name, const QString& value) {
         bool ok = true;
         if (name == "--deltasim") {
             o.deltasim = value;
         } else if (name == "--robots") {
-            o.robots = parseList(value, &ok);
+            o.robots = parseCounts(value, &ok);
         } else if (name == "--threads") {
-            o.threads = parseList(value, &ok);
-        } else if (name == "--seconds") {
-            o.seconds = value.toInt(&ok);
-            ok = ok && o.seconds > 0 && o.seconds <= 3600;
-        } else if (name == "--warmup") {
-            o.warmupS = value.toInt(&ok);
-            ok = ok && o.warmupS >= 0 && o.warmupS <= 600;
-        } else if (name == "--rounds") {
-            o.rounds = value.toInt(&ok);
-            ok = ok && o.rounds > 0 && o.rounds <= 100;
-        } else if (name == "--json") {
-            o.json = value;
+            o.threads = parseCounts(value, &ok);
         } else {
-            std::fprintf(stderr, "unknown argument %s (see --help)\n", name.toUtf8().constData());
-            return 2;
+            return takeRunOption(name, value, &o.run);
         }
-        if (!ok) {
-            std::fprintf(stderr, "%s %s: bad value\n", name.toUtf8().constData(),
-                         value.toUtf8().constData());
-            return 2;
-        }
+        return ok ? Option::Taken : Option::Bad;
+    };
+    const int exitCode = parseOptions(QCoreApplication::arguments().mid(1), kUsage, take);
+    if (exitCode >= 0) {
+        return exitCode;
     }
     // Each client is a socket here: as many descriptors as the kernel lets us have.
     rlimit files{};
@@ -396,7 +342,7 @@ int main(int argc, char* argv[]) {
     // Every (robots, threads) pair once per round, in a shuffled order, so that a burst of load
     // elsewhere hits the variants alike.
     std::vector<std::pair<int, int>> plan;
-    for (int round = 0; round < o.rounds; ++round) {
+    for (int round = 0; round < o.run.rounds; ++round) {
         std::vector<std::pair<int, int>> pairs;
         for (int n : o.robots) {
             for (int t : o.threads) {
@@ -439,7 +385,7 @@ int main(int argc, char* argv[]) {
         std::fflush(stdout);
         results.push_back(r);
     }
-    if (!o.json.isEmpty()) {
+    if (!o.run.json.isEmpty()) {
         std::string text = "[\n";
         for (std::size_t i = 0; i < results.size(); ++i) {
             const RunResult& r = results[i];
@@ -457,11 +403,8 @@ int main(int argc, char* argv[]) {
             text += line;
         }
         text += "]\n";
-        QFile out(o.json);
-        if (!out.open(QIODevice::WriteOnly | QIODevice::Truncate) ||
-            out.write(text.data(), static_cast<qint64>(text.size())) !=
-                static_cast<qint64>(text.size())) {
-            std::fprintf(stderr, "cannot write %s\n", o.json.toUtf8().constData());
+        if (!writeWhole(o.run.json, text)) {
+            std::fprintf(stderr, "cannot write %s\n", o.run.json.toUtf8().constData());
             return 3;
         }
     }
