@@ -16,7 +16,7 @@ namespace regs = core::regs;
 namespace {
 
 constexpr int kTileWidth = 230;
-constexpr int kTileHeight = 118;
+constexpr int kTileHeight = 134;
 constexpr int kSketchSize = 72; ///< the top view [px]
 /// An angle changed by more than this between two readings: the robot moved [deg].
 constexpr double kMotionDeg = 0.05;
@@ -121,10 +121,20 @@ void ClassroomTile::showState(const TileState& state, qint64 nowMs) {
         lines << (state.faulted() ? tr("FAULT") : tr("no fault"));
         lines << tr("last motion %1 ago").arg(durationText(nowMs - state.lastMotionMs));
     }
+    const link::WatchReading& r = state.reading;
+    const QString parts = state.hasReading && r.hasCounters
+                              ? tr("placed %1 · dropped %2 · missed %3 · hit %4")
+                                    .arg(r.counters[0])
+                                    .arg(r.counters[1])
+                                    .arg(r.counters[2])
+                                    .arg(r.counters[3])
+                              : QString();
     const Tone tone = state.tone();
-    const bool changed = lines != m_lines || tone != m_tone || state.hasReading != m_hasPose ||
+    const bool changed = lines != m_lines || parts != m_partsLine || tone != m_tone ||
+                         state.hasReading != m_hasPose ||
                          (state.hasReading && (state.reading.positionMm != m_reading.positionMm));
     m_lines = lines;
+    m_partsLine = parts;
     m_tone = tone;
     m_hasPose = state.hasReading;
     m_reading = state.reading;
@@ -198,6 +208,14 @@ void ClassroomTile::paintEvent(QPaintEvent*) {
         p.drawText(text, Qt::AlignLeft | Qt::AlignTop,
                    fm.elidedText(line, Qt::ElideRight, text.width()));
         text.setTop(text.top() + fm.lineSpacing());
+    }
+    // The parts counters, across the tile under the sketch.
+    if (!m_partsLine.isEmpty()) {
+        p.setPen(palette().color(QPalette::Text));
+        p.setFont(font());
+        const QRectF row(8, sketch.bottom() + 2, width() - 16, fm.lineSpacing());
+        p.drawText(row, Qt::AlignLeft | Qt::AlignVCenter,
+                   fm.elidedText(m_partsLine, Qt::ElideRight, row.width()));
     }
 }
 

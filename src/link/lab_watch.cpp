@@ -77,11 +77,15 @@ private:
         QString deskError;
         WatchState state = WatchState::Connecting;
         std::deque<QModbusDataUnit> writes;
+        int polls = 0; ///< answered polls of the state, for the counters' turn
+        bool hasCounters = false;
+        std::array<std::uint16_t, 4> counters{};
     };
 
     void onTick();
     void open(int index);
     void poll(int index);
+    void pollCounters(int index);
     void onWatchState(int index, QModbusDevice::State state);
     void setState(int index, WatchState state, const QString& reason);
     void openDesk(int index);
@@ -238,8 +242,36 @@ void LabWatchWorker::poll(int index) {
         reading.status = word(regs::kInputStatus);
         reading.completedSequence = word(regs::kInputCompletedSequence);
         reading.mapVersion = word(regs::kInputMapVersion);
+        reading.hasCounters = robot.hasCounters;
+        reading.counters = robot.counters;
         setState(index, WatchState::Connected, {});
         toFront([index, reading](LabWatch& front) { emit front.readingReceived(index, reading); });
+        if (reading.mapVersion >= 3 && robot.polls++ % LabWatch::kCountersEvery == 0) {
+            pollCounters(index);
+        }
+    });
+}
+
+void LabWatchWorker::pollCounters(int index) {
+    Robot& r = *m_robots[static_cast<std::size_t>(index)];
+    QModbusReply* reply = r.watch->sendReadRequest(
+        QModbusDataUnit(QModbusDataUnit::InputRegisters, regs::kInputPlaced,
+                        static_cast<quint16>(r.counters.size())),
+        kUnitId);
+    if (!reply) {
+        return;
+    }
+    r.polling = true; // one request in flight per robot, the counters' included
+    onFinished(reply, [this, index, reply] {
+        Robot& robot = *m_robots[static_cast<std::size_t>(index)];
+        robot.polling = false;
+        const QVector<quint16> v = reply->result().values();
+        // A robot that answers without them (an exception) has no work cell: no counters.
+        robot.hasCounters =
+            replyError(reply).isEmpty() && v.size() == static_cast<int>(robot.counters.size());
+        for (std::size_t k = 0; robot.hasCounters && k < robot.counters.size(); ++k) {
+            robot.counters[k] = v[static_cast<int>(k)];
+        }
     });
 }
 
@@ -352,7 +384,9 @@ LabWatch::~LabWatch() {
 }
 
 int LabWatch::pollIntervalFor(int robots) {
-    const int spread = robots * 1000 / kMaxRequestsPerSecond;
+    // Each robot costs 1 + 1/kCountersEvery requests per interval.
+    const int spread =
+        robots * 1000 * (kCountersEvery + 1) / (kCountersEvery * kMaxRequestsPerSecond);
     return std::clamp(spread, kFastestPollMs, kSlowestPollMs);
 }
 

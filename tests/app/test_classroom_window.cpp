@@ -92,10 +92,12 @@ TEST(ClassroomRoster, AFileThatCannotBeReadIsNamed) {
 }
 
 TEST(LabWatch, PollsLessOftenAsTheClassGrows) {
+    // 24 ms a robot: one state read per poll and a counters read every fifth, 50 a second.
     EXPECT_EQ(link::LabWatch::pollIntervalFor(1), 200);
-    EXPECT_EQ(link::LabWatch::pollIntervalFor(10), 200);
-    EXPECT_EQ(link::LabWatch::pollIntervalFor(30), 600);
-    EXPECT_EQ(link::LabWatch::pollIntervalFor(60), 1200);
+    EXPECT_EQ(link::LabWatch::pollIntervalFor(8), 200);
+    EXPECT_EQ(link::LabWatch::pollIntervalFor(10), 240);
+    EXPECT_EQ(link::LabWatch::pollIntervalFor(30), 720);
+    EXPECT_EQ(link::LabWatch::pollIntervalFor(60), 1440);
     EXPECT_EQ(link::LabWatch::pollIntervalFor(1000), 5000);
 }
 
@@ -266,6 +268,41 @@ TEST(ClassroomWindow, ARobotNobodyAnswersIsUnreachableAndItsHoldFails) {
                       Qt::LeftButton);
     ASSERT_EVENTUALLY(
         window.statusText().startsWith(QStringLiteral("HOLD: done on 0, failed on 1")), kTimeoutMs);
+}
+
+TEST(ClassroomWindow, EachTileCountsItsRobotsPartsAndCollisions) {
+    // Two robots at their table scene; the second student drives the effector into the table.
+    test::PeerProcess lab;
+    ASSERT_TRUE(lab.start(QStringLiteral(DELTASIM_BINARY),
+                          {"--port", "0", "--observer-port", "0", "--robots", "2", "--scene",
+                           "table", "--speed", "4"}))
+        << lab.log().toStdString();
+    const std::vector<quint16> ports = lab.waitForPorts(QStringLiteral("listening"), 2);
+    const std::vector<quint16> observers = lab.waitForPorts(QStringLiteral("observer"), 2);
+    ASSERT_EQ(observers.size(), 2u) << lab.log().toStdString();
+    ClassroomWindow window;
+    window.setRoster({{QStringLiteral("Ada"), QStringLiteral("127.0.0.1"), observers[0], 0},
+                      {QStringLiteral("Ben"), QStringLiteral("127.0.0.1"), observers[1], 0}},
+                     QStringLiteral("test roster"));
+    window.show();
+    const QString none = QStringLiteral("placed 0 · dropped 0 · missed 0 · hit 0");
+    ASSERT_EVENTUALLY(window.tile(0)->partsLine() == none && window.tile(1)->partsLine() == none,
+                      kTimeoutMs)
+        << window.tile(1)->partsLine().toStdString();
+
+    link::RobotLink student;
+    link::LinkSettings s;
+    s.host = QStringLiteral("127.0.0.1");
+    s.port = ports[1];
+    student.connectTo(s);
+    ASSERT_EVENTUALLY(student.state() == link::LinkState::Connected, kTimeoutMs);
+    // θ = 73.951° on every joint is (0, 0, −300): 10 mm inside the table.
+    student.sendJointTarget(core::JointAngles(73.951, 73.951, 73.951), {0, 0, 0}, 1);
+    ASSERT_EVENTUALLY(window.tile(1)->partsLine() ==
+                          QStringLiteral("placed 0 · dropped 0 · missed 0 · hit 1"),
+                      kTimeoutMs)
+        << window.tile(1)->partsLine().toStdString();
+    EXPECT_EQ(window.tile(0)->partsLine(), none);
 }
 
 } // namespace

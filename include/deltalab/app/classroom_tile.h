@@ -3,7 +3,8 @@
 /// ClassroomTile: one robot of the Classroom dashboard — its name (a check box: the selection
 /// the instructor's actions apply to), a small top view of the robot drawn from the position it
 /// reports (the three arms from the base to the effector, the height as a bar), the link
-/// state, moving / reached / held, the fault bit and the time since the robot last moved.
+/// state, moving / reached / held, the fault bit, the time since the robot last moved and,
+/// for a robot with a work cell, its parts counters.
 /// A click outside the check box asks for the robot's watch pendant (opened()). It only
 /// displays what the dashboard gives it. GUI thread only.
 
@@ -51,6 +52,9 @@ public:
     void showState(const TileState& state, qint64 nowMs);
     /// The text lines the tile shows under the name (link, motion, fault, idle).
     QStringList lines() const { return m_lines; }
+    /// "placed 3 · dropped 0 · missed 0 · hit 0" (the work cell's counters), or "" for a robot
+    /// without a work cell; drawn across the tile under the sketch.
+    QString partsLine() const { return m_partsLine; }
     Tone tone() const { return m_tone; }
 
     QSize sizeHint() const override;
@@ -69,6 +73,7 @@ private:
     QString m_name;
     QCheckBox* m_select;
     QStringList m_lines;
+    QString m_partsLine;
     Tone m_tone;
     bool m_hasPose = false;
     link::WatchReading m_reading;

@@ -4,8 +4,10 @@
 ///
 /// Each robot is read through its observer port with one request — input registers 0–21 (the
 /// angles, the position, the status bits, the last completed move, the map version) — on a
-/// round-robin schedule: one robot every pollIntervalFor(count) / count ms, so the whole class
-/// costs the lab server at most kMaxRequestsPerSecond requests a second however large it is.
+/// round-robin schedule: one robot every pollIntervalFor(count) / count ms; on every
+/// kCountersEvery-th of its polls a robot with a work cell (map version 3) is also read its
+/// parts counters (input 100–103). The whole class costs the lab server at most
+/// kMaxRequestsPerSecond requests a second however large it is.
 /// The instructor's writes (a fault, HOLD) go to a robot's instructor port, on a connection
 /// opened on the first one and kept for the next.
 ///
@@ -40,6 +42,11 @@ struct WatchReading {
     std::uint16_t status = 0; ///< core::regs::StatusBit flags
     std::uint16_t completedSequence = 0;
     std::uint16_t mapVersion = 0;
+    /// The work cell's counters (input 100–103: placed, dropped, missed, collisions), read on
+    /// every kCountersEvery-th poll of a robot with map version 3 or later; the last ones read
+    /// come with every reading. False for a robot without a work cell.
+    bool hasCounters = false;
+    std::array<std::uint16_t, 4> counters{};
 };
 
 /// The watch connection to one robot.
@@ -56,8 +63,10 @@ class LabWatch : public QObject {
 public:
     /// The most requests a second the polls of a class send together.
     static constexpr int kMaxRequestsPerSecond = 50;
-    /// A robot is polled at least this often [ms] (a class of up to 10 robots).
+    /// A robot is polled at least this often [ms] (a class of up to 8 robots).
     static constexpr int kFastestPollMs = 200;
+    /// A robot's parts counters are read on every this-many-th poll of it.
+    static constexpr int kCountersEvery = 5;
     /// …and at most this seldom, for a very large class [ms].
     static constexpr int kSlowestPollMs = 5000;
     /// A robot that cannot be reached is tried again this much later [ms].
@@ -68,9 +77,9 @@ public:
     explicit LabWatch(QObject* parent = nullptr);
     ~LabWatch() override;
 
-    /// How often each robot of a class of `robots` is polled [ms]: kFastestPollMs up to 10
-    /// robots, then rising with the count so that the class stays within
-    /// kMaxRequestsPerSecond, at most kSlowestPollMs.
+    /// How often each robot of a class of `robots` is polled [ms]: kFastestPollMs up to 8
+    /// robots, then rising with the count so that the class, counters reads included, stays
+    /// within kMaxRequestsPerSecond; at most kSlowestPollMs.
     static int pollIntervalFor(int robots);
 
     /// Watches `robots` (index i in the signals is robots[i]), instead of any before.
