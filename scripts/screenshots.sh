@@ -9,7 +9,7 @@
 #                                     point list reopened as the last session's file
 #   scripts/screenshots.sh --classroom
 #                                     the Classroom dashboard over a deltasim of 30 robots, a
-#                                     few of them moving, faulted and held: the pendant's
+#                                     few of them moving, faulted, held and collided: the pendant's
 #                                     first-start window on a 1600x1000 Xvfb screen with openbox
 #                                     (classroom-30.png)
 # All need Xvfb; --openbox and --classroom also openbox, xdotool and ImageMagick's import;
@@ -56,7 +56,7 @@ c = ModbusTcpClient("127.0.0.1", port=int(sys.argv[1]), timeout=3)
 c.connect(); eval(sys.argv[2]); c.close()
 PY
     }
-    ./build/src/sim/deltasim --port 0 --observer-port 0 --instructor-port 0 --robots 30 \
+    ./build/src/sim/deltasim --port 0 --observer-port 0 --instructor-port 0 --robots 30 --scene table \
         >"$work/lab.txt" 2>&1 &
     pids+=($!)
     for _ in $(seq 100); do [[ $(grep -c '^deltasim instructor' "$work/lab.txt") == 30 ]] && break; sleep 0.1; done
@@ -85,6 +85,10 @@ PY
     ./build/src/cli/deltactl move 60 20 20 --host 127.0.0.1 --port "${robot[5]}" --timeout 1 \
         >/dev/null 2>&1 || true
     ./build/src/cli/deltactl move 30 30 30 --host 127.0.0.1 --port "${robot[2]}" >/dev/null
+    # Hugo's effector into the table (θ 73.951° is 10 mm below its top): a collision.
+    ./build/src/cli/deltactl move 73.951 73.951 73.951 --host 127.0.0.1 --port "${robot[7]}" \
+        --timeout 2 >/dev/null 2>&1 || true
+    sleep 4 # the counters are read on every fifth poll: Hugo's tile counts the hit
     ./build/src/cli/deltactl move 80 80 80 --host 127.0.0.1 --port "${robot[10]}" --timeout 1 \
         >/dev/null 2>&1 &
     pids+=($!)

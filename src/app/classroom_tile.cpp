@@ -122,13 +122,18 @@ void ClassroomTile::showState(const TileState& state, qint64 nowMs) {
         lines << tr("last motion %1 ago").arg(durationText(nowMs - state.lastMotionMs));
     }
     const link::WatchReading& r = state.reading;
-    const QString parts = state.hasReading && r.hasCounters
-                              ? tr("placed %1 · dropped %2 · missed %3 · hit %4")
-                                    .arg(r.counters[0])
-                                    .arg(r.counters[1])
-                                    .arg(r.counters[2])
-                                    .arg(r.counters[3])
-                              : QString();
+    QString parts;
+    if (state.hasReading && r.hasCounters) {
+        // Placed always; the others only when they happened, so the line fits the tile.
+        QStringList counts{tr("placed %1").arg(r.counters[0])};
+        const QString others[] = {tr("dropped %1"), tr("missed %1"), tr("hit %1")};
+        for (std::size_t k = 1; k < r.counters.size(); ++k) {
+            if (r.counters[k] != 0) {
+                counts << others[k - 1].arg(r.counters[k]);
+            }
+        }
+        parts = counts.join(QStringLiteral(" · "));
+    }
     const Tone tone = state.tone();
     const bool changed = lines != m_lines || parts != m_partsLine || tone != m_tone ||
                          state.hasReading != m_hasPose ||

@@ -285,7 +285,7 @@ TEST(ClassroomWindow, EachTileCountsItsRobotsPartsAndCollisions) {
                       {QStringLiteral("Ben"), QStringLiteral("127.0.0.1"), observers[1], 0}},
                      QStringLiteral("test roster"));
     window.show();
-    const QString none = QStringLiteral("placed 0 · dropped 0 · missed 0 · hit 0");
+    const QString none = QStringLiteral("placed 0");
     ASSERT_EVENTUALLY(window.tile(0)->partsLine() == none && window.tile(1)->partsLine() == none,
                       kTimeoutMs)
         << window.tile(1)->partsLine().toStdString();
@@ -298,9 +298,7 @@ TEST(ClassroomWindow, EachTileCountsItsRobotsPartsAndCollisions) {
     ASSERT_EVENTUALLY(student.state() == link::LinkState::Connected, kTimeoutMs);
     // θ = 73.951° on every joint is (0, 0, −300): 10 mm inside the table.
     student.sendJointTarget(core::JointAngles(73.951, 73.951, 73.951), {0, 0, 0}, 1);
-    ASSERT_EVENTUALLY(window.tile(1)->partsLine() ==
-                          QStringLiteral("placed 0 · dropped 0 · missed 0 · hit 1"),
-                      kTimeoutMs)
+    ASSERT_EVENTUALLY(window.tile(1)->partsLine() == QStringLiteral("placed 0 · hit 1"), kTimeoutMs)
         << window.tile(1)->partsLine().toStdString();
     EXPECT_EQ(window.tile(0)->partsLine(), none);
 }

@@ -52,8 +52,9 @@ public:
     void showState(const TileState& state, qint64 nowMs);
     /// The text lines the tile shows under the name (link, motion, fault, idle).
     QStringList lines() const { return m_lines; }
-    /// "placed 3 · dropped 0 · missed 0 · hit 0" (the work cell's counters), or "" for a robot
-    /// without a work cell; drawn across the tile under the sketch.
+    /// The work cell's counters — "placed 3", and dropped, missed and hit (collisions) when
+    /// not 0: "placed 1 · dropped 1 · hit 2" — or "" for a robot without a work cell; drawn
+    /// across the tile under the sketch.
     QString partsLine() const { return m_partsLine; }
     Tone tone() const { return m_tone; }
 
