@@ -207,6 +207,19 @@ std::vector<RegisterInfo> buildTable() {
     add(command(kHoldOverride, Type::UInt16, 0, "speed override", "%", Limits::between(1, 100), 100,
                 "scales the speed of every move"));
 
+    // ---- holding: the local target 14–19, the robot's own panel's (map version 4) ----
+    const char* const localName[] = {"θ1 local target", "θ2 local target", "θ3 local target"};
+    for (int k = 0; k < 3; ++k) {
+        add(writableBy(
+            command(at(kHoldLocalTarget, k, 2), Type::Float, 0, localName[k], "deg", Limits::any(),
+                    0,
+                    k == 0 ? "the robot's own panel's target (Send position): taken only while "
+                             "local control (coil 12) is on, checked and moved to like 0–5; "
+                             "read-only otherwise"
+                           : "the local target of the joint, while local control is on"),
+            Writer::Anyone));
+    }
+
     // ---- holding: the virtual robot's parameters 100–201 ----
     struct Gain {
         const char* name;
@@ -409,6 +422,13 @@ std::vector<RegisterInfo> buildTable() {
                     0),
         Writer::Anyone));
     add(writableBy(
+        withDefault(reading(T::Coils, kCoilLocalControl, Type::Bit, 1, 0, "local control", "",
+                            "1 drives the robot from its own panel: motion writes "
+                            "(holding 0–13) get 02, reason 8, and only the local "
+                            "target (14–19) moves it; HOLD still works; 0 ends it"),
+                    0),
+        Writer::Anyone));
+    add(writableBy(
         withDefault(reading(T::Coils, kCoilDigitalOutputs, Type::Bit, kDigitalOutputCount, 0,
                             "DO[1]…DO[16]", "", "digital outputs"),
                     0),
@@ -437,11 +457,11 @@ std::vector<RegisterInfo> buildTable() {
     add(reading(T::InputRegisters, kInputStatus, Type::Bits, 1, 0, "status", "",
                 "bit 0 moving, 1 reached, 2 fault (following error above its limit, or a "
                 "collision), 3 effector on, 4 sensor, 5 held (HOLD), 6 collision (stopped "
-                "where it touched until the next accepted target)"));
+                "where it touched until the next accepted target), 7 local control (coil 12)"));
     add(withChoices(reading(T::InputRegisters, kInputReason, Type::UInt16, 1, 0, "refusal reason",
                             "", "why the last write was refused"),
                     "none|NaN/Inf|outside limits|unreachable|bad speed|bad override|bad "
-                    "parameter|read-only"));
+                    "parameter|read-only|local control"));
     add(reading(T::InputRegisters, kInputCompletedSequence, Type::UInt16, 1, 0,
                 "completed sequence", "", "sequence number of the last completed move"));
     add(withDefault(reading(T::InputRegisters, kInputMapVersion, Type::UInt16, 1, 0, "map version",

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 
@@ -45,6 +46,15 @@ ExceptionCode servedFrom(const std::array<std::uint16_t, N>& image, std::size_t 
     return ExceptionCode::None;
 }
 
+/// Three floats from `words` (θ1..θ3 of a target, v1..v3 of the speed limits).
+std::array<double, 3> floatsAt(const std::uint16_t* words, regs::WordOrder order) {
+    std::array<double, 3> out{};
+    for (std::size_t k = 0; k < 3; ++k) {
+        out[k] = static_cast<double>(regs::decodeFloat(words[2 * k], words[2 * k + 1], order));
+    }
+    return out;
+}
+
 } // namespace
 
 RobotRegisters::RobotRegisters(const RobotParameters& parameters, regs::WordOrder order)
@@ -52,9 +62,10 @@ RobotRegisters::RobotRegisters(const RobotParameters& parameters, regs::WordOrde
     , m_order(order) {
     const std::array<double, 3> target = m_model.targetDeg();
     for (int k = 0; k < 3; ++k) {
-        putFloat(&m_moveBlock[idx(2 * k)], target[idx(k)], m_order);
+        putFloat(&m_commands[regs::kHoldTarget + idx(2 * k)], target[idx(k)], m_order);
+        putFloat(&m_commands[regs::kHoldLocalTarget + idx(2 * k)], target[idx(k)], m_order);
     }
-    m_moveBlock[regs::kHoldOverride] = static_cast<std::uint16_t>(m_model.overridePercent());
+    m_commands[regs::kHoldOverride] = static_cast<std::uint16_t>(m_model.overridePercent());
 }
 
 void RobotRegisters::setTransportInfo(const TransportFaults& faults, double timeFactor) {
@@ -85,6 +96,8 @@ ExceptionCode RobotRegisters::readCoils(std::uint16_t address, std::uint16_t cou
             v = m_model.sensor();
         } else if (a == regs::kCoilHold) {
             v = m_model.held();
+        } else if (a == regs::kCoilLocalControl) {
+            v = m_localControl;
         } else if (a >= regs::kCoilRobotOutputs &&
                    a < regs::kCoilRobotOutputs + regs::kRobotOutputCount - 1u) {
             v = m_model.robotOutput(static_cast<int>(a - regs::kCoilRobotOutputs) + 2);
@@ -141,9 +154,8 @@ std::array<std::uint16_t, kParamCount> RobotRegisters::parameterImage() const {
 
 ExceptionCode RobotRegisters::readHoldingRegisters(std::uint16_t address, std::uint16_t count,
                                                    std::vector<std::uint16_t>* out) {
-    if (inRange(address, count, 0, regs::kHoldMoveBlockCount)) {
-        out->assign(m_moveBlock.begin() + address, m_moveBlock.begin() + address + count);
-        return ExceptionCode::None;
+    if (inRange(address, count, 0, regs::kHoldCommandsEnd)) {
+        return servedFrom(m_commands, address, count, out);
     }
     if (inRange(address, count, regs::kHoldParameters, regs::kHoldParametersEnd)) {
         return servedFrom(parameterImage(), address - regs::kHoldParameters, count, out);
@@ -168,7 +180,8 @@ ExceptionCode RobotRegisters::readInputRegisters(std::uint16_t address, std::uin
         putFloat(&image[regs::kInputSpeeds + idx(2 * k)], speeds[idx(k)], m_order);
         putFloat(&image[regs::kInputPosition + idx(2 * k)], xyz[k], m_order);
     }
-    image[regs::kInputStatus] = m_model.statusBits();
+    image[regs::kInputStatus] = static_cast<std::uint16_t>(
+        m_model.statusBits() | (m_localControl ? unsigned{regs::kStatusLocalControl} : 0u));
     image[regs::kInputReason] = static_cast<std::uint16_t>(m_lastReject);
     image[regs::kInputCompletedSequence] = m_model.completedSequence();
     image[regs::kInputMapVersion] = regs::kMapVersion;
@@ -187,8 +200,36 @@ ExceptionCode RobotRegisters::checkWriter(regs::Writer who, regs::Table table,
         if (!row->writable(who)) {
             return reject(RejectReason::ReadOnly, ExceptionCode::IllegalDataAddress);
         }
+        // Refused like a row the writer may not write, with the reason of its own.
+        if (const RejectReason why = localControlRefusal(table, a); why != RejectReason::None) {
+            return reject(why, ExceptionCode::IllegalDataAddress);
+        }
     }
     return ExceptionCode::None;
+}
+
+RejectReason RobotRegisters::localControlRefusal(regs::Table table, unsigned address) const {
+    if (table != regs::Table::HoldingRegisters) {
+        return RejectReason::None;
+    }
+    if (address < regs::kHoldMoveBlockCount) {
+        return m_localControl ? RejectReason::LocalControl : RejectReason::None;
+    }
+    if (address >= regs::kHoldLocalTarget && address < regs::kHoldCommandsEnd) {
+        return m_localControl ? RejectReason::None : RejectReason::ReadOnly;
+    }
+    return RejectReason::None;
+}
+
+void RobotRegisters::setLocalControl(bool on) {
+    if (on && !m_localControl) {
+        // The panel starts from the target the robot has.
+        const std::array<double, 3> target = m_model.targetDeg();
+        for (int k = 0; k < 3; ++k) {
+            putFloat(&m_commands[regs::kHoldLocalTarget + idx(2 * k)], target[idx(k)], m_order);
+        }
+    }
+    m_localControl = on;
 }
 
 std::array<std::uint16_t, regs::kInputCellEnd - regs::kInputCell>
@@ -247,6 +288,8 @@ ExceptionCode RobotRegisters::writeCoils(regs::Writer who, std::uint16_t address
             if (v) {
                 m_model.resetScene();
             }
+        } else if (a == regs::kCoilLocalControl) {
+            setLocalControl(v);
         } else if (a < regs::kCoilDigitalOutputs) {
             m_model.setRobotOutput(static_cast<int>(a - regs::kCoilRobotOutputs) + 2, v);
         } else {
@@ -266,18 +309,20 @@ ExceptionCode RobotRegisters::writeHoldingRegisters(regs::Writer who, std::uint1
     if (inRange(address, values.size(), 0, regs::kHoldMoveBlockCount)) {
         return writeMoveBlock(who, address, values);
     }
+    if (inRange(address, values.size(), regs::kHoldLocalTarget, regs::kHoldCommandsEnd)) {
+        return writeLocalTarget(who, address, values);
+    }
     if (inRange(address, values.size(), regs::kHoldParameters, regs::kHoldParametersEnd)) {
         return writeParameters(who, address, values);
     }
     return ExceptionCode::IllegalDataAddress;
 }
 
-ExceptionCode RobotRegisters::writeMoveBlock(regs::Writer who, std::uint16_t address,
-                                             const std::vector<std::uint16_t>& values) {
+ExceptionCode RobotRegisters::commandsAfter(regs::Writer who, std::uint16_t address,
+                                            const std::vector<std::uint16_t>& values,
+                                            unsigned floatEnd, Commands* image) {
     const unsigned begin = address;
     const unsigned end = address + static_cast<unsigned>(values.size());
-    // Floats live at 0–11: a write must not cut one in half.
-    const unsigned floatEnd = regs::kHoldSequence;
     if ((begin < floatEnd && begin % 2 != 0) || (end < floatEnd && end % 2 != 0)) {
         return ExceptionCode::IllegalDataAddress;
     }
@@ -286,21 +331,25 @@ ExceptionCode RobotRegisters::writeMoveBlock(regs::Writer who, std::uint16_t add
     if (refused != ExceptionCode::None) {
         return refused;
     }
-    auto image = m_moveBlock;
-    for (unsigned a = begin; a < end; ++a) {
-        image[a] = values[a - begin];
+    *image = m_commands;
+    std::copy(values.begin(), values.end(), image->begin() + static_cast<std::ptrdiff_t>(begin));
+    return ExceptionCode::None;
+}
+
+ExceptionCode RobotRegisters::writeMoveBlock(regs::Writer who, std::uint16_t address,
+                                             const std::vector<std::uint16_t>& values) {
+    const unsigned begin = address;
+    const unsigned end = address + static_cast<unsigned>(values.size());
+    Commands image{};
+    // Floats live at 0–11: a write must not cut one in half.
+    if (const ExceptionCode refused =
+            commandsAfter(who, address, values, regs::kHoldSequence, &image);
+        refused != ExceptionCode::None) {
+        return refused;
     }
     auto touches = [&](unsigned from, unsigned to) { return begin < to && end > from; };
-    std::array<double, 3> target{};
-    std::array<double, 3> speeds{};
-    for (int k = 0; k < 3; ++k) {
-        target[idx(k)] = static_cast<double>(
-            regs::decodeFloat(image[regs::kHoldTarget + idx(2 * k)],
-                              image[regs::kHoldTarget + idx(2 * k) + 1], m_order));
-        speeds[idx(k)] = static_cast<double>(
-            regs::decodeFloat(image[regs::kHoldSpeed + idx(2 * k)],
-                              image[regs::kHoldSpeed + idx(2 * k) + 1], m_order));
-    }
+    const std::array<double, 3> target = floatsAt(&image[regs::kHoldTarget], m_order);
+    const std::array<double, 3> speeds = floatsAt(&image[regs::kHoldSpeed], m_order);
     const bool moves = touches(regs::kHoldTarget, regs::kHoldTarget + regs::kHoldTargetCount);
     if (moves) {
         const RejectReason why = m_model.checkTarget(target);
@@ -319,13 +368,35 @@ ExceptionCode RobotRegisters::writeMoveBlock(regs::Writer who, std::uint16_t add
     if (touches(regs::kHoldOverride, regs::kHoldOverride + 1) && (override < 1 || override > 100)) {
         return reject(RejectReason::BadOverride, ExceptionCode::IllegalDataValue);
     }
-    m_moveBlock = image;
+    m_commands = image;
     m_model.setSpeedLimits(speeds);
     m_model.setOverride(override);
     if (moves) {
         m_model.setTarget(target, image[regs::kHoldSequence]);
         ++m_acceptedMoves;
     }
+    return ExceptionCode::None;
+}
+
+ExceptionCode RobotRegisters::writeLocalTarget(regs::Writer who, std::uint16_t address,
+                                               const std::vector<std::uint16_t>& values) {
+    Commands image{};
+    // Floats only: none may be cut in half.
+    if (const ExceptionCode refused =
+            commandsAfter(who, address, values, regs::kHoldCommandsEnd, &image);
+        refused != ExceptionCode::None) {
+        return refused;
+    }
+    const std::array<double, 3> target = floatsAt(&image[regs::kHoldLocalTarget], m_order);
+    const RejectReason why = m_model.checkTarget(target);
+    if (why != RejectReason::None) {
+        return reject(why, ExceptionCode::IllegalDataValue);
+    }
+    // Holding 0–5 say what the robot is moving to, whoever sent it.
+    std::copy_n(&image[regs::kHoldLocalTarget], regs::kHoldTargetCount, &image[regs::kHoldTarget]);
+    m_commands = image;
+    m_model.setTarget(target, image[regs::kHoldSequence]);
+    ++m_acceptedMoves;
     return ExceptionCode::None;
 }
 

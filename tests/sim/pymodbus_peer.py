@@ -14,7 +14,7 @@ from peer_words import floats_abcd, code
 
 host, port = sys.argv[1], int(sys.argv[2])
 UNIT = 1
-MAP_VERSION = 3  # input register 21 (docs/register-map.md)
+MAP_VERSION = 4  # input register 21 (docs/register-map.md)
 
 
 client = ModbusTcpClient(host, port=port, timeout=3)

@@ -155,9 +155,9 @@ TEST(RobotRegisters, ReadOnlyCoilsAndUnknownAddressesGetException02) {
     EXPECT_EQ(readRegs(robot, 0x04, regs::kInputReason, 1)[0],
               static_cast<std::uint16_t>(regs::RejectReason::ReadOnly));
     EXPECT_EQ(call(robot, pduFor({0x05, 0, regs::kCoilSensor, 0xFF, 0})), (Bytes{0x85, 0x02}));
-    // Holding 14–99 do not exist, nor input 22+, coil 32+, discrete 16+.
-    EXPECT_EQ(call(robot, pduFor({0x03, 0, 14, 0, 1})), (Bytes{0x83, 0x02}));
-    EXPECT_EQ(call(robot, pduFor({0x03, 0, 10, 0, 6})), (Bytes{0x83, 0x02}));
+    // Holding 20–99 do not exist, nor input 22+, coil 32+, discrete 16+.
+    EXPECT_EQ(call(robot, pduFor({0x03, 0, 20, 0, 1})), (Bytes{0x83, 0x02}));
+    EXPECT_EQ(call(robot, pduFor({0x03, 0, 16, 0, 6})), (Bytes{0x83, 0x02}));
     EXPECT_EQ(call(robot, pduFor({0x04, 0, 20, 0, 3})), (Bytes{0x84, 0x02}));
     EXPECT_EQ(call(robot, pduFor({0x01, 0, 31, 0, 2})), (Bytes{0x81, 0x02}));
     EXPECT_EQ(call(robot, pduFor({0x02, 0, 16, 0, 1})), (Bytes{0x82, 0x02}));
@@ -200,12 +200,12 @@ TEST(RobotRegisters, HoldCoilStopsTheMoveAndOnlyANewTargetEndsIt) {
     EXPECT_EQ(status & (regs::kStatusHeld | regs::kStatusReached | regs::kStatusMoving),
               regs::kStatusHeld);
     EXPECT_LT(robot.model().anglesDeg()[0], 30.0) << "it stopped well short of the target";
-    // Writing 0 changes nothing; an FC15 over the outputs and HOLD is taken, 12–15 are not.
+    // Writing 0 changes nothing; an FC15 over the outputs and HOLD is taken, 13–15 are not.
     EXPECT_EQ(call(robot, pduFor({0x05, 0, regs::kCoilHold, 0, 0}))[0], 0x05);
     EXPECT_TRUE(robot.model().held());
     EXPECT_EQ(call(robot, pduFor({0x0F, 0, 3, 0, 8, 1, 0x80}))[0], 0x0F);
-    EXPECT_EQ(call(robot, pduFor({0x0F, 0, 3, 0, 10, 2, 0x80, 0})), (Bytes{0x8F, 0x02}));
-    EXPECT_EQ(call(robot, pduFor({0x05, 0, 12, 0xFF, 0})), (Bytes{0x85, 0x02}));
+    EXPECT_EQ(call(robot, pduFor({0x0F, 0, 3, 0, 11, 2, 0x80, 0})), (Bytes{0x8F, 0x02}));
+    EXPECT_EQ(call(robot, pduFor({0x05, 0, 13, 0xFF, 0})), (Bytes{0x85, 0x02}));
     // A new target ends the hold.
     ASSERT_EQ(call(robot, writeFloats(0, {10.f, 10.f, 10.f}))[0], 0x10);
     EXPECT_FALSE(coil(robot, regs::kCoilHold));
@@ -440,6 +440,139 @@ TEST(RobotRegisters, SevenMassesRoundTrip) {
     ASSERT_EQ(call(robot, writeFloats(regs::kParMassForearm, {1.25f}))[0], 0x10);
     EXPECT_DOUBLE_EQ(m.forearm[0], 1.25);
     EXPECT_DOUBLE_EQ(m.forearm[2], 1.25);
+}
+
+// ---- local control (coil 12, holding 14–19) ----
+
+Bytes writeCoil(std::uint16_t address, bool on) {
+    return pduFor({0x05, 0, address, on ? 0xFFu : 0u, 0});
+}
+
+std::uint16_t reason(RobotRegisters& robot) {
+    return readRegs(robot, 0x04, regs::kInputReason, 1)[0];
+}
+
+struct MotionWrite {
+    const char* name;
+    Bytes pdu; ///< accepted while local control is off
+};
+
+class RobotRegistersLocalControl : public ::testing::TestWithParam<MotionWrite> {};
+
+TEST_P(RobotRegistersLocalControl, RefusesAMotionWriteWithException02AndReason8) {
+    RobotRegisters robot;
+    ASSERT_EQ(call(robot, writeFloats(0, {5.f, 6.f, 7.f}))[0], 0x10);
+    robot.model().jumpToTarget();
+    ASSERT_EQ(call(robot, writeCoil(regs::kCoilLocalControl, true))[0], 0x05);
+    EXPECT_TRUE(coil(robot, regs::kCoilLocalControl));
+    EXPECT_TRUE(robot.localControl());
+    const auto heldBefore = readRegs(robot, 0x03, 0, regs::kHoldCommandsEnd);
+
+    const Bytes& pdu = GetParam().pdu;
+    EXPECT_EQ(call(robot, pdu), (Bytes{static_cast<std::uint8_t>(pdu[0] | 0x80), 0x02}));
+    EXPECT_EQ(reason(robot), static_cast<std::uint16_t>(regs::RejectReason::LocalControl));
+    EXPECT_EQ(readRegs(robot, 0x03, 0, regs::kHoldCommandsEnd), heldBefore) << "nothing changed";
+    EXPECT_EQ(robot.model().targetDeg(), (std::array<double, 3>{5, 6, 7}));
+    EXPECT_EQ(robot.model().overridePercent(), 100);
+    EXPECT_TRUE(coil(robot, regs::kCoilReached));
+
+    // Local control off: the same write is taken again.
+    ASSERT_EQ(call(robot, writeCoil(regs::kCoilLocalControl, false))[0], 0x05);
+    EXPECT_EQ(call(robot, pdu)[0], pdu[0]);
+}
+
+Bytes moveBlock() {
+    Bytes pdu = writeFloats(regs::kHoldTarget, {10.f, 20.f, 30.f, 0.f, 0.f, 0.f});
+    pdu[4] = regs::kHoldMoveBlockCount;
+    pdu[5] = 2 * regs::kHoldMoveBlockCount;
+    for (unsigned v : {0u, 9u, 0u, 80u}) {
+        pdu.push_back(static_cast<std::uint8_t>(v));
+    }
+    return pdu;
+}
+
+Bytes targetWithRead() {
+    Bytes pdu{0x17, 0, 0, 0, 6, 0, 0, 0, 6, 12};
+    for (float v : {10.f, 20.f, 30.f}) {
+        for (std::uint16_t w : regs::encodeFloat(v)) {
+            pdu.push_back(static_cast<std::uint8_t>(w >> 8));
+            pdu.push_back(static_cast<std::uint8_t>(w & 0xFF));
+        }
+    }
+    return pdu;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Writes, RobotRegistersLocalControl,
+    ::testing::Values(MotionWrite{"Target", writeFloats(regs::kHoldTarget, {10.f, 20.f, 30.f})},
+                      MotionWrite{"OneJoint", writeFloats(regs::kHoldTarget + 2, {20.f})},
+                      MotionWrite{"SpeedLimits", writeFloats(regs::kHoldSpeed, {12.f})},
+                      MotionWrite{"Override", pduFor({0x06, 0, regs::kHoldOverride, 0, 50})},
+                      MotionWrite{"MoveBlock", moveBlock()},
+                      MotionWrite{"TargetWithRead", targetWithRead()}),
+    [](const ::testing::TestParamInfo<MotionWrite>& p) { return p.param.name; });
+
+TEST(RobotRegisters, TheLocalTargetMovesTheRobotOnlyUnderLocalControl) {
+    RobotRegisters robot;
+    ASSERT_EQ(call(robot, writeFloats(0, {5.f, 6.f, 7.f}))[0], 0x10);
+    robot.model().jumpToTarget();
+    // Off: the local target is read-only (02, reason 7) and shows the target the robot has.
+    EXPECT_EQ(call(robot, writeFloats(regs::kHoldLocalTarget, {20.f, 30.f, 40.f})),
+              (Bytes{0x90, 0x02}));
+    EXPECT_EQ(reason(robot), static_cast<std::uint16_t>(regs::RejectReason::ReadOnly));
+    EXPECT_EQ(robot.model().targetDeg(), (std::array<double, 3>{5, 6, 7}));
+
+    ASSERT_EQ(call(robot, writeCoil(regs::kCoilLocalControl, true))[0], 0x05);
+    EXPECT_EQ(readRegs(robot, 0x04, regs::kInputStatus, 1)[0] & regs::kStatusLocalControl,
+              regs::kStatusLocalControl);
+    const auto local = readRegs(robot, 0x03, regs::kHoldLocalTarget, regs::kHoldLocalTargetCount);
+    EXPECT_EQ(floatAt(local, 0), 5.f) << "the local target starts where the robot is going";
+    EXPECT_EQ(floatAt(local, 4), 7.f);
+
+    // Send position: one move, checked whole like 0–5, that clears reached at once.
+    EXPECT_EQ(call(robot, writeFloats(regs::kHoldLocalTarget, {20.f, 95.f, 40.f})),
+              (Bytes{0x90, 0x03}));
+    EXPECT_EQ(reason(robot), static_cast<std::uint16_t>(regs::RejectReason::OutsideLimits));
+    EXPECT_EQ(call(robot, writeFloats(regs::kHoldLocalTarget, {20.f, 30.f, 40.f})),
+              (Bytes{0x10, 0, regs::kHoldLocalTarget, 0, 6}));
+    EXPECT_FALSE(coil(robot, regs::kCoilReached));
+    EXPECT_EQ(robot.model().targetDeg(), (std::array<double, 3>{20, 30, 40}));
+    const auto held = readRegs(robot, 0x03, regs::kHoldTarget, regs::kHoldTargetCount);
+    EXPECT_EQ(floatAt(held, 2), 30.f) << "holding 0–5 show the target the robot holds";
+    robot.model().run(5000);
+    const auto in = readRegs(robot, 0x04, 0, regs::kInputCount);
+    EXPECT_NEAR(floatAt(in, regs::kInputAngles + 4), 40.0, 0.05);
+    EXPECT_TRUE(coil(robot, regs::kCoilReached));
+
+    // Off again: a Modbus target is taken, the local target is refused.
+    ASSERT_EQ(call(robot, writeCoil(regs::kCoilLocalControl, false))[0], 0x05);
+    EXPECT_EQ(readRegs(robot, 0x04, regs::kInputStatus, 1)[0] & regs::kStatusLocalControl, 0);
+    EXPECT_EQ(call(robot, writeFloats(0, {1.f, 2.f, 3.f}))[0], 0x10);
+    EXPECT_EQ(robot.model().targetDeg(), (std::array<double, 3>{1, 2, 3}));
+    EXPECT_EQ(call(robot, writeFloats(regs::kHoldLocalTarget + 2, {9.f})), (Bytes{0x90, 0x02}));
+}
+
+TEST(RobotRegisters, HoldStopsALocalMoveAndTheInstructorPortMayTakeLocalControl) {
+    RobotRegisters robot;
+    auto& instructor = robot.instructorView();
+    ASSERT_EQ(instructor.writeCoils(regs::kCoilLocalControl, {true}), mb::ExceptionCode::None);
+    std::vector<std::uint16_t> words;
+    for (float v : {50.f, 50.f, 50.f}) {
+        const auto w = regs::encodeFloat(v);
+        words.insert(words.end(), w.begin(), w.end());
+    }
+    ASSERT_EQ(instructor.writeHoldingRegisters(regs::kHoldLocalTarget, words),
+              mb::ExceptionCode::None);
+    robot.model().run(500);
+    ASSERT_EQ(call(robot, writeCoil(regs::kCoilHold, true))[0], 0x05) << "HOLD still works";
+    robot.model().run(2000);
+    EXPECT_TRUE(robot.model().held());
+    EXPECT_LT(robot.model().anglesDeg()[0], 30.0);
+    EXPECT_FALSE(coil(robot, regs::kCoilReached));
+    // The instructor port is refused the student's move block as ever (reason 7, not 8).
+    EXPECT_EQ(instructor.writeHoldingRegisters(regs::kHoldTarget, words),
+              mb::ExceptionCode::IllegalDataAddress);
+    EXPECT_EQ(reason(robot), static_cast<std::uint16_t>(regs::RejectReason::ReadOnly));
 }
 
 } // namespace

@@ -21,12 +21,16 @@ namespace deltalab::core::regs {
 constexpr std::uint8_t kDefaultUnitId = 1;
 /// Version of the extension block, in input register kInputMapVersion. Version 2 added HOLD
 /// (kCoilHold, kStatusHeld), version 3 the work cell (kCoilSceneReset, kStatusCollision, the
-/// cell block of input registers); every version keeps the registers of the ones before it.
-constexpr std::uint16_t kMapVersion = 3;
+/// cell block of input registers), version 4 local control (kCoilLocalControl,
+/// kHoldLocalTarget, kStatusLocalControl, RejectReason::LocalControl); every version keeps the
+/// registers of the ones before it.
+constexpr std::uint16_t kMapVersion = 4;
 /// The oldest version a client still drives as the extension block (version 1: no HOLD).
 constexpr std::uint16_t kFirstMapVersion = 1;
 /// The first version with the HOLD coil.
 constexpr std::uint16_t kHoldMapVersion = 2;
+/// The first version with local control (coil kCoilLocalControl, holding kHoldLocalTarget).
+constexpr std::uint16_t kLocalControlMapVersion = 4;
 
 // ---- holding registers (FC03 read, FC06/FC16 write, FC23 read/write) ----
 /// θ1..θ3 target [deg], float ×3. An FC16 covering 0–5 (alone or with 6–13) is one move.
@@ -40,6 +44,13 @@ constexpr std::uint16_t kHoldSequence = 12;
 constexpr std::uint16_t kHoldOverride = 13;
 /// One FC16 from 0 to here writes target, speeds, sequence and override at once.
 constexpr std::uint16_t kHoldMoveBlockCount = 14;
+/// The local target θ1..θ3 [deg], float ×3 (map version 4): the robot's own panel's "Send
+/// position". Taken only while local control (kCoilLocalControl) is on, as one move; read-only
+/// otherwise.
+constexpr std::uint16_t kHoldLocalTarget = 14;
+constexpr std::uint16_t kHoldLocalTargetCount = 6;
+/// One past the local target: holding 0 up to here are the robot's commands.
+constexpr std::uint16_t kHoldCommandsEnd = kHoldLocalTarget + kHoldLocalTargetCount;
 /// First of the virtual robot's parameter registers (docs/register-map.md lists them).
 constexpr std::uint16_t kHoldParameters = 100;
 
@@ -113,6 +124,10 @@ constexpr std::uint16_t kCoilHold = 10;
 /// Scene reset, RW (map version 3): writing 1 puts every part back where the scene has it,
 /// empties the belt, zeroes the cell's counters and ends a collision stop; reads 0.
 constexpr std::uint16_t kCoilSceneReset = 11;
+/// Local control, RW (map version 4): 1 drives the robot from its own panel. Motion writes
+/// (holding 0–13) are then refused with exception 02 and RejectReason::LocalControl, and only
+/// the local target (kHoldLocalTarget) moves the robot; HOLD still works. 0 ends it.
+constexpr std::uint16_t kCoilLocalControl = 12;
 constexpr std::uint16_t kCoilDigitalOutputs = 16; ///< DO[1]..DO[16] at 16–31, RW
 constexpr std::uint16_t kDigitalOutputCount = 16;
 constexpr std::uint16_t kCoilCount = 32;
@@ -161,6 +176,8 @@ enum StatusBit : std::uint16_t {
     kStatusHeld = 1u << 5, ///< HOLD is on (coil kCoilHold); map version 2
     /// Stopped at a collision until the next accepted target (with kStatusFault); map version 3
     kStatusCollision = 1u << 6,
+    /// Under local control (coil kCoilLocalControl): motion writes are refused; map version 4
+    kStatusLocalControl = 1u << 7,
 };
 
 /// Why the last write was refused (input register kInputReason).
@@ -173,6 +190,7 @@ enum class RejectReason : std::uint16_t {
     BadOverride = 5,   ///< override outside 1–100 %
     BadParameter = 6,  ///< a parameter register value out of its range
     ReadOnly = 7,      ///< a write to a read-only coil or register
+    LocalControl = 8,  ///< a motion write while the robot is under local control
 };
 
 /// The four Modbus tables.

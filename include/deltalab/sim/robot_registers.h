@@ -15,6 +15,12 @@
 /// A write that touches the target (holding 0–5) is one move command: it is checked whole
 /// (NaN/Inf, limits, reachability) and, when accepted, clears "reached" before the reply.
 ///
+/// Local control (coil 12): while it is on, the robot is driven from its own panel. A write to
+/// the move block (holding 0–13) is refused as a row the writer may not write is — exception 02
+/// — with reason LocalControl, and the local target (holding 14–19), read-only otherwise, is
+/// the one move command: checked and applied like 0–5, which then show it as the target the
+/// robot holds. HOLD and everything else stay as they are.
+///
 /// Owned by one thread (the server's); no locks.
 
 #include <array>
@@ -65,6 +71,8 @@ public:
                              const std::vector<std::pair<std::uint16_t, double>>& values);
 
     core::regs::RejectReason lastReject() const { return m_lastReject; }
+    /// Local control is on (coil 12): only the local target moves the robot.
+    bool localControl() const { return m_localControl; }
     /// Number of move commands accepted so far.
     std::uint64_t acceptedMoves() const { return m_acceptedMoves; }
 
@@ -132,8 +140,23 @@ private:
     /// a row `who` may not write; 02 alone for an address no row has.
     modbus::ExceptionCode checkWriter(core::regs::Writer who, core::regs::Table table,
                                       std::uint16_t address, std::size_t count);
+    /// Why a write of `address` of `table`, a row `who` may write, is refused because of local
+    /// control (the move block while it is on, the local target while it is off), or None.
+    core::regs::RejectReason localControlRefusal(core::regs::Table table, unsigned address) const;
+    /// Holding 0–19: the move block and the local target.
+    using Commands = std::array<std::uint16_t, core::regs::kHoldCommandsEnd>;
+    /// The commands as a write of `values` at `address` by `who` would leave them, in `*image`;
+    /// or the exception when `who` may not write them (checkWriter()) or the write cuts a
+    /// float below `floatEnd` in half.
+    modbus::ExceptionCode commandsAfter(core::regs::Writer who, std::uint16_t address,
+                                        const std::vector<std::uint16_t>& values, unsigned floatEnd,
+                                        Commands* image);
     modbus::ExceptionCode writeMoveBlock(core::regs::Writer who, std::uint16_t address,
                                          const std::vector<std::uint16_t>& values);
+    /// Holding 14–19 while local control is on: one move, checked whole like 0–5.
+    modbus::ExceptionCode writeLocalTarget(core::regs::Writer who, std::uint16_t address,
+                                           const std::vector<std::uint16_t>& values);
+    void setLocalControl(bool on);
     modbus::ExceptionCode writeParameters(core::regs::Writer who, std::uint16_t address,
                                           const std::vector<std::uint16_t>& values);
     std::array<std::uint16_t, core::regs::kHoldParametersEnd - core::regs::kHoldParameters>
@@ -148,8 +171,9 @@ private:
 
     RobotModel m_model;
     core::regs::WordOrder m_order;
-    /// Holding 0–13 as last accepted.
-    std::array<std::uint16_t, core::regs::kHoldMoveBlockCount> m_moveBlock{};
+    /// Holding 0–19 as last accepted: the move block and the local target.
+    Commands m_commands{};
+    bool m_localControl = false;
     TransportFaults m_transport;
     double m_timeFactor = 1.0;
     core::regs::RejectReason m_lastReject = core::regs::RejectReason::None;
