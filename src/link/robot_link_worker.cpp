@@ -63,6 +63,15 @@ QString hexCode(int code) {
     return QStringLiteral("%1").arg(code, 2, 16, QLatin1Char('0')).toUpper();
 }
 
+/// A motion write the robot refused because its own panel drives it (map version 4).
+bool refusedForLocalControl(int code, const RobotFeedback& feedback) {
+    return code == 2 && feedback.localControl();
+}
+
+const QString kLocalControlRefusal =
+    QStringLiteral("the robot is under local control on its panel: motion from the pendant is "
+                   "refused");
+
 } // namespace
 
 QString modbusExceptionSentence(int code) {
@@ -716,6 +725,12 @@ void RobotLinkWorker::finishInFlight(QModbusReply* reply, bool timedOut) {
             readStatusAfterAck(f.unit);
             break;
         case RequestKind::WriteCoil:
+            if (f.command->address == regs::kCoilLocalControl) {
+                // Known before the next poll says so: a target sent right after is explained.
+                m_feedback.status = static_cast<std::uint16_t>(
+                    f.command->on ? m_feedback.status | regs::kStatusLocalControl
+                                  : m_feedback.status & ~unsigned{regs::kStatusLocalControl});
+            }
             emit coilWritten(f.command->address, f.command->on, true, {}, f.command->id);
             break;
         case RequestKind::ReadHolding: emitRegistersRead(*f.command, entry.values, true, {}); break;
@@ -782,6 +797,10 @@ QString RobotLinkWorker::describeFailure(const InFlight& f, QModbusReply* reply,
             return QStringLiteral("unit %1 does not answer (exception %2, %3)")
                 .arg(m_settings.unitId)
                 .arg(hexCode(code), exceptionText(code));
+        }
+        if (f.kind == RequestKind::WriteTarget && refusedForLocalControl(code, m_feedback)) {
+            return QStringLiteral("%1 (exception %2 to %3)")
+                .arg(kLocalControlRefusal, hexCode(code), what);
         }
         return QStringLiteral("the robot answered %1 to %2")
             .arg(modbusExceptionSentence(code), what);
@@ -919,7 +938,9 @@ void RobotLinkWorker::handleRequestFailure(const InFlight& f, QModbusReply* repl
             return;
         }
         if (exception && f.kind == RequestKind::WriteTarget) {
-            emit targetRefused(f.command->target.sequence, code, exceptionText(code));
+            emit targetRefused(f.command->target.sequence, code,
+                               refusedForLocalControl(code, m_feedback) ? kLocalControlRefusal
+                                                                        : exceptionText(code));
             return;
         }
         if (exception) {

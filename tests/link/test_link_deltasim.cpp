@@ -302,6 +302,47 @@ INSTANTIATE_TEST_SUITE_P(
                       RefusedCase{"BelowMin", {10, 20, -25}, regs::RejectReason::OutsideLimits}),
     [](const auto& p) { return std::string(p.param.name); });
 
+TEST(DeltasimLocalControl, ATargetRefusedUnderLocalControlSaysSoAndIsNotSentAgain) {
+    sim::VirtualRobotServer server(simConfig(0));
+    ASSERT_TRUE(server.listen(QHostAddress::LocalHost, 0)) << server.errorString().toStdString();
+    RobotLink link;
+    ASSERT_TRUE(connectLink(link, fastLoopbackSettings(server.serverPort())));
+    EXPECT_TRUE(link.lastFeedback().hasLocalControl());
+    QSignalSpy coil(&link, &RobotLink::coilWritten);
+    link.writeCoil(regs::kCoilLocalControl, true);
+    ASSERT_TRUE(coil.wait(5000));
+    ASSERT_TRUE(coil.first().at(2).toBool()) << coil.first().at(3).toString().toStdString();
+    const std::uint64_t movesBefore = server.registers().acceptedMoves();
+
+    // Sent at once, before a poll has reported status bit 7: the link knows from its own write.
+    QSignalSpy refused(&link, &RobotLink::targetRefused);
+    QSignalSpy errors(&link, &RobotLink::errorOccurred);
+    link.sendJointTarget({10, 20, 30}, {0, 0, 0}, 4);
+    ASSERT_TRUE(refused.wait(5000));
+    EXPECT_EQ(refused.first().at(0).value<quint16>(), 4);
+    EXPECT_EQ(refused.first().at(1).toInt(), 2);
+    EXPECT_EQ(refused.first().at(2).toString(),
+              QStringLiteral("the robot is under local control on its panel: motion from the "
+                             "pendant is refused"));
+    ASSERT_FALSE(errors.isEmpty());
+    EXPECT_TRUE(errors.last().first().toString().startsWith(
+        QStringLiteral("the robot is under local control on its panel")))
+        << errors.last().first().toString().toStdString();
+    EXPECT_EQ(server.registers().lastReject(), regs::RejectReason::LocalControl);
+    ASSERT_EVENTUALLY(link.lastFeedback().localControl(), 5000);
+    QSignalSpy polls(&link, &RobotLink::feedbackReceived);
+    ASSERT_EVENTUALLY(polls.size() >= 4, 5000); // a refused target is not sent again
+    EXPECT_EQ(refused.size(), 1);
+    EXPECT_EQ(server.registers().acceptedMoves(), movesBefore);
+
+    // Local control off: the next target is taken.
+    link.writeCoil(regs::kCoilLocalControl, false);
+    QSignalSpy reached(&link, &RobotLink::positionReached);
+    link.sendJointTarget({10, 20, 30}, {0, 0, 0}, 5);
+    ASSERT_EVENTUALLY(!reached.isEmpty() && reached.last().first().value<quint16>() == 5, 5000);
+    EXPECT_FALSE(link.lastFeedback().localControl());
+}
+
 // ---- faults --------------------------------------------------------------------------------
 
 TEST(DeltasimFault, ServerAnsweringExceptionsNeverHangsTheLink) {

@@ -109,6 +109,13 @@ struct RobotFeedback {
     }
     /// HOLD is on (status bit 5): the robot stands where a HOLD stopped it.
     bool held() const { return (status & core::regs::kStatusHeld) != 0; }
+    /// The robot has local control (core::regs::kCoilLocalControl): map version 4 or later.
+    bool hasLocalControl() const {
+        return support == MapSupport::Extended && mapVersion >= core::regs::kLocalControlMapVersion;
+    }
+    /// Under local control (status bit 7): the robot's own panel drives it and refuses motion
+    /// writes (exception 02).
+    bool localControl() const { return (status & core::regs::kStatusLocalControl) != 0; }
 
     /// Where the robot is, as far as it says [deg]: its actual angles (extension block), else
     /// the target it holds (original block); nullopt before either was read. Motion starts
