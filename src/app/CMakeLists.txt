@@ -28,6 +28,7 @@ set(DELTALAB_APP_SOURCES
     programming_window.cpp
     robot_choice.cpp
     robot_session.cpp
+    robot_status_panel.cpp
     robot_view.cpp
     robot_view_window.cpp
     status_line.cpp
@@ -54,7 +55,7 @@ deltalab_public_headers(deltalab_app app
     data_locations.h
     dimensions_window.h file_dialogs.h io_lamp.h io_window.h main_window.h monitor_window.h
     point_table_model.h position_window.h programming_window.h robot_choice.h robot_session.h
-    robot_view.h robot_view_window.h status_line.h tp_highlighter.h traffic_entry_ring.h
+    robot_status_panel.h robot_view.h robot_view_window.h status_line.h tp_highlighter.h traffic_entry_ring.h
     traffic_log_filter.h traffic_log_model.h traffic_log_window.h translations.h
     user_guide_window.h virtual_robot_window.h window_registry.h)
 target_include_directories(deltalab_app

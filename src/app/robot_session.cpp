@@ -35,6 +35,22 @@ RobotSession::RobotSession(QObject* parent)
             });
     connect(&m_motion, &link::MotionControl::holdRequested, this,
             [this] { m_adoptAfterHold = true; });
+    // Under local control the robot's own panel moves it: once that ends and the robot is at
+    // rest, the next jog starts where the panel left it.
+    connect(&m_link, &link::RobotLink::feedbackReceived, this,
+            [this](const link::RobotFeedback& f) {
+                if (f.localControl()) {
+                    m_adoptAfterLocalControl = true;
+                    return;
+                }
+                if (!m_adoptAfterLocalControl || (f.status & core::regs::kStatusMoving) != 0) {
+                    return;
+                }
+                m_adoptAfterLocalControl = false;
+                if (const auto pose = f.poseDeg()) {
+                    adoptPose(*pose);
+                }
+            });
     // A jog target the robot refused was never its target: the last one it took is again
     // (Save as P[n] and the next jog step start from there, not from the refused pose).
     connect(&m_link, &link::RobotLink::targetAccepted, this, [this](quint16 sequence) {

@@ -11,6 +11,7 @@
 
 #include <deltalab/app/cell_panel.h>
 #include <deltalab/app/robot_session.h>
+#include <deltalab/app/robot_status_panel.h>
 #include <deltalab/app/status_line.h>
 #include <deltalab/app/virtual_robot_window.h>
 #include <deltalab/core/register_map.h>
@@ -126,6 +127,9 @@ VirtualRobotWindow::VirtualRobotWindow(RobotSession& session, QWidget* parent)
     // Reads do not cross a reserved block: a robot without the later ones still shows the rest.
     m_spans = regs::spansOf(shown, 2);
     buildInstructorControls();
+    // Below the Status tab's parameters: the joint speeds and local control, live.
+    m_statusPanel = new RobotStatusPanel(m_session, m_ui->statusPage);
+    m_ui->statusLayout->insertWidget(1, m_statusPanel);
     // The work cell is not a parameter page: its own panel, on its own tab.
     m_ui->tabs->addTab(new CellPanel(m_session, this), tr("Cell"));
 

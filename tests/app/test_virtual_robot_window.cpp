@@ -23,7 +23,9 @@
 #include <QTest>
 #include <gtest/gtest.h>
 
+#include <deltalab/app/control_window.h>
 #include <deltalab/app/robot_session.h>
+#include <deltalab/app/robot_status_panel.h>
 #include <deltalab/app/virtual_robot_window.h>
 #include <deltalab/sim/robot_parameters.h>
 
@@ -321,6 +323,97 @@ TEST_F(VirtualRobotWindowTest, InstructorSetsTheEmbeddedRobotsFaults) {
     EXPECT_EQ(written.at(0).at(2).toInt(), 2);
 }
 
+/// The speed a label should show for `degPerS`, with rad/s worked out here: 2π rad a turn.
+QString expectedSpeed(double degPerS) {
+    const double radPerS = degPerS / 360.0 * 2.0 * std::acos(-1.0);
+    return QStringLiteral("%1 °/s (%2 rad/s)").arg(degPerS, 0, 'f', 1).arg(radPerS, 0, 'f', 3);
+}
+
+/// Where a click on a check box lands on its indicator (its middle may be empty space).
+QPoint indicator(const QCheckBox* box) {
+    return {box->height() / 2, box->height() / 2};
+}
+
+TEST_F(VirtualRobotWindowTest, LocalControlSendsPositionAndThePendantsMovesAreRefusedAndExplained) {
+    ASSERT_TRUE(test::connectFastEmbedded(session, 1.0));
+    VirtualRobotWindow w(session);
+    ControlWindow control(session);
+    w.show();
+    control.show();
+    ASSERT_EVENTUALLY(w.availability() == Availability::Available, 5000);
+    RobotStatusPanel* panel = w.statusPanel();
+    ASSERT_NE(panel, nullptr);
+    auto* box = child<QCheckBox>(w, "localControlBox");
+    auto* send = child<QPushButton>(w, "sendButton");
+    ASSERT_TRUE(box->isEnabled());
+    EXPECT_FALSE(box->isChecked());
+    EXPECT_FALSE(send->isEnabled()) << "Send position only under local control";
+
+    QTest::mouseClick(box, Qt::LeftButton, {}, indicator(box));
+    ASSERT_EVENTUALLY(box->isChecked() && send->isEnabled(), 5000);
+    EXPECT_TRUE(panel->statusText().startsWith(QStringLiteral("Under local control")))
+        << panel->statusText().toStdString();
+    ASSERT_EVENTUALLY(session.link().lastFeedback().localControl(), 5000);
+
+    // Send position: the robot moves, and the panel shows its joint speeds in °/s and rad/s.
+    int speedsSeen = 0;
+    QStringList mismatches;
+    const QMetaObject::Connection c =
+        QObject::connect(&session.link(), &link::RobotLink::feedbackReceived, panel,
+                         [&](const link::RobotFeedback& f) {
+                             if (std::abs(f.speedsDegPerS[2]) > 1.0) {
+                                 ++speedsSeen;
+                                 if (panel->speedText(3) != expectedSpeed(f.speedsDegPerS[2])) {
+                                     mismatches << panel->speedText(3);
+                                 }
+                             }
+                         });
+    type(child<QDoubleSpinBox>(w, "theta1"), 20);
+    type(child<QDoubleSpinBox>(w, "theta2"), 30);
+    type(child<QDoubleSpinBox>(w, "theta3"), 40);
+    QTest::mouseClick(send, Qt::LeftButton);
+    ASSERT_EVENTUALLY(panel->statusText().startsWith(QStringLiteral("Sent")), 5000)
+        << panel->statusText().toStdString();
+    EXPECT_EQ(test::embeddedTarget(session).targetDeg, (std::array<double, 3>{20, 30, 40}));
+    ASSERT_EVENTUALLY(std::abs(session.link().lastFeedback().anglesDeg[2] - 40.0) < 0.1 &&
+                          session.link().lastFeedback().reached,
+                      10000);
+    QObject::disconnect(c);
+    EXPECT_GT(speedsSeen, 3);
+    EXPECT_TRUE(mismatches.isEmpty()) << mismatches.join(QStringLiteral(", ")).toStdString();
+    EXPECT_EQ(panel->speedText(3), expectedSpeed(session.link().lastFeedback().speedsDegPerS[2]));
+
+    // A target typed in the Control window is refused, and the status line says why.
+    const std::uint64_t moves = test::embeddedTarget(session).acceptedMoves;
+    auto* status = child<QLabel>(control, "statusLine");
+    QDoubleSpinBox* alpha1 = control.spinBox(ControlWindow::Mode::Joint, 0);
+    alpha1->selectAll();
+    QTest::keyClicks(alpha1, QStringLiteral("10.000"));
+    QTest::keyClick(alpha1, Qt::Key_Return);
+    ASSERT_EVENTUALLY(status->text().contains(QStringLiteral("refused")), 5000)
+        << status->text().toStdString();
+    EXPECT_EQ(status->text(),
+              QStringLiteral("The robot refused the target: the robot is under local control on "
+                             "its panel: motion from the pendant is refused"));
+    EXPECT_EQ(test::embeddedTarget(session).acceptedMoves, moves);
+    EXPECT_EQ(test::embeddedTarget(session).targetDeg, (std::array<double, 3>{20, 30, 40}));
+
+    // Local control off: the pendant moves the robot again, from where the panel left it.
+    QTest::mouseClick(box, Qt::LeftButton, {}, indicator(box));
+    ASSERT_EVENTUALLY(!box->isChecked() && !send->isEnabled() &&
+                          !session.link().lastFeedback().localControl(),
+                      5000);
+    ASSERT_EVENTUALLY(session.lastTarget() == core::JointAngles(20, 30, 40) ||
+                          (session.lastTarget() - core::JointAngles(20, 30, 40)).norm() < 0.1,
+                      5000);
+    alpha1->selectAll();
+    QTest::keyClicks(alpha1, QStringLiteral("10.000"));
+    QTest::keyClick(alpha1, Qt::Key_Return);
+    ASSERT_EVENTUALLY(test::embeddedTarget(session).targetDeg[0] == 10.0, 5000)
+        << status->text().toStdString();
+    EXPECT_NEAR(test::embeddedTarget(session).targetDeg[2], 40.0, 0.1);
+}
+
 class VirtualRobotWindowPeer : public ::testing::Test {
 protected:
     bool startPeer(const QStringList& extra) {
@@ -367,6 +460,8 @@ TEST_F(VirtualRobotWindowPeer, RegistersThatAreNotOursAreUnavailable) {
     EXPECT_TRUE(w.availabilityText().contains(QStringLiteral("not a DeltaLab parameter block")))
         << w.availabilityText().toStdString();
     EXPECT_FALSE(w.findChild<QWidget*>(QStringLiteral("pidPage"))->isEnabled());
+    // Map version 1: no local control either.
+    EXPECT_FALSE(w.findChild<QCheckBox*>(QStringLiteral("localControlBox"))->isEnabled());
 }
 
 } // namespace

@@ -163,7 +163,8 @@ private:
     core::DeltaKinematics m_kinematics;
     PointTableModel* m_points = nullptr;
     /// The robot's own pose becomes the last target (and the last one it took): on connect,
-    /// after a HOLD, when a replay or program hands the robot back, after a refusal.
+    /// after a HOLD, when a replay or program hands the robot back, after a refusal, after
+    /// local control.
     void adoptPose(const core::JointAngles& anglesDeg);
 
     core::JointAngles m_lastTarget = core::JointAngles::Zero();
@@ -171,6 +172,8 @@ private:
     /// The last jog target the robot acknowledged (or the pose adopted on connect).
     std::optional<core::JointAngles> m_acceptedTarget;
     bool m_adoptAfterHold = false; ///< a HOLD went out: adopt the pose it stops at
+    /// The robot was under local control: adopt the pose it rests at once that ends.
+    bool m_adoptAfterLocalControl = false;
 
     QThread m_simThread;
     sim::VirtualRobotServer* m_embedded = nullptr; ///< lives in m_simThread

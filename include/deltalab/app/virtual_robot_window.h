@@ -3,8 +3,9 @@
 /// VirtualRobotWindow: the virtual robot's lab panel, for the embedded robot or any deltasim,
 /// through the parameter registers (docs/register-map.md) — tabs as in the original lab:
 /// Status (time factor, reached tolerance and settling, default speeds, accelerations, drive
-/// and gravity enable), Mass (LA1–LA3, LB1–LB3, the platform), Motor 1, Motor 2 and Motor 3
-/// (each joint's own motor and gearbox), PID (Kp, Ki, Kd per joint), and Faults.
+/// and gravity enable; below them RobotStatusPanel: the joint speeds and Local control), Mass
+/// (LA1–LA3, LB1–LB3, the platform), Motor 1, Motor 2 and Motor 3 (each joint's own motor and
+/// gearbox), PID (Kp, Ki, Kd per joint), and Faults.
 ///
 /// The pages are generated from the register table (core/register_table.h): every row of a
 /// page becomes a field — an editor for what a student may write (a spin box for a float,
@@ -59,6 +60,7 @@ class VirtualRobotWindow;
 namespace deltalab::app {
 
 class RobotSession;
+class RobotStatusPanel;
 
 class VirtualRobotWindow : public QWidget {
     Q_OBJECT
@@ -91,6 +93,8 @@ public:
     QDoubleSpinBox* editor(int address) const;
     /// Parameters edited and different from what the robot holds.
     int changedCount() const;
+    /// The Status tab's joint speeds and local control.
+    RobotStatusPanel* statusPanel() const { return m_statusPanel; }
 
 public slots:
     /// Reads every parameter again (the editors follow, except fields whose write was refused).
@@ -186,6 +190,7 @@ private:
     int m_written = 0;
     int m_refused = 0;
     quint64 m_embeddedRequest = 0; ///< the instructor's values on their way, 0 for none
+    RobotStatusPanel* m_statusPanel = nullptr;
 };
 
 } // namespace deltalab::app
