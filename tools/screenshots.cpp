@@ -2,10 +2,12 @@
 /// user guide's first lab (jogged, three points taught), and writes a PNG of the main window
 /// and of every subwindow, and of the Traffic log and the Virtual robot panel after a Kp is
 /// tuned and a bad mass refused; then the Robot view in the table scene (a part carried) and in
-/// the conveyor scene (stopped at its photo-eye), and the Virtual robot's Cell page. Run it under
-/// Xvfb through scripts/screenshots.sh.
+/// the conveyor scene (stopped at its photo-eye), the Virtual robot's Cell page, and its Status
+/// page under local control, mid-move to a position sent from the panel. Run it under Xvfb
+/// through scripts/screenshots.sh.
 
 #include <clocale>
+#include <cmath>
 #include <cstdio>
 #include <functional>
 #include <vector>
@@ -29,6 +31,7 @@
 #include <deltalab/app/point_table_model.h>
 #include <deltalab/app/programming_window.h>
 #include <deltalab/app/robot_session.h>
+#include <deltalab/app/robot_status_panel.h>
 #include <deltalab/app/robot_view.h>
 #include <deltalab/app/robot_view_window.h>
 #include <deltalab/app/traffic_log_filter.h>
@@ -72,6 +75,7 @@ int main(int argc, char** argv) {
     namespace regs = deltalab::core::regs;
     QWidget* robotView = window.subWindowOf(window.window<deltalab::app::RobotViewWindow>());
     bool allSaved = false;
+    bool statusShot = false;
     // The cell pictures look closer and lower than the default view, at the cell itself.
     const auto closeUp = [&] {
         deltalab::app::RobotView& v = window.window<deltalab::app::RobotViewWindow>()->view();
@@ -198,7 +202,47 @@ int main(int argc, char** argv) {
              auto* tabs = virtualRobot.findChild<QTabWidget*>(QStringLiteral("tabs"));
              tabs->setCurrentIndex(tabs->count() - 1);
              allSaved = save(panel, dir + QStringLiteral("/virtual-robot-cell.png")) && allSaved;
-             QApplication::exit(allSaved ? 0 : 1);
+             // The Status tab: the robot under local control, on its way to a position sent
+             // from the panel, its joint speeds in °/s and rad/s. A slow move (10 % override,
+             // set with a last move from the pendant) stays at speed over several polls.
+             session.link().writeCoil(regs::kCoilDigitalOutputs, false);
+             session.link().setOverride(10);
+             session.sendWorldTarget({30, 30, -245}, {0, 0, 0});
+             tabs->setCurrentWidget(virtualRobot.findChild<QWidget*>(QStringLiteral("statusPage")));
+             deltalab::app::RobotStatusPanel* status = virtualRobot.statusPanel();
+             // Sent once the robot has taken local control; taken mid-move, from the poll that
+             // shows the joints at speed.
+             QObject::connect(
+                 &session.link(), &deltalab::link::RobotLink::coilWritten, status,
+                 [&, status](int address, bool on, bool ok) {
+                     if (address != regs::kCoilLocalControl || !on || !ok) {
+                         return;
+                     }
+                     status->setLocalTargetDeg({55, 20, 40});
+                     status->sendPosition();
+                 },
+                 Qt::QueuedConnection); // after the panel has seen the answer
+             QObject::connect(&session.link(), &deltalab::link::RobotLink::feedbackReceived, status,
+                              [&](const deltalab::link::RobotFeedback& f) {
+                                  if (!statusShot && f.localControl() &&
+                                      f.speedsDegPerS.cwiseAbs().maxCoeff() > 2.0 &&
+                                      std::abs(f.anglesDeg[2] - 40.0) > 4.0) {
+                                      statusShot = true;
+                                      allSaved =
+                                          save(window.subWindowOf(&virtualRobot),
+                                               dir + QStringLiteral("/virtual-robot-status.png")) &&
+                                          allSaved;
+                                  }
+                              });
+             status->setLocalControl(true);
+         }},
+        {3000,
+         [&] {
+             if (!statusShot) {
+                 std::printf("FAILED virtual-robot-status.png: %s\n",
+                             qPrintable(virtualRobot.statusPanel()->statusText()));
+             }
+             QApplication::exit(allSaved && statusShot ? 0 : 1);
          }},
     };
     int at = 0;

@@ -132,7 +132,14 @@ void RobotStatusPanel::setLocalControl(bool on) {
 
 void RobotStatusPanel::sendPosition() {
     link::RobotLink& robotLink = m_session.link();
-    if (!m_local || m_sendRequest != 0 || robotLink.state() != link::LinkState::Connected) {
+    if (m_sendRequest != 0 || robotLink.state() != link::LinkState::Connected) {
+        return;
+    }
+    if (!m_local) {
+        showStatus(m_ui->localStatus,
+                   tr("Not sent: the robot is not under local control (tick Local control "
+                      "first)"),
+                   true);
         return;
     }
     const regs::WordOrder order = robotLink.settings().wordOrder;
