@@ -36,6 +36,18 @@ print("target_back", " ".join("%.3f" % struct.unpack(">f", struct.pack(">HH", ba
                               for i in range(0, 6, 2)))
 # Writing the read-only "reached" coil: illegal address.
 print("readonly_coil", code(client.write_coil(1, True, slave=UNIT)))
+# Local control (coil 12): a target is refused (illegal address, reason 8, status bit 7), the
+# local target (holding 14–19) is taken and holding 0–5 show it; off again, a target is taken.
+print("local_on", code(client.write_coil(12, True, slave=UNIT)))
+print("local_target_refused", code(client.write_registers(0, floats_abcd(1.0, 2.0, 3.0), slave=UNIT)))
+inputs = client.read_input_registers(18, 2, slave=UNIT).registers
+print("local_status", "%d %d" % ((inputs[0] >> 7) & 1, inputs[1]))
+print("local_send", code(client.write_registers(14, floats_abcd(12.0, 16.0, 22.0), slave=UNIT)))
+back = client.read_holding_registers(0, 6, slave=UNIT).registers
+print("local_back", " ".join("%.3f" % struct.unpack(">f", struct.pack(">HH", back[i], back[i + 1]))[0]
+                             for i in range(0, 6, 2)))
+print("local_off", code(client.write_coil(12, False, slave=UNIT)))
+print("local_off_target", code(client.write_registers(0, floats_abcd(10.0, 15.0, 20.0), slave=UNIT)))
 client.close()
 
 # Many clients at once, each with its own connection.

@@ -211,6 +211,13 @@ TEST(SimPeers, PymodbusSeesExceptionsAndManyClientsAreServed) {
     EXPECT_EQ(result["good_target"], "0");
     EXPECT_EQ(result["target_back"], "10.000 15.000 20.000");
     EXPECT_EQ(result["readonly_coil"], "2");
+    EXPECT_EQ(result["local_on"], "0");
+    EXPECT_EQ(result["local_target_refused"], "2");
+    EXPECT_EQ(result["local_status"], "1 8") << "status bit 7, reason 8 (local control)";
+    EXPECT_EQ(result["local_send"], "0");
+    EXPECT_EQ(result["local_back"], "12.000 16.000 22.000");
+    EXPECT_EQ(result["local_off"], "0");
+    EXPECT_EQ(result["local_off_target"], "0");
     EXPECT_EQ(result["many_clients"], "10 200") << "10 clients × 20 reads, all answered";
 }
 
