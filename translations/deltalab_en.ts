@@ -856,6 +856,73 @@
     </message>
 </context>
 <context>
+    <name>RobotStatusPanel</name>
+    <message>
+        <source>Joint speeds (input 6–11)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Joint 1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Joint 2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Joint 3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>ω</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The joint speed the robot reports, in degrees and radians per second</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>–</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Local control (coil 12)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Drive the robot from this panel: while it is on, the robot refuses every move from Modbus (jogs, points, programs) with exception 02; HOLD still works</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Local control</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>θ1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> °</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>θ2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>θ3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Move the robot to these joint angles (the local target, holding 14–19); only under local control</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Send position</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>TrafficLogWindow</name>
     <message>
         <source>Traffic log</source>
@@ -2141,6 +2208,57 @@ Open them from the Programming and Position windows.</source>
     </message>
     <message>
         <source>not connected to a robot (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>deltalab::app::RobotStatusPanel</name>
+    <message>
+        <source>Under local control: the robot moves only with Send position; moves from the pendant are refused</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Local control off: the robot takes moves from Modbus again</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Local control not changed: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sent: the robot moves to θ = %1°, %2°, %3°</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Refused: the robot cannot go there (outside its joint limits or out of reach, exception 03)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Refused: the robot is not under local control (exception 02)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Not sent: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Not sent: the robot is not under local control (tick Local control first)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The robot is under local control</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Local control off</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 °/s (%2 rad/s)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This robot has no local control (map version 4: the embedded robot and deltasim have it)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

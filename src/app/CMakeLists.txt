@@ -79,7 +79,8 @@ find_package(Qt6 6.4 REQUIRED COMPONENTS LinguistTools)
 set(DELTALAB_APP_FORMS
     cell_panel.ui classroom_window.ui communication_window.ui control_window.ui
     dimensions_window.ui io_window.ui main_window.ui monitor_window.ui position_window.ui
-    programming_window.ui robot_view_window.ui traffic_log_window.ui virtual_robot_window.ui)
+    programming_window.ui robot_status_panel.ui robot_view_window.ui traffic_log_window.ui
+    virtual_robot_window.ui)
 list(TRANSFORM DELTALAB_APP_FORMS PREPEND ${PROJECT_SOURCE_DIR}/ui/)
 set(DELTALAB_TS_FILES ${PROJECT_SOURCE_DIR}/translations/deltalab_en.ts)
 set_source_files_properties(${DELTALAB_TS_FILES}
