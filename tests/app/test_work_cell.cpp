@@ -156,7 +156,13 @@ TEST_F(WorkCellTest, AHeldPartIsDrawnWhereTheRegistersAndTheEffectorPutIt) {
             return p && p->state == sim::PartState::Held && std::abs(p->top.z() + 220) < 0.5;
         },
         5000));
-    // …and the view draws it there, moving with the effector.
+    // …and the view draws it there, moving with the effector. The view keeps the part's offset
+    // from the effector as the last report and the last feedback give it; the report that
+    // showed the part lifted may be older than the feedback the view had then (the cell is
+    // read every 200 ms, the feedback every 20 ms), so compare after the next report, with the
+    // robot standing still.
+    QSignalSpy reports(&session.cell(), &CellMonitor::reportChanged);
+    ASSERT_TRUE(QTest::qWaitFor([&] { return reports.count() >= 2; }, 5000));
     const core::CellPartShape drawn = window.view().cellView().parts.front();
     EXPECT_TRUE(drawn.held);
     EXPECT_NEAR(drawn.top.x(), firstPart(session)->top.x(), 0.5);
