@@ -1189,6 +1189,22 @@
         <source>last motion %1 ago</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>placed %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>dropped %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>missed %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>hit %1</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>deltalab::app::ClassroomWindow</name>
