@@ -59,6 +59,30 @@
         <source>Part interval:</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>How fast the belt runs [mm/s]; Apply to the belt starts the cell afresh</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> mm/s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Running time between two arriving parts [s]; Apply to the belt starts the cell afresh</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The embedded robot&apos;s belt takes this speed and part interval, and its cell starts afresh</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Apply to the belt</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>ClassroomWindow</name>
@@ -1111,19 +1135,27 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>%1 mm/s while DO[%2] is on</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1 s of running, %2 parts in all; photo-eye on DI[%3]</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>The work cell the embedded robot stands in; choosing one starts it afresh</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
         <source>An external robot&apos;s scene is its own (deltasim --scene)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The belt&apos;s values are used when the embedded robot starts</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This scene has no belt</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>while DO[%1] is on</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>of running, %1 parts in all; photo-eye on DI[%2]</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -1,4 +1,7 @@
+#include <initializer_list>
+
 #include <QComboBox>
+#include <QDoubleSpinBox>
 #include <QPushButton>
 
 #include <deltalab/app/cell_panel.h>
@@ -24,6 +27,8 @@ CellPanel::CellPanel(RobotSession& session, QWidget* parent)
     connect(m_ui->sceneCombo, &QComboBox::activated, this,
             [this](int index) { chooseScene(m_ui->sceneCombo->itemData(index).toString()); });
     connect(m_ui->resetButton, &QPushButton::clicked, this, &CellPanel::resetScene);
+    connect(m_ui->applyBeltButton, &QPushButton::clicked, this,
+            [this] { setBelt(m_ui->beltSpeedSpin->value(), m_ui->beltIntervalSpin->value()); });
 
     connect(&m_session.cell(), &CellMonitor::reportChanged, this, &CellPanel::showReport);
     connect(&m_session.link(), &link::RobotLink::stateChanged, this, &CellPanel::updateControls);
@@ -83,6 +88,16 @@ void CellPanel::chooseScene(const QString& preset) {
     }
 }
 
+void CellPanel::setBelt(double speedMmPerS, double partIntervalS) {
+    m_sceneRequest = m_session.setEmbeddedBelt(speedMmPerS, partIntervalS);
+    if (m_sceneRequest == 0) {
+        showStatus(m_ui->cellStatus, m_session.knownCellScene().belt.present
+                                         ? tr("The belt's values are used when the embedded "
+                                              "robot starts")
+                                         : tr("This scene has no belt"));
+    }
+}
+
 void CellPanel::showReport(const CellReport& report) {
     m_ui->placedValue->setNum(report.placed);
     m_ui->droppedValue->setNum(report.dropped);
@@ -95,10 +110,10 @@ void CellPanel::showScene() {
     m_ui->sceneCombo->setCurrentIndex(std::max(index, 0));
     const core::CellBelt& belt = m_session.knownCellScene().belt;
     m_ui->beltBox->setVisible(belt.present);
-    m_ui->beltSpeedValue->setText(
-        tr("%1 mm/s while DO[%2] is on").arg(belt.speedMmPerS, 0, 'f', 1).arg(belt.runOutput));
-    m_ui->beltIntervalValue->setText(tr("%1 s of running, %2 parts in all; photo-eye on DI[%3]")
-                                         .arg(belt.partIntervalS, 0, 'f', 1)
+    m_ui->beltSpeedSpin->setValue(belt.speedMmPerS);
+    m_ui->beltSpeedValue->setText(tr("while DO[%1] is on").arg(belt.runOutput));
+    m_ui->beltIntervalSpin->setValue(belt.partIntervalS);
+    m_ui->beltIntervalValue->setText(tr("of running, %1 parts in all; photo-eye on DI[%2]")
                                          .arg(belt.partCount)
                                          .arg(belt.eyeInput));
     updateControls();
@@ -111,6 +126,11 @@ void CellPanel::updateControls() {
         embedded ? tr("The work cell the embedded robot stands in; choosing one starts it afresh")
                  : tr("An external robot's scene is its own (deltasim --scene)"));
     m_ui->resetButton->setEnabled(m_session.cell().available());
+    // An external robot's belt is its own (deltasim --config): shown, not changed.
+    for (QWidget* w : std::initializer_list<QWidget*>{m_ui->beltSpeedSpin, m_ui->beltIntervalSpin,
+                                                      m_ui->applyBeltButton}) {
+        w->setEnabled(embedded);
+    }
     if (!m_session.cell().available()) {
         for (QLabel* value :
              {m_ui->placedValue, m_ui->droppedValue, m_ui->missedValue, m_ui->collisionsValue}) {

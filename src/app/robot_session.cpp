@@ -215,14 +215,29 @@ quint64 RobotSession::setEmbeddedScene(const QString& preset) {
         return 0;
     }
     m_embeddedScene = preset;
-    m_embeddedConfig.robot.scene = cell->scene;
-    m_embeddedConfig.robot.objects = cell->parts;
+    return applyEmbeddedCell(cell->scene, cell->parts);
+}
+
+quint64 RobotSession::setEmbeddedBelt(double speedMmPerS, double partIntervalS) {
+    core::CellScene scene = m_embeddedConfig.robot.scene;
+    if (!scene.belt.present) {
+        return 0;
+    }
+    scene.belt.speedMmPerS = speedMmPerS;
+    scene.belt.partIntervalS = partIntervalS;
+    return applyEmbeddedCell(scene, m_embeddedConfig.robot.objects);
+}
+
+quint64 RobotSession::applyEmbeddedCell(const core::CellScene& scene,
+                                        const std::vector<sim::TableObject>& parts) {
+    m_embeddedConfig.robot.scene = scene;
+    m_embeddedConfig.robot.objects = parts;
     m_cell.setScene(knownCellScene());
     emit embeddedSceneChanged();
-    return postToEmbedded([cell = *cell](sim::VirtualRobotServer& server) {
+    return postToEmbedded([scene, parts](sim::VirtualRobotServer& server) {
         sim::RobotParameters p = server.registers().model().parameters();
-        p.scene = cell.scene;
-        p.objects = cell.parts;
+        p.scene = scene;
+        p.objects = parts;
         return server.registers().model().setParameters(p).describe();
     });
 }

@@ -5,6 +5,7 @@
 
 #include <QComboBox>
 #include <QDir>
+#include <QDoubleSpinBox>
 #include <QGroupBox>
 #include <QLabel>
 #include <QPushButton>
@@ -22,6 +23,7 @@
 #include <deltalab/core/robot_scene.h>
 #include <deltalab/link/program_driver.h>
 #include <deltalab/sim/scene_presets.h>
+#include <deltalab/sim/virtual_robot_server.h>
 
 #include "../support/qt_gtest.h"
 #include "app_test_support.h"
@@ -215,9 +217,8 @@ TEST_F(WorkCellTest, TheCellPageChoosesTheEmbeddedRobotsSceneAndShowsItsBelt) {
     panel.chooseScene(QStringLiteral("conveyor"));
     EXPECT_EQ(combo->currentText(), QStringLiteral("conveyor"));
     EXPECT_FALSE(beltBox->isHidden());
-    EXPECT_TRUE(panel.findChild<QLabel*>(QStringLiteral("beltSpeedValue"))
-                    ->text()
-                    .startsWith(QStringLiteral("40.0 mm/s")));
+    EXPECT_EQ(panel.findChild<QDoubleSpinBox*>(QStringLiteral("beltSpeedSpin"))->value(), 40.0);
+    EXPECT_EQ(panel.findChild<QDoubleSpinBox*>(QStringLiteral("beltIntervalSpin"))->value(), 6.0);
     EXPECT_EQ(facesOf(window.view().cellView(), Kind::Belt), 1);
     EXPECT_EQ(facesOf(window.view().cellView(), Kind::TableTop), 0);
     // The robot took it: no part on the conveyor's cell until the belt brings one.
@@ -228,6 +229,31 @@ TEST_F(WorkCellTest, TheCellPageChoosesTheEmbeddedRobotsSceneAndShowsItsBelt) {
         },
         5000));
     EXPECT_TRUE(window.view().cellView().parts.empty());
+}
+
+TEST_F(WorkCellTest, TheCellPageSetsTheEmbeddedRobotsBeltSpeedAndPartInterval) {
+    CellPanel panel(session);
+    panel.show();
+    ASSERT_TRUE(connectInScene(session, "conveyor"));
+    panel.findChild<QDoubleSpinBox*>(QStringLiteral("beltSpeedSpin"))->setValue(120.0);
+    panel.findChild<QDoubleSpinBox*>(QStringLiteral("beltIntervalSpin"))->setValue(2.5);
+    QSignalSpy finished(&session, &RobotSession::embeddedRequestFinished);
+    QTest::mouseClick(panel.findChild<QPushButton*>(QStringLiteral("applyBeltButton")),
+                      Qt::LeftButton);
+    ASSERT_TRUE(QTest::qWaitFor([&] { return finished.count() == 1; }, 5000));
+    EXPECT_EQ(finished.at(0).at(1).toString(), QString());
+    EXPECT_EQ(panel.statusText(), QStringLiteral("The robot is in the new scene"));
+    // The pendant's copy and the robot's own model both run the belt so.
+    EXPECT_EQ(session.embeddedConfig().robot.scene.belt.speedMmPerS, 120.0);
+    core::CellBelt running;
+    sim::VirtualRobotServer* server = session.embeddedServer();
+    ASSERT_NE(server, nullptr);
+    QMetaObject::invokeMethod(
+        server, [&] { running = server->registers().model().parameters().scene.belt; },
+        Qt::BlockingQueuedConnection);
+    EXPECT_EQ(running.speedMmPerS, 120.0);
+    EXPECT_EQ(running.partIntervalS, 2.5);
+    EXPECT_EQ(running.partCount, 5) << "the rest of the belt as it was";
 }
 
 TEST_F(WorkCellTest, TheControlWindowSaysWhatTheRobotHit) {

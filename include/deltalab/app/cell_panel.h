@@ -5,7 +5,7 @@
 /// robot the choice is deltasim's `--scene` and the box is off), resets the scene (coil 11,
 /// any robot with the cell block), and shows the counters the robot reports (placed, dropped,
 /// missed, collisions: RobotSession::cell()) and, when the scene has a belt, its speed and part
-/// interval.
+/// interval, which the embedded robot's may change.
 ///
 /// Threading: GUI thread only; the coil write and the cell's reports are link answers, the
 /// scene change an embedded-robot call answered queued. Nothing here waits.
@@ -38,6 +38,9 @@ public slots:
     void resetScene();
     /// Embedded robot only: puts it in the scene `preset` ("" = the default cell).
     void chooseScene(const QString& preset);
+    /// Embedded robot only: its belt's speed [mm/s] and part interval [s]
+    /// (RobotSession::setEmbeddedBelt: the cell starts afresh).
+    void setBelt(double speedMmPerS, double partIntervalS);
 
 private:
     void showReport(const CellReport& report);

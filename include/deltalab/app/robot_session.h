@@ -78,6 +78,11 @@ public:
     quint64 setEmbeddedScene(const QString& preset);
     /// The name setEmbeddedScene() last took ("" for the default cell).
     const QString& embeddedScene() const { return m_embeddedScene; }
+    /// The embedded robot's belt runs at `speedMmPerS` and a part arrives every
+    /// `partIntervalS` of running: its cell, changed so, starts afresh, as setEmbeddedScene()
+    /// does. Returns the request id, or 0 when there is no embedded robot running or its
+    /// scene has no belt; the robot refuses values out of range (embeddedRequestFinished).
+    quint64 setEmbeddedBelt(double speedMmPerS, double partIntervalS);
 
     link::RobotLink& link() { return m_link; }
     /// The one owner of motion: every target of every window goes through it, and it says who
@@ -153,6 +158,10 @@ private:
     /// Runs `task` in the embedded robot's thread and queues its answer ("" = done) back as
     /// embeddedRequestFinished; returns the request id, 0 without an embedded robot.
     quint64 postToEmbedded(std::function<std::string(sim::VirtualRobotServer&)> task);
+    /// embeddedConfig() and the embedded robot take `scene` and `parts`: the one way a cell
+    /// changes.
+    quint64 applyEmbeddedCell(const core::CellScene& scene,
+                              const std::vector<sim::TableObject>& parts);
     void startEmbeddedServer();
     void stopEmbeddedServer();
 
