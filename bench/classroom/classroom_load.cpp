@@ -59,13 +59,7 @@ namespace {
 namespace regs = deltalab::core::regs;
 using deltalab::app::ClassroomTile;
 using deltalab::app::ClassroomWindow;
-using deltalab::bench::cpuSeconds;
-using deltalab::bench::intIn;
-using deltalab::bench::loadAverage;
-using deltalab::bench::Option;
-using deltalab::bench::parseCounts;
-using deltalab::bench::parseOptions;
-using deltalab::bench::takeRunOption;
+using namespace deltalab::bench; // the fixed-run helpers (fixed_run.h)
 using deltalab::link::LabWatch;
 using deltalab::link::WatchReading;
 using deltalab::link::WatchState;

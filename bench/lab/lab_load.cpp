@@ -49,15 +49,7 @@
 namespace {
 
 namespace regs = deltalab::core::regs;
-using deltalab::bench::cpuSeconds;
-using deltalab::bench::intIn;
-using deltalab::bench::loadAverage;
-using deltalab::bench::Option;
-using deltalab::bench::parseCounts;
-using deltalab::bench::parseOptions;
-using deltalab::bench::procFile;
-using deltalab::bench::takeRunOption;
-using deltalab::bench::writeWhole;
+using namespace deltalab::bench; // the fixed-run helpers (fixed_run.h)
 using Clock = std::chrono::steady_clock;
 
 constexpr auto kPeriod = std::chrono::milliseconds(50);
