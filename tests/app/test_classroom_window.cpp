@@ -33,9 +33,9 @@ TEST(ClassroomRoster, ReadsNamedRowsExpansionsAndInstructorPorts) {
     const RosterResult r = parseRoster(QStringLiteral("name,host,port,instructor\n"
                                                       "# the front row\n"
                                                       "\"Ada, B.\",127.0.0.1,1602,1702\n"
-                                                      "Bob,10.0.0.7,1603\n"
+                                                      "Bob,127.0.0.7,1603\n"
                                                       "\n"
-                                                      "192.168.1.20,1610,3,+100\n"),
+                                                      "127.0.0.20,1610,3,+100\n"),
                                        QStringLiteral("class.csv"));
     ASSERT_TRUE(r.ok()) << r.error.toStdString();
     ASSERT_EQ(r.robots.size(), 5u);
@@ -46,7 +46,7 @@ TEST(ClassroomRoster, ReadsNamedRowsExpansionsAndInstructorPorts) {
     EXPECT_EQ(r.robots[1].instructorPort, 0) << "watched only";
     EXPECT_EQ(r.robots[2].name, QStringLiteral("Robot 1"));
     EXPECT_EQ(r.robots[4].name, QStringLiteral("Robot 3"));
-    EXPECT_EQ(r.robots[4].host, QStringLiteral("192.168.1.20"));
+    EXPECT_EQ(r.robots[4].host, QStringLiteral("127.0.0.20"));
     EXPECT_EQ(r.robots[4].observerPort, 1612);
     EXPECT_EQ(r.robots[4].instructorPort, 1712) << "the offset from each observer port";
 }
